@@ -1,0 +1,370 @@
+/* c_backend.c: the reference backend. Runs the kernel bodies of kernels/ as plain C loops over
+ * the work-item index (OpenMP over i: every work-item writes only its own outputs).
+ * Compiled twice, with REAL = float (suffix _f32) and REAL = double (suffix _f64). */
+#include <stdlib.h>
+#include <string.h>
+#include <stdio.h>
+#include "sluice/backend.h"
+#include "cells.h"
+#include "fluid.h"
+#include "integrate.h"
+#include "reduce.h"
+
+#define SL_CAT2(a, b) a##_##b
+#define SL_CAT(a, b) SL_CAT2(a, b)
+#define SL_CNAME(name) SL_CAT(name, SL_CNAME_SUFFIX)
+
+#define SL_CHUNK 256u
+
+/* run BODY for every work-item i in [0, n) */
+#define SL_LOOP(n, BODY)                                                  \
+    do {                                                                  \
+        long n_ = (long)(n);                                              \
+        _Pragma("omp parallel for schedule(static)")                      \
+        for (long ii_ = 0; ii_ < n_; ii_++) {                             \
+            uint i = (uint)ii_;                                           \
+            BODY;                                                         \
+        }                                                                 \
+    } while (0)
+
+size_t SL_CNAME(sl_params_fill)(const sl_model *m, void *blob)
+{
+    sl_params P;
+    memset(&P, 0, sizeof(P));
+    P.h = (REAL)m->h;
+    P.support = (REAL)m->support;
+    P.support2 = (REAL)(m->support * m->support);
+    P.kernel_norm = (REAL)m->kernel_norm;
+    P.eta2 = (REAL)m->eta2;
+    for (int a = 0; a < 3; a++) {
+        P.lo[a] = (REAL)m->lo[a];
+        P.len[a] = (REAL)m->len[a];
+        P.cell_size[a] = (REAL)m->cell_size[a];
+        P.inv_cell[a] = (REAL)(1.0 / m->cell_size[a]);
+        P.gravity[a] = (REAL)m->gravity[a];
+        P.body_force[a] = (REAL)m->body_force[a];
+        P.ncell[a] = m->ncell[a];
+    }
+    P.rho0 = (REAL)m->rho0;
+    P.c0 = (REAL)m->c0;
+    P.tait_b = (REAL)m->tait_b;
+    P.mass = (REAL)m->mass;
+    P.nu0 = (REAL)m->nu0;
+    P.alpha = (REAL)m->alpha;
+    P.delta = (REAL)m->delta;
+    P.rho_tol = (REAL)m->rho_tol;
+    P.dim = m->dim;
+    P.kernel_kind = m->kernel;
+    P.visc = m->visc;
+    P.use_delta = m->use_delta;
+    P.hydrostatic = m->hydrostatic;
+    P.periodic_x = m->periodic[0];
+    P.periodic_y = m->periodic[1];
+    P.periodic_z = m->periodic[2];
+    P.n = (sl_i32)m->n;
+    memcpy(blob, &P, sizeof(P));
+    return sizeof(P);
+}
+
+typedef struct cstate {
+    sl_params P;
+    size_t n, npad, ncells, nchunks;
+    REAL *f[SL_F_COUNT];
+    REAL *backup[SL_F_SORTED_COUNT];
+    sl_u32 *u[SL_U_COUNT], *ubackup[SL_U_COUNT];
+    sl_u64 *key;
+    sl_u32 *perm, *cbeg, *cend, *utmp;
+    REAL *tmp, *chunk_real;
+    sl_i32 *chunk_first, *chunk_code;
+} cstate;
+
+static cstate *S(sl_backend *b) { return (cstate *)b->impl; }
+
+static int fail(char *err, size_t len, const char *what)
+{
+    snprintf(err, len, "C backend: %s", what);
+    return -1;
+}
+
+static int c_upload(sl_backend *b, const sl_particles *pt, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    if (pt->n != s->n) return fail(err, errlen, "upload: particle count differs from the model");
+    const double *src[7] = {pt->x, pt->y, pt->z, pt->vx, pt->vy, pt->vz, pt->rho};
+    for (int f = SL_F_X; f <= SL_F_RHO; f++) {
+        if (!s->f[f]) continue;
+        for (size_t i = 0; i < s->n; i++) s->f[f][i] = (REAL)src[f][i];
+    }
+    for (size_t i = 0; i < s->n; i++) {
+        s->u[SL_U_ID][i] = pt->id[i];
+        s->u[SL_U_KIND][i] = (sl_u32)pt->kind[i];
+    }
+    return 0;
+}
+
+static int c_download(sl_backend *b, sl_particles *pt, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    if (sl_particles_resize(pt, s->n) != 0) return fail(err, errlen, "download: out of memory");
+    double *dst[8] = {pt->x, pt->y, pt->z, pt->vx, pt->vy, pt->vz, pt->rho, pt->p};
+    const sl_field from[8] = {SL_F_X, SL_F_Y, SL_F_Z, SL_F_VX, SL_F_VY, SL_F_VZ, SL_F_RHO, SL_F_P};
+    for (int k = 0; k < 8; k++)
+        for (size_t i = 0; i < s->n; i++) dst[k][i] = s->f[from[k]] ? (double)s->f[from[k]][i] : 0.0;
+    for (size_t i = 0; i < s->n; i++) {
+        pt->id[i] = s->u[SL_U_ID][i];
+        pt->kind[i] = (int32_t)s->u[SL_U_KIND][i];
+    }
+    return 0;
+}
+
+static int c_read_field(sl_backend *b, sl_field f, void *dst, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    if (!s->f[f]) return fail(err, errlen, "read_field: field not allocated for this model");
+    memcpy(dst, s->f[f], s->n * sizeof(REAL));
+    return 0;
+}
+
+static int c_write_field(sl_backend *b, sl_field f, const void *src, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    if (!s->f[f]) return fail(err, errlen, "write_field: field not allocated for this model");
+    memcpy(s->f[f], src, s->n * sizeof(REAL));
+    return 0;
+}
+
+static int c_read_ufield(sl_backend *b, sl_ufield f, uint32_t *dst, char *err, size_t errlen)
+{
+    memcpy(dst, S(b)->u[f], S(b)->n * sizeof(sl_u32));
+    return 0;
+}
+
+static void swap_real(REAL **a, REAL **b) { REAL *t = *a; *a = *b; *b = t; }
+static void swap_u32(sl_u32 **a, sl_u32 **b) { sl_u32 *t = *a; *a = *b; *b = t; }
+
+static int c_sort(sl_backend *b, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    const sl_params *P = &s->P;
+    uint n = (uint)s->n, npad = (uint)s->npad;
+    REAL **f = s->f;
+    sl_u64 *key = s->key;
+    sl_u32 *perm = s->perm;
+    SL_LOOP(npad, k_cell_keys(i, P, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], s->u[SL_U_ID], key, perm));
+    for (uint k = 2; k <= npad; k <<= 1)
+        for (uint j = k >> 1; j > 0; j >>= 1) SL_LOOP(npad, k_bitonic_pass(i, j, k, key, perm));
+    for (int a = 0; a < SL_F_SORTED_COUNT; a++) {
+        if (!f[a]) continue;
+        REAL *src = f[a], *dst = s->tmp;
+        SL_LOOP(n, k_gather_real(i, perm, src, dst));
+        swap_real(&f[a], &s->tmp);
+    }
+    for (int a = 0; a < SL_U_COUNT; a++) {
+        sl_u32 *src = s->u[a], *dst = s->utmp;
+        SL_LOOP(n, k_gather_u32(i, perm, src, dst));
+        swap_u32(&s->u[a], &s->utmp);
+    }
+    sl_u32 *cbeg = s->cbeg, *cend = s->cend;
+    SL_LOOP(s->ncells, k_cell_clear(i, cbeg, cend));
+    SL_LOOP(n, k_cell_bounds(i, n, key, cbeg, cend));
+    return 0;
+}
+
+static int c_eos(sl_backend *b, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    const sl_params *P = &s->P;
+    REAL *rho = s->f[SL_F_RHO], *p = s->f[SL_F_P];
+    SL_LOOP(s->n, k_eos(i, P, rho, p));
+    return 0;
+}
+
+static int c_forces(sl_backend *b, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    const sl_params *P = &s->P;
+    REAL **f = s->f;
+    SL_LOOP(s->n, k_fluid_forces(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
+                                 f[SL_F_VZ], f[SL_F_RHO], f[SL_F_P], s->u[SL_U_KIND], s->cbeg,
+                                 s->cend, f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO],
+                                 f[SL_F_DTP]));
+    return 0;
+}
+
+static int c_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    uint n = (uint)s->n, nch = (uint)s->nchunks;
+    REAL *v = s->f[SL_F_DTP], *out = s->chunk_real;
+    SL_LOOP(nch, k_min_chunk(i, n, SL_CHUNK, v, out));
+    REAL m = out[0];
+    for (uint c = 1; c < nch; c++) m = sl_min(m, out[c]);
+    *dt = (double)m;
+    return 0;
+}
+
+static int c_sym_predict(sl_backend *b, double dt, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    const sl_params *P = &s->P;
+    REAL **f = s->f, rdt = (REAL)dt;
+    SL_LOOP(s->n, k_sym_predict(i, P, rdt, s->u[SL_U_KIND], f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
+                                f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ], f[SL_F_RHO], f[SL_F_AX],
+                                f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_VX0], f[SL_F_VY0],
+                                f[SL_F_VZ0], f[SL_F_RHO0]));
+    return 0;
+}
+
+static int c_sym_correct(sl_backend *b, double dt, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    const sl_params *P = &s->P;
+    REAL **f = s->f, rdt = (REAL)dt;
+    SL_LOOP(s->n, k_sym_correct(i, P, rdt, s->u[SL_U_KIND], f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
+                                f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ], f[SL_F_RHO], f[SL_F_AX],
+                                f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_VX0], f[SL_F_VY0],
+                                f[SL_F_VZ0], f[SL_F_RHO0]));
+    return 0;
+}
+
+static int c_verlet(sl_backend *b, double dt, int euler, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    const sl_params *P = &s->P;
+    REAL **f = s->f, rdt = (REAL)dt;
+    SL_LOOP(s->n, k_verlet(i, P, rdt, euler, s->u[SL_U_KIND], f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
+                           f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ], f[SL_F_RHO], f[SL_F_AX], f[SL_F_AY],
+                           f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_VX0], f[SL_F_VY0], f[SL_F_VZ0],
+                           f[SL_F_RHO0]));
+    return 0;
+}
+
+static int c_health(sl_backend *b, sl_health *h, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    const sl_params *P = &s->P;
+    REAL **f = s->f;
+    uint n = (uint)s->n, nch = (uint)s->nchunks;
+    sl_i32 *first = s->chunk_first, *code = s->chunk_code;
+    REAL *dev = s->chunk_real;
+    SL_LOOP(nch, k_health_chunk(i, P, n, SL_CHUNK, s->u[SL_U_KIND], f[SL_F_X], f[SL_F_Y],
+                                f[SL_F_Z], f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ], f[SL_F_RHO],
+                                first, code, dev));
+    h->first_bad = -1;
+    h->code = SL_HEALTH_OK;
+    h->max_rho_dev = 0.0;
+    for (uint c = 0; c < nch; c++) {
+        if (h->first_bad < 0 && first[c] >= 0) {
+            h->first_bad = first[c];
+            h->code = code[c];
+        }
+        if ((double)dev[c] > h->max_rho_dev) h->max_rho_dev = (double)dev[c];
+    }
+    return 0;
+}
+
+static int c_backup(sl_backend *b, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    for (int a = 0; a < SL_F_SORTED_COUNT; a++)
+        if (s->f[a]) memcpy(s->backup[a], s->f[a], s->n * sizeof(REAL));
+    for (int a = 0; a < SL_U_COUNT; a++) memcpy(s->ubackup[a], s->u[a], s->n * sizeof(sl_u32));
+    return 0;
+}
+
+static int c_restore(sl_backend *b, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    for (int a = 0; a < SL_F_SORTED_COUNT; a++)
+        if (s->f[a]) memcpy(s->f[a], s->backup[a], s->n * sizeof(REAL));
+    for (int a = 0; a < SL_U_COUNT; a++) memcpy(s->u[a], s->ubackup[a], s->n * sizeof(sl_u32));
+    return 0;
+}
+
+static int c_count_neighbours(sl_backend *b, uint32_t *count, uint32_t *idsum, uint32_t *idsq,
+                              char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    const sl_params *P = &s->P;
+    REAL **f = s->f;
+    SL_LOOP(s->n, k_count_neighbours(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], s->u[SL_U_ID],
+                                     s->cbeg, s->cend, count, idsum, idsq));
+    return 0;
+}
+
+static int c_finish(sl_backend *b, char *err, size_t errlen) { return 0; }
+
+static void c_destroy(sl_backend *b)
+{
+    if (!b) return;
+    cstate *s = S(b);
+    if (s) {
+        for (int a = 0; a < SL_F_COUNT; a++) free(s->f[a]);
+        for (int a = 0; a < SL_F_SORTED_COUNT; a++) free(s->backup[a]);
+        for (int a = 0; a < SL_U_COUNT; a++) {
+            free(s->u[a]);
+            free(s->ubackup[a]);
+        }
+        free(s->key); free(s->perm); free(s->cbeg); free(s->cend); free(s->utmp);
+        free(s->tmp); free(s->chunk_real); free(s->chunk_first); free(s->chunk_code);
+        free(s);
+    }
+    free(b);
+}
+
+static const sl_backend_ops c_ops = {
+    c_upload, c_download, c_read_field, c_write_field, c_read_ufield,
+    c_sort, c_eos, c_forces, c_min_dtp, c_sym_predict, c_sym_correct, c_verlet, c_health,
+    c_backup, c_restore, c_count_neighbours, c_finish, c_destroy,
+};
+
+static int alloc_all(cstate *s, const sl_model *m)
+{
+    int ok = 1;
+#define ALLOC(ptr, count) do { ptr = calloc((count) > 0 ? (count) : 1, sizeof(*(ptr))); ok = ok && ptr; } while (0)
+    for (int a = 0; a < SL_F_COUNT; a++)
+        if (sl_field_present(m, (sl_field)a)) ALLOC(s->f[a], s->n);
+    for (int a = 0; a < SL_F_SORTED_COUNT; a++)
+        if (s->f[a]) ALLOC(s->backup[a], s->n);
+    for (int a = 0; a < SL_U_COUNT; a++) {
+        ALLOC(s->u[a], s->n);
+        ALLOC(s->ubackup[a], s->n);
+    }
+    ALLOC(s->key, s->npad); ALLOC(s->perm, s->npad);
+    ALLOC(s->cbeg, s->ncells); ALLOC(s->cend, s->ncells);
+    ALLOC(s->utmp, s->n); ALLOC(s->tmp, s->n);
+    ALLOC(s->chunk_real, s->nchunks); ALLOC(s->chunk_first, s->nchunks);
+    ALLOC(s->chunk_code, s->nchunks);
+#undef ALLOC
+    return ok ? 0 : -1;
+}
+
+int SL_CNAME(sl_backend_c_create)(const sl_model *m, sl_backend **out, char *err, size_t errlen)
+{
+    sl_backend *b = calloc(1, sizeof(*b));
+    cstate *s = calloc(1, sizeof(*s));
+    if (!b || !s) {
+        free(b); free(s);
+        return fail(err, errlen, "out of memory");
+    }
+    b->ops = &c_ops;
+    b->impl = s;
+    b->model = *m;
+    b->real_size = sizeof(REAL);
+    snprintf(b->name, sizeof(b->name), "c");
+    snprintf(b->device, sizeof(b->device), "host CPU, C loops, %s, %d OpenMP threads",
+             sizeof(REAL) == 8 ? "float64" : "float32", sl_openmp_threads());
+    SL_CNAME(sl_params_fill)(m, &s->P);
+    s->n = m->n;
+    s->npad = 1;
+    while (s->npad < s->n) s->npad <<= 1;
+    s->ncells = (size_t)m->ncell[0] * m->ncell[1] * m->ncell[2];
+    s->nchunks = (s->n + SL_CHUNK - 1) / SL_CHUNK;
+    if (alloc_all(s, m) != 0) {
+        c_destroy(b);
+        snprintf(err, errlen, "C backend: cannot allocate buffers for %zu particles", m->n);
+        return -1;
+    }
+    *out = b;
+    return 0;
+}

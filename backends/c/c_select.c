@@ -1,0 +1,71 @@
+/* c_select.c: precision dispatch for the C backend, the model's -D flags, and the choice of
+ * backend for a run. */
+#include <stdio.h>
+#include <string.h>
+#include "sluice/backend.h"
+#include "sluice/scene.h"
+#include "params.h"
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+int sl_backend_c_create_f32(const sl_model *m, sl_backend **out, char *err, size_t errlen);
+int sl_backend_c_create_f64(const sl_model *m, sl_backend **out, char *err, size_t errlen);
+
+int sl_openmp_threads(void)
+{
+#ifdef _OPENMP
+    return omp_get_max_threads();
+#else
+    return 1;
+#endif
+}
+
+int sl_backend_c_create(const sl_model *m, sl_backend **out, char *err, size_t errlen)
+{
+    return m->float64 ? sl_backend_c_create_f64(m, out, err, errlen)
+                      : sl_backend_c_create_f32(m, out, err, errlen);
+}
+
+size_t sl_params_fill(const sl_model *m, void *blob)
+{
+    return m->float64 ? sl_params_fill_f64(m, blob) : sl_params_fill_f32(m, blob);
+}
+
+void sl_model_defines(const sl_model *m, char *buf, size_t len)
+{
+    snprintf(buf, len,
+             "-DSL_CFG_dim=%d -DSL_CFG_kernel_kind=%d -DSL_CFG_visc=%d -DSL_CFG_use_delta=%d "
+             "-DSL_CFG_hydrostatic=%d -DSL_CFG_periodic_x=%d -DSL_CFG_periodic_y=%d "
+             "-DSL_CFG_periodic_z=%d%s",
+             m->dim, m->kernel, m->visc, m->use_delta, m->hydrostatic, m->periodic[0],
+             m->periodic[1], m->periodic[2], m->float64 ? " -DSL_DOUBLE" : "");
+}
+
+int sl_field_present(const sl_model *m, sl_field f)
+{
+    if (m->dim == 2 && (f == SL_F_Z || f == SL_F_VZ || f == SL_F_VZ0 || f == SL_F_AZ)) return 0;
+    return 1;
+}
+
+const char *sl_field_name(sl_field f)
+{
+    static const char *names[SL_F_COUNT] = {"x", "y", "z", "vx", "vy", "vz", "rho", "vx0", "vy0",
+                                            "vz0", "rho0", "p", "ax", "ay", "az", "drho", "dtp"};
+    return (unsigned)f < SL_F_COUNT ? names[f] : "?";
+}
+
+int sl_backend_create(const sl_backend_request *req, const sl_model *m, sl_backend **out,
+                      char *err, size_t errlen)
+{
+    if (req->kind == SL_BACKEND_C) return sl_backend_c_create(m, out, err, errlen);
+#ifdef SLUICE_HAVE_OPENCL
+    return sl_backend_opencl_create(m, req->platform, req->device, out, err, errlen);
+#else
+    if (req->kind == SL_BACKEND_OPENCL) {
+        snprintf(err, errlen, "this sluice was built without OpenCL (SLUICE_OPENCL=OFF)");
+        return -1;
+    }
+    return sl_backend_c_create(m, out, err, errlen);
+#endif
+}

@@ -1,0 +1,722 @@
+/* cl_backend.c: the OpenCL backend. Builds the programs of kernels/ (*.cl) for exactly the modules
+ * of the model (-D flags), owns one cl_mem per field and enqueues the stage kernels. Nothing
+ * here is vendor-specific: work-group sizes come from device queries and no extension is
+ * needed except cl_khr_fp64 for float64 runs. Every OpenCL error is reported by name together
+ * with the call and the kernel. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#define CL_TARGET_OPENCL_VERSION 120
+#include <CL/cl.h>
+#include "sluice/backend.h"
+#include "params.h"
+
+#define SL_CHUNK 256u
+
+typedef struct { const char *name; const char *text; } sl_kernel_file;
+extern const sl_kernel_file sl_kernel_files[];
+
+enum { K_CELL_KEYS, K_BITONIC, K_GATHER_REAL, K_GATHER_U32, K_CELL_CLEAR, K_CELL_BOUNDS,
+       K_COUNT_NB, K_EOS, K_FORCES, K_PREDICT, K_CORRECT, K_VERLET, K_MIN_CHUNK, K_HEALTH,
+       K_COUNT };
+static const struct { const char *name; int program; } kernel_table[K_COUNT] = {
+    {"cell_keys", 0}, {"bitonic_pass", 0}, {"gather_real", 0}, {"gather_u32", 0},
+    {"cell_clear", 0}, {"cell_bounds", 0}, {"count_neighbours", 0}, {"eos", 1},
+    {"fluid_forces", 1}, {"sym_predict", 2}, {"sym_correct", 2}, {"verlet", 2},
+    {"min_chunk", 3}, {"health_chunk", 3},
+};
+static const char *program_files[4] = {"cells.cl", "fluid.cl", "integrate.cl", "reduce.cl"};
+
+typedef struct clstate {
+    cl_context ctx;
+    cl_command_queue q;
+    cl_device_id dev;
+    cl_program prog[4];
+    cl_kernel k[K_COUNT];
+    size_t local[K_COUNT];
+    size_t n, npad, ncells, nchunks, rs;
+    cl_mem params;
+    cl_mem f[SL_F_COUNT], backup[SL_F_SORTED_COUNT], u[SL_U_COUNT], ubackup[SL_U_COUNT];
+    cl_mem key, perm, cbeg, cend, tmp, utmp, chunk_real, chunk_first, chunk_code;
+    cl_mem nb_count, nb_sum, nb_sq;
+} clstate;
+
+const char *sl_cl_error_name(cl_int e)
+{
+    switch (e) {
+#define N(x) case x: return #x;
+    N(CL_SUCCESS) N(CL_DEVICE_NOT_FOUND) N(CL_DEVICE_NOT_AVAILABLE) N(CL_COMPILER_NOT_AVAILABLE)
+    N(CL_MEM_OBJECT_ALLOCATION_FAILURE) N(CL_OUT_OF_RESOURCES) N(CL_OUT_OF_HOST_MEMORY)
+    N(CL_BUILD_PROGRAM_FAILURE) N(CL_INVALID_VALUE) N(CL_INVALID_DEVICE_TYPE)
+    N(CL_INVALID_PLATFORM) N(CL_INVALID_DEVICE) N(CL_INVALID_CONTEXT) N(CL_INVALID_QUEUE_PROPERTIES)
+    N(CL_INVALID_COMMAND_QUEUE) N(CL_INVALID_MEM_OBJECT) N(CL_INVALID_BINARY)
+    N(CL_INVALID_BUILD_OPTIONS) N(CL_INVALID_PROGRAM) N(CL_INVALID_PROGRAM_EXECUTABLE)
+    N(CL_INVALID_KERNEL_NAME) N(CL_INVALID_KERNEL) N(CL_INVALID_ARG_INDEX) N(CL_INVALID_ARG_VALUE)
+    N(CL_INVALID_ARG_SIZE) N(CL_INVALID_KERNEL_ARGS) N(CL_INVALID_WORK_DIMENSION)
+    N(CL_INVALID_WORK_GROUP_SIZE) N(CL_INVALID_WORK_ITEM_SIZE) N(CL_INVALID_GLOBAL_OFFSET)
+    N(CL_INVALID_EVENT_WAIT_LIST) N(CL_INVALID_OPERATION) N(CL_INVALID_BUFFER_SIZE)
+    N(CL_INVALID_GLOBAL_WORK_SIZE) N(CL_MISALIGNED_SUB_BUFFER_OFFSET)
+    N(CL_EXEC_STATUS_ERROR_FOR_EVENTS_IN_WAIT_LIST)
+#undef N
+    default: return "unknown OpenCL error";
+    }
+}
+
+static int clfail(char *err, size_t len, cl_int e, const char *call, const char *what)
+{
+    snprintf(err, len, "OpenCL: %s failed for %s: %s (%d)", call, what, sl_cl_error_name(e), (int)e);
+    return -1;
+}
+#define CLCHECK(call, what) do { cl_int e_ = (call); if (e_ != CL_SUCCESS) \
+    return clfail(err, errlen, e_, #call, what); } while (0)
+
+/* ---- program source: kernels/<file> with its #include "x.h" lines inlined once each ---- */
+
+static const char *kernel_text(const char *name)
+{
+    for (int i = 0; sl_kernel_files[i].name; i++)
+        if (strcmp(sl_kernel_files[i].name, name) == 0) return sl_kernel_files[i].text;
+    return NULL;
+}
+
+typedef struct { char *buf; size_t len, cap; const char *seen[64]; int nseen; } srcbuf;
+
+static int src_append(srcbuf *s, const char *t, size_t n)
+{
+    if (s->len + n + 1 > s->cap) {
+        size_t cap = (s->len + n + 1) * 2;
+        char *b = realloc(s->buf, cap);
+        if (!b) return -1;
+        s->buf = b;
+        s->cap = cap;
+    }
+    memcpy(s->buf + s->len, t, n);
+    s->len += n;
+    s->buf[s->len] = 0;
+    return 0;
+}
+
+static int src_inline(srcbuf *s, const char *name)
+{
+    for (int i = 0; i < s->nseen; i++)
+        if (strcmp(s->seen[i], name) == 0) return 0;
+    const char *t = kernel_text(name);
+    if (!t || s->nseen == 64) return -1;
+    for (int i = 0; sl_kernel_files[i].name; i++)   /* remember the table's copy of the name */
+        if (strcmp(sl_kernel_files[i].name, name) == 0) s->seen[s->nseen++] = sl_kernel_files[i].name;
+    while (*t) {
+        const char *eol = strchr(t, '\n');
+        size_t n = eol ? (size_t)(eol - t) + 1 : strlen(t);
+        char inc[64];
+        if (sscanf(t, "#include \"%63[^\"]\"", inc) == 1) {
+            if (src_inline(s, inc) != 0) return -1;
+        } else if (src_append(s, t, n) != 0) {
+            return -1;
+        }
+        t += n;
+    }
+    return 0;
+}
+
+/* SLUICE_KERNEL_DUMP=DIR writes each assembled program source there, to read build errors */
+static void dump_source(const char *name, const char *text)
+{
+    const char *dir = getenv("SLUICE_KERNEL_DUMP");
+    if (!dir) return;
+    char path[1024];
+    snprintf(path, sizeof(path), "%s/%s", dir, name);
+    FILE *f = fopen(path, "w");
+    if (f) {
+        fputs(text, f);
+        fclose(f);
+    }
+}
+
+static int build_program(clstate *s, int p, const char *options, char *err, size_t errlen)
+{
+    srcbuf sb = {0};
+    if (src_inline(&sb, program_files[p]) != 0) {
+        free(sb.buf);
+        snprintf(err, errlen, "OpenCL: kernel source %s (or a file it includes) is missing",
+                 program_files[p]);
+        return -1;
+    }
+    const char *text = sb.buf;
+    dump_source(program_files[p], text);
+    cl_int e;
+    s->prog[p] = clCreateProgramWithSource(s->ctx, 1, &text, NULL, &e);
+    free(sb.buf);
+    if (e != CL_SUCCESS) return clfail(err, errlen, e, "clCreateProgramWithSource", program_files[p]);
+    e = clBuildProgram(s->prog[p], 1, &s->dev, options, NULL, NULL);
+    if (e != CL_SUCCESS) {
+        size_t loglen = 0;
+        clGetProgramBuildInfo(s->prog[p], s->dev, CL_PROGRAM_BUILD_LOG, 0, NULL, &loglen);
+        char *log = calloc(loglen + 1, 1);
+        if (log) clGetProgramBuildInfo(s->prog[p], s->dev, CL_PROGRAM_BUILD_LOG, loglen, log, NULL);
+        snprintf(err, errlen, "OpenCL: building kernels/%s failed (%s) with options '%s':\n%s",
+                 program_files[p], sl_cl_error_name(e), options, log ? log : "(no build log)");
+        free(log);
+        return -1;
+    }
+    return 0;
+}
+
+/* work-group size: the device's preferred multiple, grown up to 256 within the kernel's limit */
+static size_t pick_local(clstate *s, cl_kernel k)
+{
+    size_t maxwg = 1, mult = 1;
+    clGetKernelWorkGroupInfo(k, s->dev, CL_KERNEL_WORK_GROUP_SIZE, sizeof(maxwg), &maxwg, NULL);
+    clGetKernelWorkGroupInfo(k, s->dev, CL_KERNEL_PREFERRED_WORK_GROUP_SIZE_MULTIPLE,
+                             sizeof(mult), &mult, NULL);
+    if (mult == 0 || mult > maxwg) mult = 1;
+    size_t l = mult;
+    while (l * 2 <= maxwg && l * 2 <= 256) l *= 2;
+    return l;
+}
+
+static int build_all(clstate *s, const sl_model *m, char *err, size_t errlen)
+{
+    char defines[512], options[768];
+    sl_model_defines(m, defines, sizeof(defines));
+    snprintf(options, sizeof(options), "-cl-std=CL1.2 -cl-fp32-correctly-rounded-divide-sqrt %s",
+             defines);
+    for (int p = 0; p < 4; p++)
+        if (build_program(s, p, options, err, errlen) != 0) return -1;
+    for (int k = 0; k < K_COUNT; k++) {
+        cl_int e;
+        s->k[k] = clCreateKernel(s->prog[kernel_table[k].program], kernel_table[k].name, &e);
+        if (e != CL_SUCCESS) return clfail(err, errlen, e, "clCreateKernel", kernel_table[k].name);
+        s->local[k] = pick_local(s, s->k[k]);
+    }
+    return 0;
+}
+
+/* ---- launches ---- */
+
+typedef struct { size_t size; const void *value; } karg;
+#define AMEM(m) ((karg){sizeof(cl_mem), (m) ? (const void *)&(m) : NULL})
+#define AU32(v) ((karg){sizeof(cl_uint), &(v)})
+#define AI32(v) ((karg){sizeof(cl_int), &(v)})
+
+static int launch(clstate *s, int kid, size_t n, const karg *args, int nargs, char *err,
+                  size_t errlen)
+{
+    for (int a = 0; a < nargs; a++) {
+        cl_int e = clSetKernelArg(s->k[kid], (cl_uint)a, args[a].size, args[a].value);
+        if (e != CL_SUCCESS) return clfail(err, errlen, e, "clSetKernelArg", kernel_table[kid].name);
+    }
+    if (n == 0) return 0;
+    size_t l = s->local[kid];
+    size_t g = (n + l - 1) / l * l;
+    cl_int e = clEnqueueNDRangeKernel(s->q, s->k[kid], 1, NULL, &g, &l, 0, NULL, NULL);
+    if (e != CL_SUCCESS) return clfail(err, errlen, e, "clEnqueueNDRangeKernel", kernel_table[kid].name);
+    return 0;
+}
+
+static clstate *S(sl_backend *b) { return (clstate *)b->impl; }
+
+static int read_buf(clstate *s, cl_mem m, size_t bytes, void *dst, const char *what, char *err,
+                    size_t errlen)
+{
+    CLCHECK(clEnqueueReadBuffer(s->q, m, CL_TRUE, 0, bytes, dst, 0, NULL, NULL), what);
+    return 0;
+}
+
+static int write_buf(clstate *s, cl_mem m, size_t bytes, const void *src, const char *what,
+                     char *err, size_t errlen)
+{
+    CLCHECK(clEnqueueWriteBuffer(s->q, m, CL_TRUE, 0, bytes, src, 0, NULL, NULL), what);
+    return 0;
+}
+
+static void to_real(void *dst, const double *src, size_t n, size_t rs)
+{
+    for (size_t i = 0; i < n; i++) {
+        if (rs == 8) ((double *)dst)[i] = src[i];
+        else ((float *)dst)[i] = (float)src[i];
+    }
+}
+
+static void from_real(double *dst, const void *src, size_t n, size_t rs)
+{
+    for (size_t i = 0; i < n; i++)
+        dst[i] = rs == 8 ? ((const double *)src)[i] : (double)((const float *)src)[i];
+}
+
+static int cl_upload(sl_backend *b, const sl_particles *pt, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    if (pt->n != s->n) {
+        snprintf(err, errlen, "OpenCL backend: upload: particle count differs from the model");
+        return -1;
+    }
+    void *tmp = malloc(s->n * 8 + 8);
+    uint32_t *kind = malloc(s->n * 4 + 4);
+    if (!tmp || !kind) {
+        free(tmp); free(kind);
+        snprintf(err, errlen, "OpenCL backend: upload: out of host memory");
+        return -1;
+    }
+    const double *src[7] = {pt->x, pt->y, pt->z, pt->vx, pt->vy, pt->vz, pt->rho};
+    int rc = 0;
+    for (int f = SL_F_X; f <= SL_F_RHO && rc == 0; f++) {
+        if (!s->f[f]) continue;
+        to_real(tmp, src[f], s->n, s->rs);
+        rc = write_buf(s, s->f[f], s->n * s->rs, tmp, sl_field_name((sl_field)f), err, errlen);
+    }
+    for (size_t i = 0; i < s->n; i++) kind[i] = (uint32_t)pt->kind[i];
+    if (rc == 0) rc = write_buf(s, s->u[SL_U_ID], s->n * 4, pt->id, "id", err, errlen);
+    if (rc == 0) rc = write_buf(s, s->u[SL_U_KIND], s->n * 4, kind, "kind", err, errlen);
+    free(tmp);
+    free(kind);
+    return rc;
+}
+
+static int cl_download(sl_backend *b, sl_particles *pt, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    if (sl_particles_resize(pt, s->n) != 0) {
+        snprintf(err, errlen, "OpenCL backend: download: out of host memory");
+        return -1;
+    }
+    void *tmp = malloc(s->n * 8 + 8);
+    uint32_t *kind = malloc(s->n * 4 + 4);
+    int rc = (!tmp || !kind) ? -1 : 0;
+    if (rc) snprintf(err, errlen, "OpenCL backend: download: out of host memory");
+    double *dst[8] = {pt->x, pt->y, pt->z, pt->vx, pt->vy, pt->vz, pt->rho, pt->p};
+    const sl_field from[8] = {SL_F_X, SL_F_Y, SL_F_Z, SL_F_VX, SL_F_VY, SL_F_VZ, SL_F_RHO, SL_F_P};
+    for (int k = 0; k < 8 && rc == 0; k++) {
+        if (!s->f[from[k]]) {
+            memset(dst[k], 0, s->n * sizeof(double));
+            continue;
+        }
+        rc = read_buf(s, s->f[from[k]], s->n * s->rs, tmp, sl_field_name(from[k]), err, errlen);
+        if (rc == 0) from_real(dst[k], tmp, s->n, s->rs);
+    }
+    if (rc == 0) rc = read_buf(s, s->u[SL_U_ID], s->n * 4, pt->id, "id", err, errlen);
+    if (rc == 0) rc = read_buf(s, s->u[SL_U_KIND], s->n * 4, kind, "kind", err, errlen);
+    if (rc == 0)
+        for (size_t i = 0; i < s->n; i++) pt->kind[i] = (int32_t)kind[i];
+    free(tmp);
+    free(kind);
+    return rc;
+}
+
+static int cl_read_field(sl_backend *b, sl_field f, void *dst, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    if (!s->f[f]) {
+        snprintf(err, errlen, "OpenCL backend: field %s not allocated", sl_field_name(f));
+        return -1;
+    }
+    return read_buf(s, s->f[f], s->n * s->rs, dst, sl_field_name(f), err, errlen);
+}
+
+static int cl_write_field(sl_backend *b, sl_field f, const void *src, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    if (!s->f[f]) {
+        snprintf(err, errlen, "OpenCL backend: field %s not allocated", sl_field_name(f));
+        return -1;
+    }
+    return write_buf(s, s->f[f], s->n * s->rs, src, sl_field_name(f), err, errlen);
+}
+
+static int cl_read_ufield(sl_backend *b, sl_ufield f, uint32_t *dst, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    return read_buf(s, s->u[f], s->n * 4, dst, f == SL_U_ID ? "id" : "kind", err, errlen);
+}
+
+static void swap_mem(cl_mem *a, cl_mem *b) { cl_mem t = *a; *a = *b; *b = t; }
+
+static int cl_sort(sl_backend *b, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    cl_uint n = (cl_uint)s->n, npad = (cl_uint)s->npad, nc = (cl_uint)s->ncells;
+    karg keys[] = {AMEM(s->params), AU32(n), AU32(npad), AMEM(s->f[SL_F_X]), AMEM(s->f[SL_F_Y]),
+                   AMEM(s->f[SL_F_Z]), AMEM(s->u[SL_U_ID]), AMEM(s->key), AMEM(s->perm)};
+    if (launch(s, K_CELL_KEYS, npad, keys, 9, err, errlen)) return -1;
+    for (cl_uint k = 2; k <= npad; k <<= 1)
+        for (cl_uint j = k >> 1; j > 0; j >>= 1) {
+            karg a[] = {AU32(npad), AU32(j), AU32(k), AMEM(s->key), AMEM(s->perm)};
+            if (launch(s, K_BITONIC, npad, a, 5, err, errlen)) return -1;
+        }
+    for (int f = 0; f < SL_F_SORTED_COUNT; f++) {
+        if (!s->f[f]) continue;
+        karg a[] = {AU32(n), AMEM(s->perm), AMEM(s->f[f]), AMEM(s->tmp)};
+        if (launch(s, K_GATHER_REAL, n, a, 4, err, errlen)) return -1;
+        swap_mem(&s->f[f], &s->tmp);
+    }
+    for (int f = 0; f < SL_U_COUNT; f++) {
+        karg a[] = {AU32(n), AMEM(s->perm), AMEM(s->u[f]), AMEM(s->utmp)};
+        if (launch(s, K_GATHER_U32, n, a, 4, err, errlen)) return -1;
+        swap_mem(&s->u[f], &s->utmp);
+    }
+    karg clr[] = {AU32(nc), AMEM(s->cbeg), AMEM(s->cend)};
+    if (launch(s, K_CELL_CLEAR, nc, clr, 3, err, errlen)) return -1;
+    karg bnd[] = {AU32(n), AMEM(s->key), AMEM(s->cbeg), AMEM(s->cend)};
+    return launch(s, K_CELL_BOUNDS, n, bnd, 4, err, errlen);
+}
+
+static int cl_eos(sl_backend *b, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    cl_uint n = (cl_uint)s->n;
+    karg a[] = {AMEM(s->params), AU32(n), AMEM(s->f[SL_F_RHO]), AMEM(s->f[SL_F_P])};
+    return launch(s, K_EOS, n, a, 4, err, errlen);
+}
+
+static int cl_forces(sl_backend *b, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    cl_uint n = (cl_uint)s->n;
+    cl_mem *f = s->f;
+    karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
+                AMEM(f[SL_F_VX]), AMEM(f[SL_F_VY]), AMEM(f[SL_F_VZ]), AMEM(f[SL_F_RHO]),
+                AMEM(f[SL_F_P]), AMEM(s->u[SL_U_KIND]), AMEM(s->cbeg), AMEM(s->cend),
+                AMEM(f[SL_F_AX]), AMEM(f[SL_F_AY]), AMEM(f[SL_F_AZ]), AMEM(f[SL_F_DRHO]),
+                AMEM(f[SL_F_DTP])};
+    return launch(s, K_FORCES, n, a, 18, err, errlen);
+}
+
+static int cl_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    cl_uint n = (cl_uint)s->n, nch = (cl_uint)s->nchunks, chunk = SL_CHUNK;
+    karg a[] = {AU32(nch), AU32(n), AU32(chunk), AMEM(s->f[SL_F_DTP]), AMEM(s->chunk_real)};
+    if (launch(s, K_MIN_CHUNK, nch, a, 5, err, errlen)) return -1;
+    double *v = malloc(nch * sizeof(double));
+    void *raw = malloc(nch * s->rs);
+    int rc = (!v || !raw) ? -1 : read_buf(s, s->chunk_real, nch * s->rs, raw, "min_chunk", err, errlen);
+    if (rc == 0) {
+        from_real(v, raw, nch, s->rs);
+        double m = v[0];
+        for (cl_uint c = 1; c < nch; c++) m = v[c] < m ? v[c] : m;
+        *dt = m;
+    }
+    free(v);
+    free(raw);
+    return rc;
+}
+
+static int integrate(sl_backend *b, int kid, double dt, int euler, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    cl_uint n = (cl_uint)s->n;
+    cl_int eu = euler;
+    float dtf = (float)dt;
+    karg rdt = s->rs == 8 ? (karg){sizeof(double), &dt} : (karg){sizeof(float), &dtf};
+    cl_mem *f = s->f;
+    karg a[21] = {AMEM(s->params), AU32(n), rdt};
+    int k = 3;
+    if (kid == K_VERLET) a[k++] = AI32(eu);
+    karg rest[] = {AMEM(s->u[SL_U_KIND]), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
+                   AMEM(f[SL_F_VX]), AMEM(f[SL_F_VY]), AMEM(f[SL_F_VZ]), AMEM(f[SL_F_RHO]),
+                   AMEM(f[SL_F_AX]), AMEM(f[SL_F_AY]), AMEM(f[SL_F_AZ]), AMEM(f[SL_F_DRHO]),
+                   AMEM(f[SL_F_VX0]), AMEM(f[SL_F_VY0]), AMEM(f[SL_F_VZ0]), AMEM(f[SL_F_RHO0])};
+    for (int r = 0; r < 16; r++) a[k++] = rest[r];
+    return launch(s, kid, n, a, k, err, errlen);
+}
+
+static int cl_sym_predict(sl_backend *b, double dt, char *err, size_t errlen)
+{
+    return integrate(b, K_PREDICT, dt, 0, err, errlen);
+}
+
+static int cl_sym_correct(sl_backend *b, double dt, char *err, size_t errlen)
+{
+    return integrate(b, K_CORRECT, dt, 0, err, errlen);
+}
+
+static int cl_verlet(sl_backend *b, double dt, int euler, char *err, size_t errlen)
+{
+    return integrate(b, K_VERLET, dt, euler, err, errlen);
+}
+
+static int cl_health(sl_backend *b, sl_health *h, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    cl_uint n = (cl_uint)s->n, nch = (cl_uint)s->nchunks, chunk = SL_CHUNK;
+    cl_mem *f = s->f;
+    karg a[] = {AMEM(s->params), AU32(nch), AU32(n), AU32(chunk), AMEM(s->u[SL_U_KIND]),
+                AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]), AMEM(f[SL_F_VX]),
+                AMEM(f[SL_F_VY]), AMEM(f[SL_F_VZ]), AMEM(f[SL_F_RHO]), AMEM(s->chunk_first),
+                AMEM(s->chunk_code), AMEM(s->chunk_real)};
+    if (launch(s, K_HEALTH, nch, a, 15, err, errlen)) return -1;
+    int32_t *first = malloc(nch * 4), *code = malloc(nch * 4);
+    void *raw = malloc(nch * s->rs);
+    double *dev = malloc(nch * sizeof(double));
+    int rc = (!first || !code || !raw || !dev) ? -1 : 0;
+    if (rc == 0) rc = read_buf(s, s->chunk_first, nch * 4, first, "health_chunk", err, errlen);
+    if (rc == 0) rc = read_buf(s, s->chunk_code, nch * 4, code, "health_chunk", err, errlen);
+    if (rc == 0) rc = read_buf(s, s->chunk_real, nch * s->rs, raw, "health_chunk", err, errlen);
+    if (rc == 0) {
+        from_real(dev, raw, nch, s->rs);
+        h->first_bad = -1;
+        h->code = SL_HEALTH_OK;
+        h->max_rho_dev = 0.0;
+        for (cl_uint c = 0; c < nch; c++) {
+            if (h->first_bad < 0 && first[c] >= 0) {
+                h->first_bad = first[c];
+                h->code = code[c];
+            }
+            if (dev[c] > h->max_rho_dev) h->max_rho_dev = dev[c];
+        }
+    }
+    free(first); free(code); free(raw); free(dev);
+    return rc;
+}
+
+static int copy_state(clstate *s, int to_backup, char *err, size_t errlen)
+{
+    for (int f = 0; f < SL_F_SORTED_COUNT + SL_U_COUNT; f++) {
+        int real = f < SL_F_SORTED_COUNT;
+        cl_mem live = real ? s->f[f] : s->u[f - SL_F_SORTED_COUNT];
+        cl_mem bak = real ? s->backup[f] : s->ubackup[f - SL_F_SORTED_COUNT];
+        if (!live) continue;
+        size_t bytes = s->n * (real ? s->rs : 4);
+        CLCHECK(clEnqueueCopyBuffer(s->q, to_backup ? live : bak, to_backup ? bak : live, 0, 0,
+                                    bytes, 0, NULL, NULL), "state backup");
+    }
+    return 0;
+}
+
+static int cl_backup(sl_backend *b, char *err, size_t errlen) { return copy_state(S(b), 1, err, errlen); }
+static int cl_restore(sl_backend *b, char *err, size_t errlen) { return copy_state(S(b), 0, err, errlen); }
+
+static int cl_count_neighbours(sl_backend *b, uint32_t *count, uint32_t *idsum, uint32_t *idsq,
+                               char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    cl_uint n = (cl_uint)s->n;
+    cl_mem *f = s->f;
+    karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
+                AMEM(s->u[SL_U_ID]), AMEM(s->cbeg), AMEM(s->cend), AMEM(s->nb_count),
+                AMEM(s->nb_sum), AMEM(s->nb_sq)};
+    if (launch(s, K_COUNT_NB, n, a, 11, err, errlen)) return -1;
+    if (read_buf(s, s->nb_count, n * 4, count, "count_neighbours", err, errlen)) return -1;
+    if (read_buf(s, s->nb_sum, n * 4, idsum, "count_neighbours", err, errlen)) return -1;
+    return read_buf(s, s->nb_sq, n * 4, idsq, "count_neighbours", err, errlen);
+}
+
+static int cl_finish(sl_backend *b, char *err, size_t errlen)
+{
+    CLCHECK(clFinish(S(b)->q), "the command queue");
+    return 0;
+}
+
+static void release_mem(cl_mem *m) { if (*m) clReleaseMemObject(*m); *m = NULL; }
+
+static void cl_destroy(sl_backend *b)
+{
+    if (!b) return;
+    clstate *s = S(b);
+    if (s) {
+        if (s->q) clFinish(s->q);
+        for (int f = 0; f < SL_F_COUNT; f++) release_mem(&s->f[f]);
+        for (int f = 0; f < SL_F_SORTED_COUNT; f++) release_mem(&s->backup[f]);
+        for (int f = 0; f < SL_U_COUNT; f++) { release_mem(&s->u[f]); release_mem(&s->ubackup[f]); }
+        cl_mem *misc[] = {&s->params, &s->key, &s->perm, &s->cbeg, &s->cend, &s->tmp, &s->utmp,
+                          &s->chunk_real, &s->chunk_first, &s->chunk_code, &s->nb_count,
+                          &s->nb_sum, &s->nb_sq};
+        for (size_t i = 0; i < sizeof(misc) / sizeof(misc[0]); i++) release_mem(misc[i]);
+        for (int k = 0; k < K_COUNT; k++) if (s->k[k]) clReleaseKernel(s->k[k]);
+        for (int p = 0; p < 4; p++) if (s->prog[p]) clReleaseProgram(s->prog[p]);
+        if (s->q) clReleaseCommandQueue(s->q);
+        if (s->ctx) clReleaseContext(s->ctx);
+        free(s);
+    }
+    free(b);
+}
+
+static const sl_backend_ops cl_ops = {
+    cl_upload, cl_download, cl_read_field, cl_write_field, cl_read_ufield,
+    cl_sort, cl_eos, cl_forces, cl_min_dtp, cl_sym_predict, cl_sym_correct, cl_verlet, cl_health,
+    cl_backup, cl_restore, cl_count_neighbours, cl_finish, cl_destroy,
+};
+
+/* ---- devices ---- */
+
+static int get_devices(cl_platform_id **plats, cl_uint *nplat, char *err, size_t errlen)
+{
+    cl_int e = clGetPlatformIDs(0, NULL, nplat);
+    if (e != CL_SUCCESS || *nplat == 0) {
+        snprintf(err, errlen, "OpenCL: no platform found (%s): install an OpenCL driver (e.g. "
+                 "pocl-opencl-icd, see tools/install-deps.sh) or use --backend c",
+                 e == CL_SUCCESS ? "none installed" : sl_cl_error_name(e));
+        return -1;
+    }
+    *plats = calloc(*nplat, sizeof(cl_platform_id));
+    if (!*plats) return -1;
+    clGetPlatformIDs(*nplat, *plats, NULL);
+    return 0;
+}
+
+static int pick_device(int platform, int device, cl_device_id *out, char *desc, size_t desclen,
+                       char *err, size_t errlen)
+{
+    cl_platform_id *plats = NULL;
+    cl_uint nplat = 0;
+    if (get_devices(&plats, &nplat, err, errlen) != 0) return -1;
+    int found = -1;
+    for (cl_uint p = 0; p < nplat && found < 0; p++) {
+        if (platform >= 0 && (cl_uint)platform != p) continue;
+        cl_uint nd = 0;
+        if (clGetDeviceIDs(plats[p], CL_DEVICE_TYPE_ALL, 0, NULL, &nd) != CL_SUCCESS || nd == 0) continue;
+        cl_device_id *devs = calloc(nd, sizeof(cl_device_id));
+        clGetDeviceIDs(plats[p], CL_DEVICE_TYPE_ALL, nd, devs, NULL);
+        int d = device >= 0 ? device : 0;
+        if ((cl_uint)d < nd) {
+            *out = devs[d];
+            char pname[128] = "", dname[128] = "";
+            clGetPlatformInfo(plats[p], CL_PLATFORM_NAME, sizeof(pname), pname, NULL);
+            clGetDeviceInfo(devs[d], CL_DEVICE_NAME, sizeof(dname), dname, NULL);
+            snprintf(desc, desclen, "OpenCL platform %u (%s) device %d (%s)", p, pname, d, dname);
+            found = 0;
+        }
+        free(devs);
+    }
+    free(plats);
+    if (found < 0)
+        snprintf(err, errlen, "OpenCL: no device %d on platform %d (run 'sluice devices' to list them)",
+                 device, platform);
+    return found;
+}
+
+int sl_opencl_list_devices(void)
+{
+    char err[256];
+    cl_platform_id *plats = NULL;
+    cl_uint nplat = 0;
+    if (get_devices(&plats, &nplat, err, sizeof(err)) != 0) {
+        printf("%s\n", err);
+        return 0;
+    }
+    int total = 0;
+    for (cl_uint p = 0; p < nplat; p++) {
+        char name[256] = "", ver[256] = "";
+        clGetPlatformInfo(plats[p], CL_PLATFORM_NAME, sizeof(name), name, NULL);
+        clGetPlatformInfo(plats[p], CL_PLATFORM_VERSION, sizeof(ver), ver, NULL);
+        printf("platform %u: %s (%s)\n", p, name, ver);
+        cl_uint nd = 0;
+        if (clGetDeviceIDs(plats[p], CL_DEVICE_TYPE_ALL, 0, NULL, &nd) != CL_SUCCESS) nd = 0;
+        cl_device_id *devs = calloc(nd ? nd : 1, sizeof(cl_device_id));
+        if (nd) clGetDeviceIDs(plats[p], CL_DEVICE_TYPE_ALL, nd, devs, NULL);
+        for (cl_uint d = 0; d < nd; d++) {
+            char dn[256] = "", ext[8192] = "";
+            cl_ulong mem = 0;
+            cl_uint cu = 0;
+            clGetDeviceInfo(devs[d], CL_DEVICE_NAME, sizeof(dn), dn, NULL);
+            clGetDeviceInfo(devs[d], CL_DEVICE_GLOBAL_MEM_SIZE, sizeof(mem), &mem, NULL);
+            clGetDeviceInfo(devs[d], CL_DEVICE_MAX_COMPUTE_UNITS, sizeof(cu), &cu, NULL);
+            clGetDeviceInfo(devs[d], CL_DEVICE_EXTENSIONS, sizeof(ext), ext, NULL);
+            printf("  device %u: %s, %u compute units, %.1f GiB, float64 %s\n", d, dn, cu,
+                   (double)mem / (1024.0 * 1024.0 * 1024.0), strstr(ext, "cl_khr_fp64") ? "yes" : "no");
+            total++;
+        }
+        free(devs);
+    }
+    free(plats);
+    return total;
+}
+
+static size_t sl_nonzero(size_t bytes) { return bytes > 0 ? bytes : 8; }
+
+static int alloc_buffers(clstate *s, const sl_model *m, char *err, size_t errlen)
+{
+    cl_int e = CL_SUCCESS;
+    size_t rs = s->rs;
+#define MK(dst, bytes, what) do { dst = clCreateBuffer(s->ctx, CL_MEM_READ_WRITE, sl_nonzero(bytes), NULL, &e); \
+    if (e != CL_SUCCESS) return clfail(err, errlen, e, "clCreateBuffer", what); } while (0)
+    for (int f = 0; f < SL_F_COUNT; f++)
+        if (sl_field_present(m, (sl_field)f)) MK(s->f[f], s->n * rs, sl_field_name((sl_field)f));
+    for (int f = 0; f < SL_F_SORTED_COUNT; f++)
+        if (s->f[f]) MK(s->backup[f], s->n * rs, "state backup");
+    for (int f = 0; f < SL_U_COUNT; f++) {
+        MK(s->u[f], s->n * 4, "id/kind");
+        MK(s->ubackup[f], s->n * 4, "id/kind backup");
+    }
+    MK(s->key, s->npad * 8, "sort keys");
+    MK(s->perm, s->npad * 4, "sort permutation");
+    MK(s->cbeg, s->ncells * 4, "cell begin");
+    MK(s->cend, s->ncells * 4, "cell end");
+    MK(s->tmp, s->n * rs, "reorder scratch");
+    MK(s->utmp, s->n * 4, "reorder scratch");
+    MK(s->chunk_real, s->nchunks * rs, "chunk results");
+    MK(s->chunk_first, s->nchunks * 4, "chunk results");
+    MK(s->chunk_code, s->nchunks * 4, "chunk results");
+    MK(s->nb_count, s->n * 4, "neighbour counts");
+    MK(s->nb_sum, s->n * 4, "neighbour counts");
+    MK(s->nb_sq, s->n * 4, "neighbour counts");
+#undef MK
+    unsigned char blob[sizeof(double) * 64];
+    size_t psize = sl_params_fill(m, blob);
+    s->params = clCreateBuffer(s->ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, psize, blob, &e);
+    if (e != CL_SUCCESS) return clfail(err, errlen, e, "clCreateBuffer", "parameter block");
+    return 0;
+}
+
+static int check_device(clstate *s, const sl_model *m, char *err, size_t errlen)
+{
+    char ext[8192] = "";
+    cl_ulong mem = 0, maxalloc = 0;
+    clGetDeviceInfo(s->dev, CL_DEVICE_EXTENSIONS, sizeof(ext), ext, NULL);
+    clGetDeviceInfo(s->dev, CL_DEVICE_GLOBAL_MEM_SIZE, sizeof(mem), &mem, NULL);
+    clGetDeviceInfo(s->dev, CL_DEVICE_MAX_MEM_ALLOC_SIZE, sizeof(maxalloc), &maxalloc, NULL);
+    if (m->float64 && !strstr(ext, "cl_khr_fp64")) {
+        snprintf(err, errlen, "OpenCL: the device has no cl_khr_fp64, so numerics.precision: "
+                 "float64 cannot run on it (use float32 or --backend c)");
+        return -1;
+    }
+    double need = (double)s->n * (SL_F_COUNT + SL_F_SORTED_COUNT) * s->rs + (double)s->npad * 12 +
+                  (double)s->ncells * 8 + (double)s->n * 40;
+    if (need > (double)mem || (double)s->npad * 8 > (double)maxalloc) {
+        snprintf(err, errlen, "OpenCL: the scene needs about %.1f MiB of device memory, the device "
+                 "has %.1f MiB (largest buffer %.1f MiB): use --backend c or a coarser numerics.dp",
+                 need / 1048576.0, (double)mem / 1048576.0, (double)maxalloc / 1048576.0);
+        return -1;
+    }
+    return 0;
+}
+
+int sl_backend_opencl_create(const sl_model *m, int platform, int device, sl_backend **out,
+                             char *err, size_t errlen)
+{
+    sl_backend *b = calloc(1, sizeof(*b));
+    clstate *s = calloc(1, sizeof(*s));
+    if (!b || !s) {
+        free(b); free(s);
+        snprintf(err, errlen, "OpenCL backend: out of host memory");
+        return -1;
+    }
+    b->ops = &cl_ops;
+    b->impl = s;
+    b->model = *m;
+    s->rs = b->real_size = m->float64 ? 8 : 4;
+    snprintf(b->name, sizeof(b->name), "opencl");
+    s->n = m->n;
+    s->npad = 1;
+    while (s->npad < s->n) s->npad <<= 1;
+    s->ncells = (size_t)m->ncell[0] * m->ncell[1] * m->ncell[2];
+    s->nchunks = (s->n + SL_CHUNK - 1) / SL_CHUNK;
+    cl_int e;
+    int rc = pick_device(platform, device, &s->dev, b->device, sizeof(b->device), err, errlen);
+    if (rc == 0) rc = check_device(s, m, err, errlen);
+    if (rc == 0) {
+        s->ctx = clCreateContext(NULL, 1, &s->dev, NULL, NULL, &e);
+        if (e != CL_SUCCESS) rc = clfail(err, errlen, e, "clCreateContext", b->device);
+    }
+    if (rc == 0) {
+        s->q = clCreateCommandQueue(s->ctx, s->dev, 0, &e);
+        if (e != CL_SUCCESS) rc = clfail(err, errlen, e, "clCreateCommandQueue", b->device);
+    }
+    if (rc == 0) rc = build_all(s, m, err, errlen);
+    if (rc == 0) rc = alloc_buffers(s, m, err, errlen);
+    if (rc != 0) {
+        cl_destroy(b);
+        return -1;
+    }
+    *out = b;
+    return 0;
+}

@@ -1,0 +1,82 @@
+/* backend.h: what the time loop asks of a backend (C loops or OpenCL), one call per stage.
+ * A backend owns the particle buffers in working precision (structure of arrays), runs the
+ * kernel bodies of kernels/ on them and knows nothing about which physics they contain.
+ * Promise: for the same model and input, every backend produces the same bytes. */
+#ifndef SLUICE_BACKEND_H
+#define SLUICE_BACKEND_H
+#include <stddef.h>
+#include <stdint.h>
+#include "sluice/model.h"
+#include "sluice/particles.h"
+
+/* working-precision fields a backend holds; 3D-only fields are absent in 2D */
+typedef enum {
+    SL_F_X, SL_F_Y, SL_F_Z, SL_F_VX, SL_F_VY, SL_F_VZ, SL_F_RHO,     /* state */
+    SL_F_VX0, SL_F_VY0, SL_F_VZ0, SL_F_RHO0,                         /* saved / previous step */
+    SL_F_P, SL_F_AX, SL_F_AY, SL_F_AZ, SL_F_DRHO, SL_F_DTP,          /* derived each stage */
+    SL_F_COUNT
+} sl_field;
+#define SL_F_SORTED_COUNT 11   /* fields SL_F_X .. SL_F_RHO0 move with their particle on a sort */
+
+typedef enum { SL_U_ID, SL_U_KIND, SL_U_COUNT } sl_ufield;
+
+typedef struct sl_health {
+    long first_bad;           /* index (sorted order) of the first bad particle, -1 if none */
+    int code;                 /* SL_HEALTH_* of kernels/params.h */
+    double max_rho_dev;       /* max |rho/rho0 - 1| over fluid */
+} sl_health;
+
+typedef struct sl_backend sl_backend;
+
+typedef struct sl_backend_ops {
+    int  (*upload)(sl_backend *b, const sl_particles *pt, char *err, size_t errlen);
+    int  (*download)(sl_backend *b, sl_particles *pt, char *err, size_t errlen);
+    /* raw working-precision access, for tests: n elements of 4 or 8 bytes */
+    int  (*read_field)(sl_backend *b, sl_field f, void *dst, char *err, size_t errlen);
+    int  (*write_field)(sl_backend *b, sl_field f, const void *src, char *err, size_t errlen);
+    int  (*read_ufield)(sl_backend *b, sl_ufield f, uint32_t *dst, char *err, size_t errlen);
+    /* stages */
+    int  (*sort)(sl_backend *b, char *err, size_t errlen);       /* keys, sort, reorder, cells */
+    int  (*eos)(sl_backend *b, char *err, size_t errlen);        /* p from rho */
+    int  (*forces)(sl_backend *b, char *err, size_t errlen);     /* ax.., drho, dtp */
+    int  (*min_dtp)(sl_backend *b, double *dt, char *err, size_t errlen);
+    int  (*sym_predict)(sl_backend *b, double dt, char *err, size_t errlen);
+    int  (*sym_correct)(sl_backend *b, double dt, char *err, size_t errlen);
+    int  (*verlet)(sl_backend *b, double dt, int euler, char *err, size_t errlen);
+    int  (*health)(sl_backend *b, sl_health *h, char *err, size_t errlen);
+    /* copy the state fields aside / write them back (last good state on a failure) */
+    int  (*backup)(sl_backend *b, char *err, size_t errlen);
+    int  (*restore)(sl_backend *b, char *err, size_t errlen);
+    int  (*count_neighbours)(sl_backend *b, uint32_t *count, uint32_t *idsum, uint32_t *idsq,
+                             char *err, size_t errlen);
+    int  (*finish)(sl_backend *b, char *err, size_t errlen);     /* wait for queued work */
+    void (*destroy)(sl_backend *b);
+} sl_backend_ops;
+
+struct sl_backend {
+    const sl_backend_ops *ops;
+    char name[32];            /* "c" or "opencl" */
+    char device[256];         /* device description for logs */
+    sl_model model;
+    size_t real_size;         /* 4 or 8 */
+    void *impl;
+};
+
+typedef struct sl_backend_request {
+    int kind;                 /* SL_BACKEND_* of scene.h */
+    int platform, device;     /* -1: first available */
+} sl_backend_request;
+
+/* the C backend always exists; OpenCL when built with it */
+int sl_backend_create(const sl_backend_request *req, const sl_model *m, sl_backend **out,
+                      char *err, size_t errlen);
+int sl_backend_c_create(const sl_model *m, sl_backend **out, char *err, size_t errlen);
+int sl_backend_opencl_create(const sl_model *m, int platform, int device, sl_backend **out,
+                             char *err, size_t errlen);
+/* prints OpenCL platforms and devices; returns the number of devices */
+int sl_opencl_list_devices(void);
+int sl_field_present(const sl_model *m, sl_field f);
+int sl_openmp_threads(void);
+const char *sl_field_name(sl_field f);
+
+#endif

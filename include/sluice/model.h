@@ -1,0 +1,30 @@
+/* model.h: the numerical model of a run in double precision, derived once from the scene
+ * (src/setup.c). Backends turn it into their working-precision parameter block
+ * (kernels/params.h); the driver reads the switches to know which modules are on. */
+#ifndef SLUICE_MODEL_H
+#define SLUICE_MODEL_H
+#include <stddef.h>
+
+typedef struct sl_model {
+    int dim, kernel, visc, use_delta, hydrostatic, float64;
+    int periodic[3];
+    int ncell[3];
+    size_t n;                 /* particles */
+    double h, support, kernel_norm, eta2;
+    double lo[3], len[3], cell_size[3];
+    double rho0, c0, tait_b, mass, nu0, alpha, delta;
+    double gravity[3], body_force[3];
+    double rho_tol;
+    double cfl, viscous_dt_coef;   /* time step: dt = min(cfl * min_a dt_a, C h^2 / nu) */
+} sl_model;
+
+/* Fills the working-precision sl_params of kernels/params.h (float or double by
+ * m->float64) into blob; returns its size in bytes. Compiled once per precision. */
+size_t sl_params_fill_f32(const sl_model *m, void *blob);
+size_t sl_params_fill_f64(const sl_model *m, void *blob);
+size_t sl_params_fill(const sl_model *m, void *blob);
+/* -D flags that specialise the OpenCL programs to this model (and the same switches the C
+ * backend reads at run time) */
+void sl_model_defines(const sl_model *m, char *buf, size_t len);
+
+#endif

@@ -1,0 +1,41 @@
+/* output.h: run folders, HDF5 snapshots and the XDMF index ParaView opens.
+ * Promises: a run folder that exists is never touched unless force is set; every file is
+ * written under a temporary name and renamed, so an interrupted run never leaves a partial
+ * file; a failed write reports the path and the reason and leaves earlier files intact.
+ * Layout: docs/output.md. */
+#ifndef SLUICE_OUTPUT_H
+#define SLUICE_OUTPUT_H
+#include <stddef.h>
+#include "sluice/particles.h"
+
+#define SL_OUTPUT_MAX_SNAPS 100000
+
+typedef struct sl_output {
+    char dir[1024];
+    int dim;
+    int float64;            /* write float64 datasets (else float32) */
+    int n_snaps;            /* snapshots in the time series (listed in sluice.xdmf) */
+    double *snap_time;      /* [n_snaps] */
+    char (*snap_file)[64];  /* [n_snaps] file names relative to dir */
+    size_t *snap_n;         /* [n_snaps] particle counts */
+} sl_output;
+
+/* Creates dir (and parents). If dir exists and is not empty: error unless force. */
+int sl_output_prepare_dir(const char *dir, int force, char *err, size_t errlen);
+int sl_output_open(sl_output *o, const char *dir, int dim, int float64, char *err, size_t errlen);
+/* Writes dir/<name>.h5 (name NULL: snap_%05d by series index). in_series: list it in
+ * dir/sluice.xdmf (rewritten atomically). Datasets: x y [z] vx vy [vz] rho p kind id;
+ * root attributes time [s], step, dim, n. */
+int sl_output_write_snapshot(sl_output *o, const sl_particles *pt, double time, long step,
+                             const char *name, int in_series, char *err, size_t errlen);
+void sl_output_close(sl_output *o);
+
+/* Copies a file atomically (temp + rename), e.g. the scene into the run folder. */
+int sl_output_copy_file(const char *src, const char *dst, char *err, size_t errlen);
+/* Writes a whole text file atomically. */
+int sl_output_write_text(const char *path, const char *text, char *err, size_t errlen);
+/* Reads a snapshot back (for tests and analyses). pt is initialised by the call. */
+int sl_snapshot_read(const char *file, sl_particles *pt, double *time, long *step,
+                     char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,69 @@
+/* scene.h: a scene file (YAML) loaded and validated into plain data.
+ * Promise: sl_scene_load either fills *s with a complete, self-consistent scene (every value
+ * in range, defaults applied) or returns non-zero with a message "file:line: key: what is wrong"
+ * in err. It never writes output. Units are SI throughout; docs/scene.md lists every key. */
+#ifndef SLUICE_SCENE_H
+#define SLUICE_SCENE_H
+#include <stddef.h>
+
+#define SL_MAX_PIECES 32
+#define SL_MAX_OVERRIDES 32
+
+typedef enum { SL_PIECE_BOX = 0, SL_PIECE_FLUID_BLOCK = 1, SL_PIECE_CHANNEL = 2 } sl_piece_kind;
+typedef enum { SL_INTEG_SYMPLECTIC = 0, SL_INTEG_VERLET = 1 } sl_integrator;
+typedef enum { SL_BACKEND_DEFAULT = 0, SL_BACKEND_C = 1, SL_BACKEND_OPENCL = 2 } sl_backend_kind;
+
+typedef struct sl_piece {
+    sl_piece_kind kind;
+    int line;           /* line of the piece in the scene file (for messages) */
+    double lo[3];       /* box / fluid_block: lower corner [m]; channel: lo[1] = wall y_min */
+    double hi[3];       /* upper corner [m]; channel: hi[1] = wall y_max */
+    int layers;         /* box, channel: boundary particle layers (>= 1) */
+    int open_top;       /* box: no wall on the max side of the last axis */
+    int fill;           /* channel: fill the gap between the walls with fluid */
+} sl_piece;
+
+typedef struct sl_scene {
+    char path[1024];            /* file it came from */
+    char name[128];             /* `name`, default: file stem */
+    int dim;                    /* `dimensions`: 2 or 3 */
+
+    double domain_lo[3], domain_hi[3]; /* `domain.min`, `domain.max` [m]; unused axes 0 */
+    int periodic[3];            /* `domain.periodic` */
+
+    double rho0;                /* `fluid.density` [kg/m^3] */
+    double nu;                  /* `fluid.viscosity` kinematic [m^2/s] */
+    double c0;                  /* `fluid.sound_speed` [m/s] */
+
+    double gravity[3];          /* `forces.gravity` [m/s^2] */
+    double body_force[3];       /* `forces.body_force` [m/s^2] */
+
+    double dp;                  /* `numerics.dp` particle spacing [m] */
+    double h_over_dp;           /* `numerics.h_over_dp` [-], >= 1 */
+    int kernel;                 /* `numerics.kernel`: SL_KERNEL_WENDLAND | SL_KERNEL_CUBIC */
+    int visc;                   /* `numerics.viscosity`: SL_VISC_ARTIFICIAL | SL_VISC_LAMINAR */
+    double alpha;               /* `numerics.alpha` artificial viscosity [-] */
+    double delta;               /* `numerics.density_diffusion` delta-SPH coefficient [-], 0 = off */
+    double cfl;                 /* `numerics.cfl` [-] */
+    double viscous_dt_coef;     /* `numerics.viscous_dt_coef` C in dt <= C h^2/nu [-] */
+    sl_integrator integrator;   /* `numerics.integrator` */
+    int verlet_steps;           /* `numerics.verlet_steps` */
+    int float64;                /* `numerics.precision`: float32 (0) | float64 (1) */
+
+    double t_end;               /* `run.end_time` [s] */
+    double output_interval;     /* `run.output_interval` [s] */
+    double rho_tol;             /* `run.density_tolerance` [-] */
+
+    sl_backend_kind backend;    /* `backend.type` */
+    int platform, device;       /* `backend.platform`, `backend.device` (-1: first available) */
+
+    int n_pieces;
+    sl_piece pieces[SL_MAX_PIECES]; /* `geometry` list, in file order */
+} sl_scene;
+
+/* Overrides "section.key=value" (e.g. "numerics.dp=0.01") are applied to the YAML tree before
+ * validation, so an override is checked exactly like a value written in the file. */
+int sl_scene_load(const char *path, const char *const *overrides, int n_overrides,
+                  sl_scene *s, char *err, size_t errlen);
+
+#endif

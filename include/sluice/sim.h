@@ -1,0 +1,58 @@
+/* sim.h: the time loop (DESIGN.md 4). A simulation owns a backend and steps it:
+ *   sort -> EOS -> forces -> dt -> predictor -> sort -> EOS -> forces -> corrector -> health
+ * (symplectic), or sort -> EOS -> forces -> dt -> Verlet -> health. The driver calls backend
+ * stages only; it never loops over particles. */
+#ifndef SLUICE_SIM_H
+#define SLUICE_SIM_H
+#include <stddef.h>
+#include "sluice/backend.h"
+#include "sluice/scene.h"
+
+typedef struct sl_sim {
+    sl_scene scene;
+    sl_model model;
+    sl_backend *b;
+    sl_particles host;        /* last download (sorted order, with ids) */
+    double t, dt;
+    long step;
+    double dt_visc;           /* flow-independent ceiling C h^2 / nu */
+    double max_rho_dev;       /* largest |rho/rho0 - 1| seen so far */
+    sl_health health;         /* of the last step */
+} sl_sim;
+
+enum { SL_STEP_OK = 0, SL_STEP_ERROR = -1, SL_STEP_UNHEALTHY = -2 };
+
+int  sl_sim_create(sl_sim *s, const sl_scene *sc, const sl_backend_request *req, char *err,
+                   size_t errlen);
+/* one step; dt_cap > 0 bounds dt (to land on the end time). On SL_STEP_UNHEALTHY, err says
+ * which particle, where, which field and at which step, and the backend still holds the bad
+ * state (sl_sim_restore_last_good brings back the state after the previous step). */
+int  sl_sim_step(sl_sim *s, double dt_cap, char *err, size_t errlen);
+int  sl_sim_download(sl_sim *s, char *err, size_t errlen);   /* p up to date, into s->host */
+int  sl_sim_restore_last_good(sl_sim *s, char *err, size_t errlen);
+void sl_sim_destroy(sl_sim *s);
+
+typedef struct sl_run_options {
+    const char *out_dir;      /* NULL: runs/<scene name> */
+    int force;                /* allow an existing, non-empty out_dir */
+    double until;             /* > 0: stop at this time instead of run.end_time */
+    long max_steps;           /* > 0: stop after this many steps */
+    int quiet;                /* no progress lines */
+    const char *argv_line;    /* command line, recorded in the log */
+    sl_backend_request backend;
+} sl_run_options;
+
+typedef struct sl_run_summary {
+    long steps;
+    double t_end, wall_s, particle_steps_per_s, max_rho_dev;
+    size_t n;
+    int snapshots;
+    char out_dir[1024];
+} sl_run_summary;
+
+/* a whole run with output: returns 0, 1 (health failure or I/O error), or 2 (set-up error
+ * before anything was written) */
+int sl_run(const sl_scene *sc, const sl_run_options *o, sl_run_summary *sum, char *err,
+           size_t errlen);
+
+#endif

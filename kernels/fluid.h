@@ -1,0 +1,132 @@
+/* fluid.h: Newtonian weakly-compressible SPH, thesis chapter 3, written once for every backend.
+ *
+ *  EOS (3.16)        p = B ((rho/rho0)^7 - 1),  B = c0^2 rho0 / 7;  c = c0 (rho/rho0)^3
+ *  continuity (3.13) drho_a/dt = sum_b m v_ab . grad_a W_ab  + delta-SPH diffusion
+ *  momentum (3.6)    dv_a/dt = -sum_b m ((p_a + p_b)/(rho_a rho_b) + Pi_ab) grad_a W_ab + g + f
+ *     with artificial viscosity Pi_ab (3.7), or laminar viscosity (3.8, Lo & Shao 2002)
+ *  time-step limits (3.28, 3.29) per particle.
+ *
+ * Standard forms used where the thesis is ambiguous or misprinted (also in docs/physics.md):
+ *  - Diffusion sign: the thesis writes 2 (rho_ba - rho^H_ab) r_ab.grad_a W / r^2, which is
+ *    anti-diffusive with r_ab = r_a - r_b. We use Molteni & Colagrossi (2009) with the
+ *    hydrostatic correction of Fourtakas et al. (2019):
+ *      D_a += 2 delta h c0 sum_b (rho_b - rho_a - rho^H_ab) (-r_ab.grad_a W)/(r^2 + eta^2) m/rho_b
+ *    over fluid-fluid pairs only (as DualSPHysics' "Fourtakas" option).
+ *  - Eq 3.14 is garbled; the standard hydrostatic density difference is
+ *      rho^H_ab = rho0 ((1 + P^H_ab / B)^(1/7) - 1),  P^H_ab = -rho0 g . r_ab  (= rho0 g z_ab, 3.15).
+ *  - Eq 3.29 uses v_a; Monaghan & Kos (1999) use v_ab, as here, taken in absolute value.
+ *  - DBC (3.4.1): boundary particles take the continuity equation from fluid neighbours only,
+ *    never move, and never fall below rho0 (as DualSPHysics, so walls do not attract fluid). */
+#ifndef SL_FLUID_H
+#define SL_FLUID_H
+#include "cells.h"
+#include "sl_math.h"
+#include "sph_kernel.h"
+
+static INLINE REAL sl_tait_pressure(CONST sl_params *P, REAL rho)
+{
+    REAL r = rho / P->rho0;
+    REAL r3 = r * r * r;
+    return P->tait_b * (r3 * r3 * r - R(1.0));
+}
+
+static INLINE REAL sl_sound_speed(CONST sl_params *P, REAL rho)
+{
+    REAL r = rho / P->rho0;
+    return P->c0 * r * r * r;
+}
+
+static INLINE void k_eos(uint i, CONST sl_params *P, GLOBAL const REAL *rho, GLOBAL REAL *p)
+{
+    p[i] = sl_tait_pressure(P, rho[i]);
+}
+
+/* hydrostatic part of rho_b - rho_a (Fourtakas et al. 2019) */
+static INLINE REAL sl_hydrostatic_drho(CONST sl_params *P, REAL dx, REAL dy, REAL dz)
+{
+    REAL ph = -P->rho0 * (P->gravity[0] * dx + P->gravity[1] * dy + P->gravity[2] * dz);
+    return P->rho0 * (sl_root7(R(1.0) + ph / P->tait_b) - R(1.0));
+}
+
+/* All interactions of particle a: density rate, acceleration (fluid only; gravity and body
+ * force included), and the particle's time-step limit min(dt_f, dt_cv) before the CFL factor. */
+static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
+                                  GLOBAL const REAL *x, GLOBAL const REAL *y, GLOBAL const REAL *z,
+                                  GLOBAL const REAL *vx, GLOBAL const REAL *vy, GLOBAL const REAL *vz,
+                                  GLOBAL const REAL *rho, GLOBAL const REAL *press,
+                                  GLOBAL const sl_u32 *kind,
+                                  GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                                  GLOBAL REAL *ax, GLOBAL REAL *ay, GLOBAL REAL *az,
+                                  GLOBAL REAL *drho, GLOBAL REAL *dtp)
+{
+    const int three = CFG(dim) == 3;
+    const int fluid_a = kind[i] == SL_KIND_FLUID;
+    const REAL xa = x[i], ya = y[i], za = three ? z[i] : R(0.0);
+    const REAL vxa = vx[i], vya = vy[i], vza = three ? vz[i] : R(0.0);
+    const REAL rhoa = rho[i], pa = press[i], ca = sl_sound_speed(P, rhoa);
+    const REAL m = P->mass, h = P->h, inv_h = R(1.0) / P->h;
+    const REAL diff_coef = R(2.0) * P->delta * h * P->c0;
+    REAL accx = R(0.0), accy = R(0.0), accz = R(0.0), dsum = R(0.0), visc_max = R(0.0);
+    const int cx = sl_cell_coord(xa, P->lo[0], P->inv_cell[0], P->ncell[0]);
+    const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
+    const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
+
+    SL_FOR_EACH_NEIGHBOUR(P, cx, cy, cz, cbeg, cend, {
+        if (j == i) continue;
+        const int fluid_b = kind[j] == SL_KIND_FLUID;
+        if (!fluid_a && !fluid_b) continue;
+        const REAL dx = xa - (x[j] + sx), dy = ya - (y[j] + sy);
+        const REAL dz = three ? za - (z[j] + sz) : R(0.0);
+        const REAL r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= P->support2) continue;
+        const REAL f = sl_kernel_f(P, sl_sqrt(r2) * inv_h);
+        const REAL dvx = vxa - vx[j], dvy = vya - vy[j];
+        const REAL dvz = three ? vza - vz[j] : R(0.0);
+        const REAL vr = dvx * dx + dvy * dy + dvz * dz;
+        const REAL rhob = rho[j];
+        const REAL mu = h * vr / (r2 + P->eta2);
+        visc_max = sl_max(visc_max, sl_fabs(mu));
+        dsum += m * f * vr;
+        if (CFG(use_delta) && fluid_a && fluid_b) {
+            REAL psi = rhob - rhoa;
+            if (CFG(hydrostatic)) psi -= sl_hydrostatic_drho(P, dx, dy, dz);
+            dsum += diff_coef * psi * (-f * r2) / (r2 + P->eta2) * m / rhob;
+        }
+        if (fluid_a) {
+            REAL coef = (pa + press[j]) / (rhoa * rhob);
+            if (CFG(visc) == SL_VISC_ARTIFICIAL && vr < R(0.0)) {
+                REAL cab = R(0.5) * (ca + sl_sound_speed(P, rhob));
+                coef -= P->alpha * cab * mu / (R(0.5) * (rhoa + rhob));
+            }
+            REAL s = -m * coef * f;
+            accx += s * dx;
+            accy += s * dy;
+            accz += s * dz;
+            if (CFG(visc) == SL_VISC_LAMINAR) {
+                REAL l = m * R(4.0) * P->nu0 * (f * r2) / ((rhoa + rhob) * (r2 + P->eta2));
+                accx += l * dvx;
+                accy += l * dvy;
+                accz += l * dvz;
+            }
+        }
+    })
+
+    REAL dt_cv = h / (P->c0 + visc_max);
+    if (fluid_a) {
+        accx += P->gravity[0] + P->body_force[0];
+        accy += P->gravity[1] + P->body_force[1];
+        accz += P->gravity[2] + P->body_force[2];
+        REAL fmag = sl_sqrt(accx * accx + accy * accy + accz * accz);
+        REAL dt_f = fmag > R(0.0) ? sl_sqrt(h / fmag) : dt_cv;
+        dtp[i] = sl_min(dt_f, dt_cv);
+    } else {
+        accx = accy = accz = R(0.0);
+        dtp[i] = dt_cv;
+    }
+    ax[i] = accx;
+    ay[i] = accy;
+    if (three) az[i] = accz;
+    drho[i] = dsum;
+}
+
+#endif

@@ -1,0 +1,49 @@
+/* params.h: the parameter block every kernel reads (one struct, same layout on host and device).
+ * All REAL members first, then 32-bit integers, so that no compiler inserts padding between them.
+ * The integer switches are also passed to OpenCL as -DSL_CFG_<name> so that programs are
+ * specialised to the modules a scene uses; the C backend reads them from here. */
+#ifndef SL_PARAMS_H
+#define SL_PARAMS_H
+#include "portable.h"
+
+enum { SL_KIND_FLUID = 0, SL_KIND_BOUNDARY = 1 };
+enum { SL_KERNEL_WENDLAND = 0, SL_KERNEL_CUBIC = 1 };
+enum { SL_VISC_ARTIFICIAL = 0, SL_VISC_LAMINAR = 1 };
+enum { SL_HEALTH_OK = 0, SL_HEALTH_NAN = 1, SL_HEALTH_DENSITY = 2, SL_HEALTH_DOMAIN = 3 };
+
+typedef struct sl_params {
+    /* smoothing and cells */
+    REAL h;            /* smoothing length [m] */
+    REAL support;      /* kernel support radius 2h [m] */
+    REAL support2;     /* (2h)^2 [m^2] */
+    REAL kernel_norm;  /* alpha_D of the kernel [1/m^dim] */
+    REAL eta2;         /* 0.01 h^2 [m^2] */
+    REAL lo[3];        /* domain lower corner [m] */
+    REAL len[3];       /* domain lengths [m] */
+    REAL cell_size[3]; /* cell edge per axis (>= 2h) [m] */
+    REAL inv_cell[3];  /* 1 / cell_size [1/m] */
+    /* fluid */
+    REAL rho0;         /* reference density [kg/m^3] */
+    REAL c0;           /* reference sound speed [m/s] */
+    REAL tait_b;       /* B = c0^2 rho0 / gamma [Pa] */
+    REAL mass;         /* particle mass rho0 dp^dim [kg] */
+    REAL nu0;          /* kinematic viscosity [m^2/s] (laminar) */
+    REAL alpha;        /* artificial viscosity coefficient [-] */
+    REAL delta;        /* delta-SPH coefficient [-] */
+    REAL gravity[3];   /* [m/s^2] */
+    REAL body_force[3];/* constant body force per unit mass [m/s^2] */
+    REAL rho_tol;      /* health: largest |rho/rho0 - 1| allowed for fluid [-] */
+    /* integer switches (also -D flags for OpenCL) */
+    sl_i32 dim;        /* 2 or 3 */
+    sl_i32 kernel_kind;/* SL_KERNEL_* ("kernel" is an OpenCL keyword) */
+    sl_i32 visc;       /* SL_VISC_* */
+    sl_i32 use_delta;  /* density diffusion (delta-SPH) on */
+    sl_i32 hydrostatic;/* hydrostatic correction of the diffusion term (gravity non-zero) */
+    sl_i32 periodic_x; /* axis wraps (cell grid and positions) */
+    sl_i32 periodic_y;
+    sl_i32 periodic_z;
+    sl_i32 ncell[3];   /* cells per axis */
+    sl_i32 n;          /* particle count */
+} sl_params;
+
+#endif

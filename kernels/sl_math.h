@@ -1,0 +1,59 @@
+/* sl_math.h: the transcendental functions kernels may use, written once with IEEE-exact
+ * operations only, so that C and OpenCL give the same bits (DESIGN.md 2: libm and OpenCL
+ * built-ins differ in the last bit). Accuracy is stated per function and tested. */
+#ifndef SL_MATH_H
+#define SL_MATH_H
+#include "portable.h"
+
+/* a^(1/7) for a > 0 near 1 (|a - 1| < 0.5): first-order guess then four Newton steps on y^7 = a.
+ * Relative error below 2 ulp in that range. Used by the hydrostatic density of eq 3.14. */
+static INLINE REAL sl_root7(REAL a)
+{
+    REAL y = R(1.0) + (a - R(1.0)) / R(7.0);
+    for (int k = 0; k < 4; k++) {
+        REAL y2 = y * y;
+        REAL y6 = y2 * y2 * y2;
+        y = (R(6.0) * y + a / y6) / R(7.0);
+    }
+    return y;
+}
+
+/* 2^k for integer k in [-126, 127] (float) or [-1022, 1023] (double), by repeated squaring. */
+static INLINE REAL sl_pow2i(int k)
+{
+    REAL base = k < 0 ? R(0.5) : R(2.0);
+    int m = k < 0 ? -k : k;
+    REAL r = R(1.0);
+    while (m > 0) {
+        if (m & 1) r = r * base;
+        base = base * base;
+        m >>= 1;
+    }
+    return r;
+}
+
+/* e^x: x = k ln2 + r with |r| <= ln2/2, Taylor series of e^r to degree 12, times 2^k.
+ * Relative error below 4 ulp; returns 0 below -80 (float) / -700 (double), clamps above. */
+static INLINE REAL sl_exp(REAL x)
+{
+#ifdef SL_DOUBLE
+    const REAL lo_cut = R(-700.0), hi_cut = R(700.0);
+#else
+    const REAL lo_cut = R(-87.0), hi_cut = R(88.0);
+#endif
+    if (x < lo_cut) return R(0.0);
+    if (x > hi_cut) x = hi_cut;
+    const REAL inv_ln2 = R(1.4426950408889634);
+    const REAL ln2_hi = R(0.693145751953125);     /* 12 significant bits: k * ln2_hi exact */
+    const REAL ln2_lo = R(1.4286068203094172e-06);
+    REAL t = x * inv_ln2;
+    int k = (int)(t < R(0.0) ? t - R(0.5) : t + R(0.5));
+    REAL r = (x - (REAL)k * ln2_hi) - (REAL)k * ln2_lo;
+    REAL s = R(1.0);
+    for (int j = 12; j >= 1; j--) s = R(1.0) + s * r / (REAL)j;
+    /* split the scale so that 2^k never overflows before the product does */
+    int k1 = k / 2;
+    return s * sl_pow2i(k1) * sl_pow2i(k - k1);
+}
+
+#endif

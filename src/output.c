@@ -1,0 +1,595 @@
+/* output.c: run folders, HDF5 snapshots and the XDMF index (see include/sluice/output.h and
+ * docs/output.md). Every file is written under "<dir>/.<base>.tmp", synced, and renamed over
+ * its final name, so a reader only ever sees a complete file; on failure the temporary file is
+ * removed and the earlier file (if any) is left as it was. HDF5's own error printing is
+ * silenced: failures are reported as "<path>: <what>: <reason>" in err. */
+#include "sluice/output.h"
+
+#include <dirent.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <hdf5.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <unistd.h>
+
+#define SL_PATH_MAX 4096
+#define SL_NAME_MAX 60 /* so that "<name>.h5" fits sl_output.snap_file[64] */
+#define XDMF_NAME "sluice.xdmf"
+
+/* ------------------------------------------------------------------------------------------ */
+/* errors                                                                                     */
+
+static int fail(char *err, size_t errlen, const char *fmt, ...)
+{
+    if (err && errlen > 0) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(err, errlen, fmt, ap);
+        va_end(ap);
+    }
+    return -1;
+}
+
+static void h5_quiet(void) { H5Eset_auto2(H5E_DEFAULT, NULL, NULL); }
+
+static herr_t first_desc(unsigned n, const H5E_error2_t *e, void *data)
+{
+    if (n == 0 && e->desc) snprintf((char *)data, 512, "%s", e->desc);
+    return 0;
+}
+
+/* The reason for the HDF5 call that just failed: the innermost message on HDF5's error stack,
+ * reduced to the OS's words ("error message = '...'") where the file driver quoted them. Must
+ * be called before any other HDF5 call, which would clear the stack. */
+static const char *h5_reason(char buf[512])
+{
+    buf[0] = '\0';
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, first_desc, buf);
+    const char *key = "error message = '";
+    char *m = strstr(buf, key);
+    if (m) {
+        m += strlen(key);
+        char *end = strchr(m, '\'');
+        if (end) *end = '\0';
+        memmove(buf, m, strlen(m) + 1);
+    }
+    if (!buf[0]) snprintf(buf, 512, "HDF5 error");
+    return buf;
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* paths and atomic plain files                                                               */
+
+/* "<dir>/.<base>.tmp" for "<dir>/<base>". */
+static int temp_name(const char *path, char *tmp, size_t len)
+{
+    const char *slash = strrchr(path, '/');
+    int dl = slash ? (int)(slash - path + 1) : 0;
+    int k = snprintf(tmp, len, "%.*s.%s.tmp", dl, path, path + dl);
+    return (k < 0 || (size_t)k >= len) ? -1 : 0;
+}
+
+/* Makes a rename durable; best effort (some file systems refuse to sync a folder). */
+static void sync_parent(const char *path)
+{
+    char dir[SL_PATH_MAX];
+    const char *slash = strrchr(path, '/');
+    if (!slash) snprintf(dir, sizeof dir, ".");
+    else if (slash == path) snprintf(dir, sizeof dir, "/");
+    else snprintf(dir, sizeof dir, "%.*s", (int)(slash - path), path);
+    int fd = open(dir, O_RDONLY | O_DIRECTORY);
+    if (fd >= 0) {
+        fsync(fd);
+        close(fd);
+    }
+}
+
+static int sync_path(const char *path)
+{
+    int fd = open(path, O_RDONLY);
+    if (fd < 0) return -1;
+    int rc = fsync(fd);
+    int e = errno;
+    close(fd);
+    errno = e;
+    return rc;
+}
+
+typedef int (*fill_fn)(FILE *out, const void *arg, const char *dst, char *err, size_t errlen);
+
+/* Writes dst through fill() into its temporary name, syncs it and renames it into place. */
+static int atomic_file(const char *dst, fill_fn fill, const void *arg, char *err, size_t errlen)
+{
+    char tmp[SL_PATH_MAX];
+    if (temp_name(dst, tmp, sizeof tmp) != 0) return fail(err, errlen, "%s: cannot write: path too long", dst);
+    FILE *f = fopen(tmp, "wb");
+    if (!f) return fail(err, errlen, "%s: cannot write: %s", dst, strerror(errno));
+    int rc = fill(f, arg, dst, err, errlen);
+    if (rc == 0 && (fflush(f) != 0 || fsync(fileno(f)) != 0))
+        rc = fail(err, errlen, "%s: cannot write: %s", dst, strerror(errno));
+    if (fclose(f) != 0 && rc == 0) rc = fail(err, errlen, "%s: cannot write: %s", dst, strerror(errno));
+    if (rc == 0 && rename(tmp, dst) != 0)
+        rc = fail(err, errlen, "%s: cannot write: rename from %s: %s", dst, tmp, strerror(errno));
+    if (rc != 0) unlink(tmp);
+    else sync_parent(dst);
+    return rc;
+}
+
+static int fill_text(FILE *out, const void *arg, const char *dst, char *err, size_t errlen)
+{
+    const char *text = arg;
+    size_t len = strlen(text);
+    if (fwrite(text, 1, len, out) != len) return fail(err, errlen, "%s: cannot write: %s", dst, strerror(errno));
+    return 0;
+}
+
+int sl_output_write_text(const char *path, const char *text, char *err, size_t errlen)
+{
+    return atomic_file(path, fill_text, text ? text : "", err, errlen);
+}
+
+typedef struct { FILE *in; const char *src; } copy_arg;
+
+static int fill_copy(FILE *out, const void *arg, const char *dst, char *err, size_t errlen)
+{
+    const copy_arg *c = arg;
+    char buf[65536];
+    size_t k;
+    while ((k = fread(buf, 1, sizeof buf, c->in)) > 0)
+        if (fwrite(buf, 1, k, out) != k) return fail(err, errlen, "%s: cannot write: %s", dst, strerror(errno));
+    if (ferror(c->in)) return fail(err, errlen, "%s: cannot read: %s", c->src, strerror(errno));
+    return 0;
+}
+
+int sl_output_copy_file(const char *src, const char *dst, char *err, size_t errlen)
+{
+    copy_arg c = { fopen(src, "rb"), src };
+    if (!c.in) return fail(err, errlen, "%s: cannot read: %s", src, strerror(errno));
+    int rc = atomic_file(dst, fill_copy, &c, err, errlen);
+    fclose(c.in);
+    return rc;
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* run folder                                                                                 */
+
+static int is_dir(const char *path) { struct stat st; return stat(path, &st) == 0 && S_ISDIR(st.st_mode); }
+
+/* mkdir -p; each component that exists must be a folder. */
+static int make_dirs(const char *dir, char *err, size_t errlen)
+{
+    char p[SL_PATH_MAX];
+    if (snprintf(p, sizeof p, "%s", dir) >= (int)sizeof p) return fail(err, errlen, "%s: path too long", dir);
+    for (char *s = p + 1;; s++) {
+        if (*s != '/' && *s != '\0') continue;
+        char c = *s;
+        *s = '\0';
+        if (mkdir(p, 0777) != 0 && errno != EEXIST)
+            return fail(err, errlen, "%s: cannot create folder: %s", p, strerror(errno));
+        if (!is_dir(p)) return fail(err, errlen, "%s: exists and is not a folder", p);
+        *s = c;
+        if (c == '\0') return 0;
+    }
+}
+
+/* 1: has an entry other than . and ..; 0: empty; -1: cannot list. */
+static int dir_has_entries(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d) return -1;
+    struct dirent *e;
+    int found = 0;
+    while (!found && (e = readdir(d)) != NULL)
+        found = strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
+    closedir(d);
+    return found;
+}
+
+int sl_output_prepare_dir(const char *dir, int force, char *err, size_t errlen)
+{
+    struct stat st;
+    if (!dir || !dir[0]) return fail(err, errlen, "output folder: empty path");
+    if (stat(dir, &st) != 0) return make_dirs(dir, err, errlen);
+    if (!S_ISDIR(st.st_mode)) return fail(err, errlen, "%s: exists and is not a folder", dir);
+    int has = dir_has_entries(dir);
+    if (has < 0) return fail(err, errlen, "%s: cannot list folder: %s", dir, strerror(errno));
+    if (has && !force)
+        return fail(err, errlen, "%s: output folder exists and is not empty (use --force to overwrite)", dir);
+    return 0;
+}
+
+int sl_output_open(sl_output *o, const char *dir, int dim, int float64, char *err, size_t errlen)
+{
+    memset(o, 0, sizeof(*o));
+    if (dim != 2 && dim != 3) return fail(err, errlen, "%s: dimension must be 2 or 3, not %d", dir, dim);
+    if (snprintf(o->dir, sizeof o->dir, "%s", dir) >= (int)sizeof o->dir)
+        return fail(err, errlen, "%s: path too long", dir);
+    struct stat st;
+    if (stat(dir, &st) != 0) return fail(err, errlen, "%s: cannot open output folder: %s", dir, strerror(errno));
+    if (!S_ISDIR(st.st_mode)) return fail(err, errlen, "%s: cannot open output folder: not a folder", dir);
+    o->dim = dim;
+    o->float64 = float64 != 0;
+    return 0;
+}
+
+void sl_output_close(sl_output *o)
+{
+    free(o->snap_time);
+    free(o->snap_file);
+    free(o->snap_n);
+    memset(o, 0, sizeof(*o));
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* snapshot layout                                                                            */
+
+typedef struct { const char *name; size_t off; const char *units; int only3d; } real_field;
+
+static const real_field REAL_FIELDS[] = {
+    { "x", offsetof(sl_particles, x), "m", 0 },
+    { "y", offsetof(sl_particles, y), "m", 0 },
+    { "z", offsetof(sl_particles, z), "m", 1 },
+    { "vx", offsetof(sl_particles, vx), "m/s", 0 },
+    { "vy", offsetof(sl_particles, vy), "m/s", 0 },
+    { "vz", offsetof(sl_particles, vz), "m/s", 1 },
+    { "rho", offsetof(sl_particles, rho), "kg/m^3", 0 },
+    { "p", offsetof(sl_particles, p), "Pa", 0 },
+};
+#define N_REAL_FIELDS (sizeof REAL_FIELDS / sizeof REAL_FIELDS[0])
+#define KIND_MEANING "0 fluid, 1 fixed boundary"
+
+static double **field_slot(sl_particles *pt, const real_field *f) { return (double **)((char *)pt + f->off); }
+
+/* ------------------------------------------------------------------------------------------ */
+/* HDF5 writing                                                                               */
+
+/* One file operation: path names the file in messages; reason holds HDF5's words for the first
+ * call that failed, captured by chk() at once (closing a handle would clear HDF5's stack). */
+typedef struct { const char *path; char *err; size_t errlen; char reason[512]; } h5ctx;
+
+static hid_t chk(hid_t r, h5ctx *c)
+{
+    if (r < 0 && !c->reason[0]) h5_reason(c->reason);
+    return r;
+}
+
+static int h5_fail(h5ctx *c, const char *verb, const char *what, const char *name)
+{
+    char w[SL_PATH_MAX + 64];
+    snprintf(w, sizeof w, what, name);
+    return fail(c->err, c->errlen, "%s: %s: %s: %s", c->path, verb, w, c->reason[0] ? c->reason : "HDF5 error");
+}
+
+static int write_attr(hid_t obj, const char *name, hid_t ftype, hid_t mtype, const void *val, h5ctx *c)
+{
+    hid_t s = chk(H5Screate(H5S_SCALAR), c);
+    hid_t a = s < 0 ? -1 : chk(H5Acreate2(obj, name, ftype, s, H5P_DEFAULT, H5P_DEFAULT), c);
+    int ok = a >= 0 && chk(H5Awrite(a, mtype, val), c) >= 0;
+    if (a >= 0) H5Aclose(a);
+    if (s >= 0) H5Sclose(s);
+    return ok ? 0 : h5_fail(c, "cannot write", "attribute '%s'", name);
+}
+
+static int write_str_attr(hid_t obj, const char *name, const char *val, h5ctx *c)
+{
+    hid_t t = chk(H5Tcopy(H5T_C_S1), c);
+    int ok = t >= 0 && chk(H5Tset_size(t, H5T_VARIABLE), c) >= 0 && chk(H5Tset_cset(t, H5T_CSET_UTF8), c) >= 0;
+    int rc = ok ? write_attr(obj, name, t, t, &val, c) : h5_fail(c, "cannot write", "attribute '%s'", name);
+    if (t >= 0) H5Tclose(t);
+    return rc;
+}
+
+/* One 1-D dataset of n values from buf (memory type mtype, stored as ftype) with one string
+ * attribute. */
+static int write_dataset(hid_t f, const char *name, hid_t ftype, hid_t mtype, const void *buf, size_t n,
+                         const char *aname, const char *aval, h5ctx *c)
+{
+    hsize_t dims[1] = { (hsize_t)n };
+    hid_t s = chk(H5Screate_simple(1, dims, NULL), c);
+    hid_t d = s < 0 ? -1 : chk(H5Dcreate2(f, name, ftype, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), c);
+    int ok = d >= 0 && chk(H5Dwrite(d, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf), c) >= 0;
+    int rc = ok ? write_str_attr(d, aname, aval, c) : h5_fail(c, "cannot write", "dataset '%s'", name);
+    if (d >= 0) H5Dclose(d);
+    if (s >= 0) H5Sclose(s);
+    return rc;
+}
+
+static int write_real_field(hid_t f, const sl_particles *pt, const real_field *rf, int float64, h5ctx *c)
+{
+    const double *data = *field_slot((sl_particles *)pt, rf);
+    hid_t ftype = float64 ? H5T_IEEE_F64LE : H5T_IEEE_F32LE; /* HDF5 rounds double to float */
+    return write_dataset(f, rf->name, ftype, H5T_NATIVE_DOUBLE, data, pt->n, "units", rf->units, c);
+}
+
+static int write_root_attrs(hid_t f, const sl_particles *pt, double time, long step, h5ctx *c)
+{
+    int64_t st = step;
+    int32_t dim = pt->dim;
+    uint64_t n = pt->n;
+    if (write_attr(f, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &time, c) != 0) return -1;
+    if (write_attr(f, "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &st, c) != 0) return -1;
+    if (write_attr(f, "dim", H5T_STD_I32LE, H5T_NATIVE_INT32, &dim, c) != 0) return -1;
+    return write_attr(f, "n", H5T_STD_U64LE, H5T_NATIVE_UINT64, &n, c);
+}
+
+static int write_contents(hid_t f, const sl_particles *pt, double time, long step, int float64, h5ctx *c)
+{
+    if (write_root_attrs(f, pt, time, step, c) != 0) return -1;
+    for (size_t i = 0; i < N_REAL_FIELDS; i++)
+        if ((!REAL_FIELDS[i].only3d || pt->dim == 3) && write_real_field(f, pt, &REAL_FIELDS[i], float64, c) != 0)
+            return -1;
+    if (write_dataset(f, "kind", H5T_STD_I32LE, H5T_NATIVE_INT32, pt->kind, pt->n, "meaning", KIND_MEANING, c) != 0)
+        return -1;
+    return write_dataset(f, "id", H5T_STD_U32LE, H5T_NATIVE_UINT32, pt->id, pt->n, "meaning",
+                         "persistent particle id", c);
+}
+
+/* Writes the snapshot into tmp, closes it and syncs it to disk. */
+static int write_h5_file(const char *tmp, h5ctx *c, const sl_particles *pt, double time, long step, int float64)
+{
+    hid_t f = chk(H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), c);
+    if (f < 0) return h5_fail(c, "cannot write", "creating %s", tmp);
+    int rc = write_contents(f, pt, time, step, float64, c);
+    if (chk(H5Fclose(f), c) < 0 && rc == 0) rc = h5_fail(c, "cannot write", "closing %s", tmp);
+    if (rc == 0 && sync_path(tmp) != 0)
+        rc = fail(c->err, c->errlen, "%s: cannot write: fsync: %s", c->path, strerror(errno));
+    return rc;
+}
+
+static int write_h5_atomic(const char *path, const sl_particles *pt, double time, long step, int float64,
+                           char *err, size_t errlen)
+{
+    char tmp[SL_PATH_MAX];
+    h5ctx c = { path, err, errlen, "" };
+    if (temp_name(path, tmp, sizeof tmp) != 0) return fail(err, errlen, "%s: cannot write: path too long", path);
+    int rc = write_h5_file(tmp, &c, pt, time, step, float64);
+    if (rc == 0 && rename(tmp, path) != 0)
+        rc = fail(err, errlen, "%s: cannot write: rename from %s: %s", path, tmp, strerror(errno));
+    if (rc != 0) unlink(tmp);
+    else sync_parent(path);
+    return rc;
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* XDMF index                                                                                 */
+
+typedef struct { char *s; size_t len, cap; int oom; } sbuf;
+
+static void sb_printf(sbuf *b, const char *fmt, ...)
+{
+    for (int pass = 0; pass < 2 && !b->oom; pass++) {
+        va_list ap;
+        va_start(ap, fmt);
+        int k = vsnprintf(b->s ? b->s + b->len : NULL, b->s ? b->cap - b->len : 0, fmt, ap);
+        va_end(ap);
+        if (k < 0) { b->oom = 1; return; }
+        if (b->s && b->len + (size_t)k < b->cap) { b->len += (size_t)k; return; }
+        size_t cap = 2 * (b->len + (size_t)k + 1) + 4096;
+        char *q = realloc(b->s, cap);
+        if (!q) { b->oom = 1; return; }
+        b->s = q;
+        b->cap = cap;
+    }
+}
+
+static void xdmf_item(sbuf *b, const char *ind, const char *file, const char *ds, size_t n,
+                      const char *ntype, int prec)
+{
+    sb_printf(b, "%s<DataItem Dimensions=\"%zu\" NumberType=\"%s\" Precision=\"%d\" Format=\"HDF\">%s:/%s</DataItem>\n",
+              ind, n, ntype, prec, file, ds);
+}
+
+static void xdmf_scalar(sbuf *b, const char *name, const char *file, size_t n, const char *ntype, int prec)
+{
+    sb_printf(b, "        <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\">\n", name);
+    xdmf_item(b, "          ", file, name, n, ntype, prec);
+    sb_printf(b, "        </Attribute>\n");
+}
+
+static void xdmf_velocity(sbuf *b, const char *file, size_t n, int dim, int prec)
+{
+    static const char *comp[3] = { "vx", "vy", "vz" };
+    sb_printf(b, "        <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n");
+    sb_printf(b, "          <DataItem ItemType=\"Function\" Function=\"%s\" Dimensions=\"%zu %d\">\n",
+              dim == 3 ? "JOIN($0, $1, $2)" : "JOIN($0, $1)", n, dim);
+    for (int k = 0; k < dim; k++) xdmf_item(b, "            ", file, comp[k], n, "Float", prec);
+    sb_printf(b, "          </DataItem>\n        </Attribute>\n");
+}
+
+static void xdmf_grid(sbuf *b, const sl_output *o, int i)
+{
+    const char *file = o->snap_file[i];
+    size_t n = o->snap_n[i];
+    int prec = o->float64 ? 8 : 4;
+    int namelen = (int)strlen(file) - 3; /* without ".h5" */
+    sb_printf(b, "      <Grid Name=\"%.*s\" GridType=\"Uniform\">\n", namelen, file);
+    sb_printf(b, "        <Time Value=\"%.17g\"/>\n", o->snap_time[i]);
+    sb_printf(b, "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%zu\" NodesPerElement=\"1\"/>\n", n);
+    sb_printf(b, "        <Geometry GeometryType=\"%s\">\n", o->dim == 3 ? "X_Y_Z" : "X_Y");
+    xdmf_item(b, "          ", file, "x", n, "Float", prec);
+    xdmf_item(b, "          ", file, "y", n, "Float", prec);
+    if (o->dim == 3) xdmf_item(b, "          ", file, "z", n, "Float", prec);
+    sb_printf(b, "        </Geometry>\n");
+    xdmf_scalar(b, "rho", file, n, "Float", prec);
+    xdmf_scalar(b, "p", file, n, "Float", prec);
+    xdmf_scalar(b, "kind", file, n, "Int", 4);
+    xdmf_scalar(b, "id", file, n, "UInt", 4);
+    xdmf_velocity(b, file, n, o->dim, prec);
+    sb_printf(b, "      </Grid>\n");
+}
+
+static int write_xdmf(const sl_output *o, char *err, size_t errlen)
+{
+    char path[SL_PATH_MAX];
+    snprintf(path, sizeof path, "%s/%s", o->dir, XDMF_NAME);
+    sbuf b = { NULL, 0, 0, 0 };
+    sb_printf(&b, "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"2.0\">\n");
+    sb_printf(&b, "  <Domain>\n    <Grid Name=\"sluice\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+    for (int i = 0; i < o->n_snaps; i++) xdmf_grid(&b, o, i);
+    sb_printf(&b, "    </Grid>\n  </Domain>\n</Xdmf>\n");
+    int rc = b.oom ? fail(err, errlen, "%s: cannot write: out of memory", path)
+                   : sl_output_write_text(path, b.s, err, errlen);
+    free(b.s);
+    return rc;
+}
+
+static int series_append(sl_output *o, double time, const char *file, size_t n)
+{
+    size_t k = (size_t)o->n_snaps + 1;
+    double *t = realloc(o->snap_time, k * sizeof(*t));
+    if (t) o->snap_time = t;
+    char (*f)[64] = realloc(o->snap_file, k * sizeof(*f));
+    if (f) o->snap_file = f;
+    size_t *c = realloc(o->snap_n, k * sizeof(*c));
+    if (c) o->snap_n = c;
+    if (!t || !f || !c) return -1;
+    t[k - 1] = time;
+    snprintf(f[k - 1], sizeof f[k - 1], "%s", file);
+    c[k - 1] = n;
+    o->n_snaps = (int)k;
+    return 0;
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* snapshot API                                                                               */
+
+/* Names are file names in the run folder: letters, digits, '_', '-', '.', not starting with '.'. */
+static int valid_name(const char *name)
+{
+    size_t len = strlen(name);
+    if (len == 0 || len > SL_NAME_MAX || name[0] == '.') return 0;
+    return strspn(name, "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") == len;
+}
+
+static int check_snapshot_args(const sl_output *o, const sl_particles *pt, const char *name, int in_series,
+                               char *err, size_t errlen)
+{
+    if (pt->dim != o->dim)
+        return fail(err, errlen, "%s: cannot write snapshot: particles are %dD, output is %dD", o->dir, pt->dim, o->dim);
+    if (name && !valid_name(name))
+        return fail(err, errlen, "%s: cannot write snapshot: bad name '%s' (use letters, digits, _ - ., at most %d)",
+                    o->dir, name, SL_NAME_MAX);
+    if (in_series && o->n_snaps >= SL_OUTPUT_MAX_SNAPS)
+        return fail(err, errlen, "%s/%s: cannot list more than %d snapshots", o->dir, XDMF_NAME, SL_OUTPUT_MAX_SNAPS);
+    return 0;
+}
+
+int sl_output_write_snapshot(sl_output *o, const sl_particles *pt, double time, long step,
+                             const char *name, int in_series, char *err, size_t errlen)
+{
+    char file[64], path[SL_PATH_MAX];
+    h5_quiet();
+    if (check_snapshot_args(o, pt, name, in_series, err, errlen) != 0) return -1;
+    if (name) snprintf(file, sizeof file, "%s.h5", name);
+    else snprintf(file, sizeof file, "snap_%05d.h5", o->n_snaps);
+    if (snprintf(path, sizeof path, "%s/%s", o->dir, file) >= (int)sizeof path)
+        return fail(err, errlen, "%s/%s: cannot write: path too long", o->dir, file);
+    if (write_h5_atomic(path, pt, time, step, o->float64, err, errlen) != 0) return -1;
+    if (!in_series) return 0;
+    if (series_append(o, time, file, pt->n) != 0)
+        return fail(err, errlen, "%s/%s: cannot write: out of memory", o->dir, XDMF_NAME);
+    if (write_xdmf(o, err, errlen) != 0) {
+        o->n_snaps--; /* the index on disk is still the previous one */
+        return -1;
+    }
+    return 0;
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* reading                                                                                    */
+
+static int read_attr(hid_t f, const char *name, hid_t mtype, void *out, h5ctx *c)
+{
+    if (H5Aexists(f, name) <= 0) return fail(c->err, c->errlen, "%s: missing attribute '%s'", c->path, name);
+    hid_t a = chk(H5Aopen(f, name, H5P_DEFAULT), c);
+    int ok = a >= 0 && chk(H5Aread(a, mtype, out), c) >= 0;
+    if (a >= 0) H5Aclose(a);
+    return ok ? 0 : h5_fail(c, "cannot read", "attribute '%s'", name);
+}
+
+static int read_header(hid_t f, int *dim, size_t *n, double *time, long *step, h5ctx *c)
+{
+    int32_t d;
+    uint64_t nn;
+    int64_t st;
+    double t;
+    if (read_attr(f, "time", H5T_NATIVE_DOUBLE, &t, c) || read_attr(f, "step", H5T_NATIVE_INT64, &st, c)
+        || read_attr(f, "dim", H5T_NATIVE_INT32, &d, c) || read_attr(f, "n", H5T_NATIVE_UINT64, &nn, c))
+        return -1;
+    if (d != 2 && d != 3) return fail(c->err, c->errlen, "%s: attribute 'dim' is %d, not 2 or 3", c->path, (int)d);
+    if (nn > (uint64_t)SIZE_MAX / sizeof(double))
+        return fail(c->err, c->errlen, "%s: attribute 'n' is too large", c->path);
+    *dim = d;
+    *n = (size_t)nn;
+    if (time) *time = t;
+    if (step) *step = (long)st;
+    return 0;
+}
+
+/* 1 if dataset d is 1-D with exactly n values. */
+static int has_length(hid_t d, size_t n, h5ctx *c)
+{
+    hid_t s = chk(H5Dget_space(d), c);
+    hsize_t dims[1] = { 0 };
+    int ok = s >= 0 && H5Sget_simple_extent_ndims(s) == 1 && H5Sget_simple_extent_dims(s, dims, NULL) == 1
+             && dims[0] == (hsize_t)n;
+    if (s >= 0) H5Sclose(s);
+    return ok;
+}
+
+/* Reads 1-D dataset name of exactly n values into out, converted to mtype. */
+static int read_dataset(hid_t f, const char *name, hid_t mtype, void *out, size_t n, h5ctx *c)
+{
+    if (H5Lexists(f, name, H5P_DEFAULT) <= 0) return fail(c->err, c->errlen, "%s: missing dataset '%s'", c->path, name);
+    hid_t d = chk(H5Dopen2(f, name, H5P_DEFAULT), c);
+    int shape = d >= 0 && has_length(d, n, c);
+    int ok = shape && chk(H5Dread(d, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, out), c) >= 0;
+    if (d >= 0) H5Dclose(d);
+    if (d >= 0 && !shape)
+        return fail(c->err, c->errlen, "%s: dataset '%s' is not 1-D with n = %zu values", c->path, name, n);
+    return ok ? 0 : h5_fail(c, "cannot read", "dataset '%s'", name);
+}
+
+static int read_fields(hid_t f, sl_particles *pt, size_t n, h5ctx *c)
+{
+    for (size_t i = 0; i < N_REAL_FIELDS; i++) {
+        const real_field *rf = &REAL_FIELDS[i];
+        double *dst = *field_slot(pt, rf);
+        if (rf->only3d && pt->dim != 3) memset(dst, 0, n * sizeof(double));
+        else if (read_dataset(f, rf->name, H5T_NATIVE_DOUBLE, dst, n, c) != 0) return -1;
+    }
+    if (read_dataset(f, "kind", H5T_NATIVE_INT32, pt->kind, n, c) != 0) return -1;
+    return read_dataset(f, "id", H5T_NATIVE_UINT32, pt->id, n, c);
+}
+
+static int read_contents(hid_t f, sl_particles *pt, double *time, long *step, h5ctx *c)
+{
+    int dim;
+    size_t n;
+    if (read_header(f, &dim, &n, time, step, c) != 0) return -1;
+    if (sl_particles_init(pt, dim, n) != 0)
+        return fail(c->err, c->errlen, "%s: out of memory for %zu particles", c->path, n);
+    if (read_fields(f, pt, n, c) != 0) return -1;
+    pt->n = n;
+    return 0;
+}
+
+int sl_snapshot_read(const char *file, sl_particles *pt, double *time, long *step, char *err, size_t errlen)
+{
+    h5ctx c = { file, err, errlen, "" };
+    memset(pt, 0, sizeof(*pt));
+    h5_quiet();
+    hid_t f = chk(H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT), &c);
+    if (f < 0) return fail(err, errlen, "%s: cannot read: %s", file, c.reason);
+    int rc = read_contents(f, pt, time, step, &c);
+    H5Fclose(f);
+    if (rc != 0) sl_particles_free(pt);
+    return rc;
+}

@@ -1,0 +1,959 @@
+/* scene.c: loads a YAML scene file (libyaml document API) into sl_scene and validates it
+ * (include/sluice/scene.h, DESIGN.md 6; every key is described in docs/scene.md).
+ * Flow: load the document -> apply "section.key=value" overrides to the tree -> read every
+ * section with type and range checks -> checks that need arithmetic (axes, pieces, count).
+ * Every error is one line "path:line: dotted.key: what is wrong"; line 0 means the value
+ * came from an override. */
+#include "sluice/scene.h"
+#include "params.h"
+
+#include <yaml.h>
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define OVR_LINE SIZE_MAX          /* start_mark.line of nodes made by an override */
+#define MAX_PARTICLES 2e9
+#define AXES "xyz"
+
+/* ---- schema: allowed keys per mapping ---- */
+static const char *const K_TOP[] = {"name", "dimensions", "domain", "fluid", "forces",
+                                    "numerics", "run", "backend", "geometry", NULL};
+static const char *const K_DOMAIN[] = {"min", "max", "periodic", NULL};
+static const char *const K_FLUID[] = {"density", "viscosity", "sound_speed", NULL};
+static const char *const K_FORCES[] = {"gravity", "body_force", NULL};
+static const char *const K_NUMERICS[] = {"dp", "h_over_dp", "kernel", "viscosity", "alpha",
+                                         "density_diffusion", "cfl", "viscous_dt_coef",
+                                         "integrator", "verlet_steps", "precision", NULL};
+static const char *const K_RUN[] = {"end_time", "output_interval", "density_tolerance", NULL};
+static const char *const K_BACKEND[] = {"type", "platform", "device", NULL};
+static const char *const K_PIECES[] = {"box", "fluid_block", "channel", NULL};
+static const char *const K_BOX[] = {"min", "max", "layers", "open_top", NULL};
+static const char *const K_BLOCK[] = {"min", "max", NULL};
+static const char *const K_CHANNEL[] = {"y_min", "y_max", "layers", "fill", NULL};
+
+typedef struct section_keys { const char *name; const char *const *keys; } section_keys;
+static const section_keys SECTIONS[] = {
+    {"domain", K_DOMAIN}, {"fluid", K_FLUID}, {"forces", K_FORCES}, {"numerics", K_NUMERICS},
+    {"run", K_RUN}, {"backend", K_BACKEND}, {NULL, NULL}};
+
+static const char *const N_KERNEL[] = {"wendland", "cubic_spline", NULL};
+static const int V_KERNEL[] = {SL_KERNEL_WENDLAND, SL_KERNEL_CUBIC};
+static const char *const N_VISC[] = {"artificial", "laminar", NULL};
+static const int V_VISC[] = {SL_VISC_ARTIFICIAL, SL_VISC_LAMINAR};
+static const char *const N_INTEG[] = {"symplectic", "verlet", NULL};
+static const int V_INTEG[] = {SL_INTEG_SYMPLECTIC, SL_INTEG_VERLET};
+static const char *const N_PREC[] = {"float32", "float64", NULL};
+static const int V_PREC[] = {0, 1};
+static const char *const N_BACKEND[] = {"default", "c", "opencl", NULL};
+static const int V_BACKEND[] = {SL_BACKEND_DEFAULT, SL_BACKEND_C, SL_BACKEND_OPENCL};
+
+/* ---- context, sections, fields ---- */
+typedef struct ctx {
+    const char *path;
+    yaml_document_t *doc;
+    char *err;
+    size_t errlen;
+    int dim;
+} ctx;
+
+typedef struct sect {              /* a mapping being read; map NULL when absent */
+    const yaml_node_t *map;
+    int line;                      /* line of its key (for "missing" messages) */
+    char name[64];                 /* dotted prefix, "" for the top level */
+} sect;
+
+typedef struct field {             /* one key of a sect; node NULL when absent */
+    const yaml_node_t *node;
+    int line;
+    char key[96];
+} field;
+
+typedef struct rng { double lo, hi; int lo_strict, hi_strict; } rng;
+
+static rng range(double lo, int lo_strict, double hi, int hi_strict)
+{
+    rng r;
+    r.lo = lo; r.hi = hi; r.lo_strict = lo_strict; r.hi_strict = hi_strict;
+    return r;
+}
+#define ANY range(-HUGE_VAL, 0, HUGE_VAL, 0)
+#define GT(x) range((x), 1, HUGE_VAL, 0)
+#define GE(x) range((x), 0, HUGE_VAL, 0)
+
+/* ---- errors ---- */
+#if defined(__GNUC__)
+#define PRINTF_LIKE(f, a) __attribute__((format(printf, f, a)))
+#else
+#define PRINTF_LIKE(f, a)
+#endif
+
+static int vfail(const ctx *c, const char *prefix, const char *fmt, va_list ap)
+{
+    if (!c->err || c->errlen == 0) return -1;
+    int k = snprintf(c->err, c->errlen, "%s", prefix);
+    if (k >= 0 && (size_t)k < c->errlen) vsnprintf(c->err + k, c->errlen - (size_t)k, fmt, ap);
+    return -1;
+}
+
+static int fail(const ctx *c, int line, const char *key, const char *fmt, ...) PRINTF_LIKE(4, 5);
+static int fail(const ctx *c, int line, const char *key, const char *fmt, ...)
+{
+    char prefix[1400];
+    va_list ap;
+    snprintf(prefix, sizeof prefix, "%s:%d: %s: ", c->path, line, key);
+    va_start(ap, fmt);
+    vfail(c, prefix, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+static int fail_ovr(const ctx *c, const char *text, const char *fmt, ...) PRINTF_LIKE(3, 4);
+static int fail_ovr(const ctx *c, const char *text, const char *fmt, ...)
+{
+    char prefix[600];
+    va_list ap;
+    snprintf(prefix, sizeof prefix, "override '%.500s': ", text);
+    va_start(ap, fmt);
+    vfail(c, prefix, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+/* ---- node helpers ---- */
+static yaml_node_t *node_at(const ctx *c, int i) { return yaml_document_get_node(c->doc, i); }
+
+static const char *text_of(const yaml_node_t *n) { return (const char *)n->data.scalar.value; }
+
+static int line_of(const yaml_node_t *n)
+{
+    return n->start_mark.line == OVR_LINE ? 0 : (int)n->start_mark.line + 1;
+}
+
+static int is_plain(const yaml_node_t *n)
+{
+    return n->type == YAML_SCALAR_NODE && n->data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
+}
+
+/* A short description of a value for "(got ...)". */
+static const char *describe(const yaml_node_t *n, char *buf, size_t len)
+{
+    if (n->type == YAML_MAPPING_NODE) return "a mapping";
+    if (n->type == YAML_SEQUENCE_NODE) return "a list";
+    if (is_plain(n) && text_of(n)[0] == '\0') return "nothing";
+    snprintf(buf, len, is_plain(n) ? "'%.60s'" : "the string \"%.60s\"", text_of(n));
+    return buf;
+}
+
+static int in_list(const char *const *list, const char *s)
+{
+    for (int i = 0; list[i]; i++)
+        if (strcmp(list[i], s) == 0) return i;
+    return -1;
+}
+
+static void join_list(const char *const *list, char *buf, size_t len)
+{
+    size_t k = 0;
+    buf[0] = '\0';
+    for (int i = 0; list[i] && k < len; i++)
+        k += (size_t)snprintf(buf + k, len - k, "%s%s", i ? ", " : "", list[i]);
+}
+
+static void join_key(char *buf, size_t len, const char *prefix, const char *key)
+{
+    if (snprintf(buf, len, prefix[0] ? "%s.%s" : "%s%s", prefix, key) >= (int)len)
+        buf[len - 1] = '\0'; /* truncated; names are short in practice */
+}
+
+static yaml_node_pair_t *find_pair(const ctx *c, const yaml_node_t *map, const char *key)
+{
+    for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
+        const yaml_node_t *k = node_at(c, p->key);
+        if (k && k->type == YAML_SCALAR_NODE && strcmp(text_of(k), key) == 0) return p;
+    }
+    return NULL;
+}
+
+static const char *const *keys_of_section(const char *name)
+{
+    for (int i = 0; SECTIONS[i].name; i++)
+        if (strcmp(SECTIONS[i].name, name) == 0) return SECTIONS[i].keys;
+    return NULL;
+}
+
+/* ---- loading ---- */
+static int syntax_error(const ctx *c, const yaml_parser_t *p)
+{
+    char ctxt[200] = "";
+    if (p->context)
+        snprintf(ctxt, sizeof ctxt, " (%s at line %d)", p->context, (int)p->context_mark.line + 1);
+    if (!c->err || c->errlen == 0) return -1;
+    snprintf(c->err, c->errlen, "%s:%d: %s%s", c->path, (int)p->problem_mark.line + 1,
+             p->problem ? p->problem : "YAML error", ctxt);
+    return -1;
+}
+
+/* After the first document: a second one in the same file is an error. */
+static int check_single_document(const ctx *c, yaml_parser_t *p)
+{
+    yaml_document_t extra;
+    if (!yaml_parser_load(p, &extra)) return syntax_error(c, p);
+    const yaml_node_t *root = yaml_document_get_root_node(&extra);
+    int line = root ? line_of(root) : 0;
+    yaml_document_delete(&extra);
+    if (root) return fail(c, line, "(top level)", "only one YAML document per scene file");
+    return 0;
+}
+
+static int parse_file(const ctx *c, FILE *f)
+{
+    yaml_parser_t p;
+    if (!yaml_parser_initialize(&p)) return fail(c, 0, "(top level)", "out of memory");
+    yaml_parser_set_input_file(&p, f);
+    int rc = yaml_parser_load(&p, c->doc) ? 0 : syntax_error(c, &p);
+    if (rc == 0 && yaml_document_get_root_node(c->doc) && check_single_document(c, &p) != 0) {
+        yaml_document_delete(c->doc);
+        rc = -1;
+    }
+    yaml_parser_delete(&p);
+    return rc;
+}
+
+/* Loads c->doc; on success the root is a mapping and the caller must delete the document. */
+static int load_doc(const ctx *c)
+{
+    FILE *f = fopen(c->path, "rb");
+    if (!f) {
+        if (c->err && c->errlen) snprintf(c->err, c->errlen, "%s: cannot open: %s", c->path, strerror(errno));
+        return -1;
+    }
+    int rc = parse_file(c, f);
+    fclose(f);
+    if (rc) return -1;
+    const yaml_node_t *root = yaml_document_get_root_node(c->doc);
+    if (root && root->type == YAML_MAPPING_NODE) return 0;
+    if (!root) fail(c, 1, "(top level)", "the scene file is empty");
+    else fail(c, line_of(root), "(top level)", "a scene must be a mapping of sections (got %s)",
+              root->type == YAML_SEQUENCE_NODE ? "a list" : "a single value");
+    yaml_document_delete(c->doc);
+    return -1;
+}
+
+/* ---- overrides ---- */
+static void trim_copy(char *dst, const char *s, size_t n)
+{
+    while (n > 0 && (*s == ' ' || *s == '\t')) { s++; n--; }
+    while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\t')) n--;
+    memcpy(dst, s, n);
+    dst[n] = '\0';
+}
+
+/* "sec.key=val" or "key=val" -> parts; non-zero when malformed. */
+static int split_override(const char *t, char *sec, char *key, char *val)
+{
+    const char *eq = strchr(t, '=');
+    if (!eq || strlen(eq + 1) >= 512) return -1;
+    const char *dot = memchr(t, '.', (size_t)(eq - t));
+    const char *ks = dot ? dot + 1 : t;
+    if ((dot && dot - t >= 64) || eq - ks >= 64) return -1;
+    trim_copy(sec, t, dot ? (size_t)(dot - t) : 0);
+    trim_copy(key, ks, (size_t)(eq - ks));
+    trim_copy(val, eq + 1, strlen(eq + 1));
+    if (key[0] == '\0' || strchr(key, '.') || (dot && sec[0] == '\0')) return -1;
+    return 0;
+}
+
+static int check_top_override(const ctx *c, const char *text, const char *key)
+{
+    char list[256];
+    if (strcmp(key, "name") == 0 || strcmp(key, "dimensions") == 0) return 0;
+    if (strcmp(key, "geometry") == 0) return fail_ovr(c, text, "geometry cannot be overridden");
+    if (keys_of_section(key)) return fail_ovr(c, text, "%s is a section: give %s.<key>=value", key, key);
+    join_list(K_TOP, list, sizeof list);
+    return fail_ovr(c, text, "%s: unknown key (allowed: %s)", key, list);
+}
+
+static int check_override_key(const ctx *c, const char *text, const char *sec, const char *key)
+{
+    char list[256];
+    if (sec[0] == '\0') return check_top_override(c, text, key);
+    const char *const *keys = keys_of_section(sec);
+    if (!keys && strcmp(sec, "geometry") == 0) return fail_ovr(c, text, "geometry cannot be overridden");
+    if (!keys) {
+        join_list(K_TOP, list, sizeof list);
+        return fail_ovr(c, text, "%s: unknown section (allowed: %s)", sec, list);
+    }
+    if (in_list(keys, key) >= 0) return 0;
+    join_list(keys, list, sizeof list);
+    return fail_ovr(c, text, "%s.%s: unknown key (allowed: %s)", sec, key, list);
+}
+
+static int add_scalar(const ctx *c, const char *text)
+{
+    int i = yaml_document_add_scalar(c->doc, NULL, (yaml_char_t *)text, (int)strlen(text),
+                                     YAML_PLAIN_SCALAR_STYLE);
+    if (i) node_at(c, i)->start_mark.line = OVR_LINE;
+    return i;
+}
+
+/* "a, b, c" (the inside of [...]) -> a flow sequence of plain scalars; 0 on failure. */
+static int add_list(const ctx *c, const char *inner, size_t n)
+{
+    char item[512];
+    int seq = yaml_document_add_sequence(c->doc, NULL, YAML_FLOW_SEQUENCE_STYLE);
+    if (!seq) return 0;
+    node_at(c, seq)->start_mark.line = OVR_LINE;
+    trim_copy(item, inner, n);
+    if (item[0] == '\0') return seq;
+    for (const char *s = inner, *end = inner + n; s <= end;) {
+        const char *comma = memchr(s, ',', (size_t)(end - s));
+        const char *stop = comma ? comma : end;
+        trim_copy(item, s, (size_t)(stop - s));
+        int it = add_scalar(c, item);
+        if (!it || !yaml_document_append_sequence_item(c->doc, seq, it)) return 0;
+        s = stop + 1;
+    }
+    return seq;
+}
+
+static int add_value(const ctx *c, const char *val)
+{
+    size_t n = strlen(val);
+    if (n >= 2 && val[0] == '[' && val[n - 1] == ']') return add_list(c, val + 1, n - 2);
+    return add_scalar(c, val);
+}
+
+/* Index of the mapping for section sec, created empty when absent; 0 on error. */
+static int section_index(const ctx *c, const char *text, const char *sec)
+{
+    yaml_node_pair_t *p = find_pair(c, node_at(c, 1), sec);
+    if (p && node_at(c, p->value)->type == YAML_MAPPING_NODE) return p->value;
+    if (p) {
+        fail_ovr(c, text, "%s in the scene file is not a mapping", sec);
+        return 0;
+    }
+    int k = add_scalar(c, sec);
+    int m = k ? yaml_document_add_mapping(c->doc, NULL, YAML_BLOCK_MAPPING_STYLE) : 0;
+    if (m) node_at(c, m)->start_mark.line = OVR_LINE;
+    if (m && yaml_document_append_mapping_pair(c->doc, 1, k, m)) return m;
+    fail_ovr(c, text, "out of memory");
+    return 0;
+}
+
+static int set_pair(const ctx *c, const char *text, int map, const char *key, int value)
+{
+    yaml_node_pair_t *p = find_pair(c, node_at(c, map), key);
+    if (p) {
+        p->value = value;
+        return 0;
+    }
+    int k = add_scalar(c, key);
+    if (!k || !yaml_document_append_mapping_pair(c->doc, map, k, value))
+        return fail_ovr(c, text, "out of memory");
+    return 0;
+}
+
+static int apply_override(const ctx *c, const char *text)
+{
+    char sec[64], key[64], val[512];
+    if (!text || split_override(text, sec, key, val))
+        return fail_ovr(c, text ? text : "(null)", "expected section.key=value (e.g. numerics.dp=0.02)");
+    if (check_override_key(c, text, sec, key)) return -1;
+    int map = sec[0] ? section_index(c, text, sec) : 1; /* node 1 is the root mapping */
+    if (!map) return -1;
+    int value = add_value(c, val);
+    if (!value) return fail_ovr(c, text, "cannot store the value (not valid UTF-8?)");
+    return set_pair(c, text, map, key, value);
+}
+
+static int apply_overrides(const ctx *c, const char *const *ov, int n)
+{
+    for (int i = 0; i < n; i++)
+        if (apply_override(c, ov[i])) return -1;
+    return 0;
+}
+
+/* ---- key checks and sections ---- */
+static int check_duplicate(const ctx *c, const yaml_node_t *map, const yaml_node_pair_t *p,
+                           const char *name)
+{
+    const char *key = text_of(node_at(c, p->key));
+    for (const yaml_node_pair_t *q = map->data.mapping.pairs.start; q < p; q++) {
+        const yaml_node_t *k = node_at(c, q->key);
+        if (k->type == YAML_SCALAR_NODE && strcmp(text_of(k), key) == 0)
+            return fail(c, line_of(node_at(c, p->key)), name, "duplicate key (first given at line %d)",
+                        line_of(k));
+    }
+    return 0;
+}
+
+static int check_keys(const ctx *c, const yaml_node_t *map, const char *prefix,
+                      const char *const *allowed)
+{
+    char name[160], list[256], buf[80];
+    for (const yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
+        const yaml_node_t *k = node_at(c, p->key);
+        if (k->type != YAML_SCALAR_NODE)
+            return fail(c, line_of(k), prefix[0] ? prefix : "(top level)",
+                        "keys must be names (got %s)", describe(k, buf, sizeof buf));
+        join_key(name, sizeof name, prefix, text_of(k));
+        if (in_list(allowed, text_of(k)) < 0) {
+            join_list(allowed, list, sizeof list);
+            return fail(c, line_of(k), name, "unknown key (allowed: %s)", list);
+        }
+        if (check_duplicate(c, map, p, name)) return -1;
+    }
+    return 0;
+}
+
+/* Opens parent.key as a mapping whose keys must be in allowed. */
+static int open_section(const ctx *c, const sect *parent, const char *key,
+                        const char *const *allowed, int required, sect *out)
+{
+    char buf[80];
+    const yaml_node_pair_t *p = parent->map ? find_pair(c, parent->map, key) : NULL;
+    join_key(out->name, sizeof out->name, parent->name, key);
+    out->map = NULL;
+    out->line = parent->line;
+    if (!p) return required ? fail(c, parent->line, out->name, "missing (required section)") : 0;
+    out->line = line_of(node_at(c, p->key));
+    const yaml_node_t *v = node_at(c, p->value);
+    if (v->type != YAML_MAPPING_NODE)
+        return fail(c, line_of(v), out->name, "must be a mapping of keys (got %s)",
+                    describe(v, buf, sizeof buf));
+    out->map = v;
+    return check_keys(c, v, out->name, allowed);
+}
+
+static int field_get(const ctx *c, const sect *s, const char *key, int required, field *f)
+{
+    const yaml_node_pair_t *p = s->map ? find_pair(c, s->map, key) : NULL;
+    join_key(f->key, sizeof f->key, s->name, key);
+    f->node = p ? node_at(c, p->value) : NULL;
+    f->line = f->node ? line_of(f->node) : s->line;
+    if (!f->node && required) return fail(c, s->line, f->key, "missing (required)");
+    return 0;
+}
+
+static int line_of_key(const ctx *c, const sect *s, const char *key)
+{
+    field f;
+    field_get(c, s, key, 0, &f);
+    return f.line;
+}
+
+/* ---- scalar parsing ---- */
+static int is_yaml_special(const char *t)
+{
+    if (*t == '+' || *t == '-') t++;
+    return strcmp(t, ".nan") == 0 || strcmp(t, ".NaN") == 0 || strcmp(t, ".NAN") == 0 ||
+           strcmp(t, ".inf") == 0 || strcmp(t, ".Inf") == 0 || strcmp(t, ".INF") == 0;
+}
+
+static int parse_num(const ctx *c, const yaml_node_t *n, const char *key, double *out)
+{
+    char buf[80];
+    if (!is_plain(n)) return fail(c, line_of(n), key, "must be a number (got %s)", describe(n, buf, sizeof buf));
+    const char *t = text_of(n);
+    char *end;
+    if (is_yaml_special(t)) return fail(c, line_of(n), key, "must be a finite number (got %.60s)", t);
+    double v = strtod(t, &end);
+    if (end == t || *end != '\0')
+        return fail(c, line_of(n), key, "must be a number (got %s)", describe(n, buf, sizeof buf));
+    if (!isfinite(v)) return fail(c, line_of(n), key, "must be a finite number (got %.60s)", t);
+    *out = v;
+    return 0;
+}
+
+static int parse_int(const ctx *c, const yaml_node_t *n, const char *key, int *out)
+{
+    double v;
+    if (parse_num(c, n, key, &v)) return -1;
+    if (fabs(v) > INT_MAX || v != (double)(long)v)
+        return fail(c, line_of(n), key, "must be an integer (got %.60s)", text_of(n));
+    *out = (int)v;
+    return 0;
+}
+
+static int parse_bool(const ctx *c, const yaml_node_t *n, const char *key, int *out)
+{
+    char buf[80];
+    if (is_plain(n) && strcmp(text_of(n), "true") == 0) { *out = 1; return 0; }
+    if (is_plain(n) && strcmp(text_of(n), "false") == 0) { *out = 0; return 0; }
+    return fail(c, line_of(n), key, "must be true or false (got %s)", describe(n, buf, sizeof buf));
+}
+
+static int check_range(const ctx *c, int line, const char *key, double v, rng r)
+{
+    if (v < r.lo || (r.lo_strict && v == r.lo))
+        return fail(c, line, key, "must be %s %g (got %g)", r.lo_strict ? ">" : ">=", r.lo, v);
+    if (v > r.hi || (r.hi_strict && v == r.hi))
+        return fail(c, line, key, "must be %s %g (got %g)", r.hi_strict ? "<" : "<=", r.hi, v);
+    return 0;
+}
+
+/* A list node of exactly c->dim entries. */
+static int check_list(const ctx *c, const yaml_node_t *n, const char *key, const char *what)
+{
+    char buf[80];
+    if (n->type != YAML_SEQUENCE_NODE)
+        return fail(c, line_of(n), key, "must be a list of %d %s (got %s)", c->dim, what,
+                    describe(n, buf, sizeof buf));
+    long len = (long)(n->data.sequence.items.top - n->data.sequence.items.start);
+    if (len != c->dim)
+        return fail(c, line_of(n), key, "must be a list of %d %s (got %ld %s)", c->dim, what, len,
+                    len == 1 ? "entry" : "entries");
+    return 0;
+}
+
+static const yaml_node_t *item_at(const ctx *c, const yaml_node_t *seq, int i, const char *key,
+                                  char *ikey, size_t len)
+{
+    snprintf(ikey, len, "%s[%d]", key, i);
+    return node_at(c, seq->data.sequence.items.start[i]);
+}
+
+/* ---- typed fields ---- */
+static int num_field(const ctx *c, const sect *s, const char *key, int required, double def,
+                     rng r, double *out)
+{
+    field f;
+    *out = def;
+    if (field_get(c, s, key, required, &f)) return -1;
+    if (!f.node) return 0;
+    if (parse_num(c, f.node, f.key, out)) return -1;
+    return check_range(c, f.line, f.key, *out, r);
+}
+
+static int int_field(const ctx *c, const sect *s, const char *key, int def, rng r, int *out)
+{
+    field f;
+    *out = def;
+    if (field_get(c, s, key, 0, &f)) return -1;
+    if (!f.node) return 0;
+    if (parse_int(c, f.node, f.key, out)) return -1;
+    return check_range(c, f.line, f.key, *out, r);
+}
+
+static int bool_field(const ctx *c, const sect *s, const char *key, int def, int *out)
+{
+    field f;
+    *out = def;
+    if (field_get(c, s, key, 0, &f)) return -1;
+    return f.node ? parse_bool(c, f.node, f.key, out) : 0;
+}
+
+static int enum_field(const ctx *c, const sect *s, const char *key, const char *const *names,
+                      const int *values, int *out)
+{
+    field f;
+    char list[160], buf[80];
+    *out = values[0];
+    if (field_get(c, s, key, 0, &f)) return -1;
+    if (!f.node) return 0;
+    int i = f.node->type == YAML_SCALAR_NODE ? in_list(names, text_of(f.node)) : -1;
+    if (i >= 0) { *out = values[i]; return 0; }
+    join_list(names, list, sizeof list);
+    return fail(c, f.line, f.key, "must be one of: %s (got %s)", list, describe(f.node, buf, sizeof buf));
+}
+
+static int vec_field(const ctx *c, const sect *s, const char *key, int required, double out[3])
+{
+    field f;
+    char ikey[112];
+    out[0] = out[1] = out[2] = 0.0;
+    if (field_get(c, s, key, required, &f)) return -1;
+    if (!f.node) return 0;
+    if (check_list(c, f.node, f.key, "numbers")) return -1;
+    for (int i = 0; i < c->dim; i++) {
+        const yaml_node_t *it = item_at(c, f.node, i, f.key, ikey, sizeof ikey);
+        if (parse_num(c, it, ikey, &out[i])) return -1;
+    }
+    return 0;
+}
+
+static int bvec_field(const ctx *c, const sect *s, const char *key, int out[3])
+{
+    field f;
+    char ikey[112];
+    out[0] = out[1] = out[2] = 0;
+    if (field_get(c, s, key, 0, &f)) return -1;
+    if (!f.node) return 0;
+    if (check_list(c, f.node, f.key, "booleans")) return -1;
+    for (int i = 0; i < c->dim; i++) {
+        const yaml_node_t *it = item_at(c, f.node, i, f.key, ikey, sizeof ikey);
+        if (parse_bool(c, it, ikey, &out[i])) return -1;
+    }
+    return 0;
+}
+
+/* ---- sections ---- */
+static void file_stem(const char *path, char *out, size_t len)
+{
+    const char *base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    const char *dot = strrchr(base, '.');
+    size_t n = dot && dot != base ? (size_t)(dot - base) : strlen(base);
+    if (n >= len) n = len - 1;
+    memcpy(out, base, n);
+    out[n] = '\0';
+}
+
+static int read_name(const ctx *c, const sect *root, sl_scene *s)
+{
+    field f;
+    char buf[80];
+    snprintf(s->path, sizeof s->path, "%s", c->path);
+    file_stem(c->path, s->name, sizeof s->name);
+    if (field_get(c, root, "name", 0, &f) || !f.node) return f.node ? -1 : 0;
+    if (f.node->type != YAML_SCALAR_NODE)
+        return fail(c, f.line, "name", "must be a string (got %s)", describe(f.node, buf, sizeof buf));
+    size_t n = strlen(text_of(f.node));
+    if (n == 0 || n >= sizeof s->name)
+        return fail(c, f.line, "name", "must be 1 to %d characters (got %zu)", (int)sizeof s->name - 1, n);
+    memcpy(s->name, text_of(f.node), n + 1);
+    return 0;
+}
+
+static int read_dimensions(ctx *c, const sect *root, sl_scene *s)
+{
+    field f;
+    if (field_get(c, root, "dimensions", 1, &f) || parse_int(c, f.node, f.key, &s->dim)) return -1;
+    if (s->dim != 2 && s->dim != 3) return fail(c, f.line, f.key, "must be 2 or 3 (got %d)", s->dim);
+    c->dim = s->dim;
+    return 0;
+}
+
+static int read_domain(const ctx *c, const sect *root, sl_scene *s, sect *d)
+{
+    if (open_section(c, root, "domain", K_DOMAIN, 1, d) || vec_field(c, d, "min", 1, s->domain_lo) ||
+        vec_field(c, d, "max", 1, s->domain_hi) || bvec_field(c, d, "periodic", s->periodic))
+        return -1;
+    for (int a = 0; a < c->dim; a++)
+        if (!(s->domain_hi[a] > s->domain_lo[a]))
+            return fail(c, line_of_key(c, d, "max"), "domain.max", "must be > domain.min on every axis "
+                        "(axis %c: max %g <= min %g)", AXES[a], s->domain_hi[a], s->domain_lo[a]);
+    return 0;
+}
+
+static int read_fluid(const ctx *c, const sect *root, sl_scene *s)
+{
+    sect f;
+    return open_section(c, root, "fluid", K_FLUID, 1, &f) ||
+           num_field(c, &f, "density", 1, 0.0, GT(0.0), &s->rho0) ||
+           num_field(c, &f, "viscosity", 0, 1.0e-6, GE(0.0), &s->nu) ||
+           num_field(c, &f, "sound_speed", 1, 0.0, GT(0.0), &s->c0) ? -1 : 0;
+}
+
+static int read_forces(const ctx *c, const sect *root, sl_scene *s)
+{
+    sect f;
+    return open_section(c, root, "forces", K_FORCES, 0, &f) ||
+           vec_field(c, &f, "gravity", 0, s->gravity) ||
+           vec_field(c, &f, "body_force", 0, s->body_force) ? -1 : 0;
+}
+
+static int read_h_over_dp(const ctx *c, const sect *n, sl_scene *s)
+{
+    if (num_field(c, n, "h_over_dp", 0, 1.3, ANY, &s->h_over_dp)) return -1;
+    int line = line_of_key(c, n, "h_over_dp");
+    if (s->h_over_dp < 1.0)
+        return fail(c, line, "numerics.h_over_dp", "must be >= 1 (h must not be smaller than dp) "
+                    "(got %g)", s->h_over_dp);
+    return check_range(c, line, "numerics.h_over_dp", s->h_over_dp, range(1.0, 0, 3.0, 0));
+}
+
+static int read_numerics_space(const ctx *c, const sect *n, sl_scene *s)
+{
+    return num_field(c, n, "dp", 1, 0.0, GT(0.0), &s->dp) || read_h_over_dp(c, n, s) ||
+           enum_field(c, n, "kernel", N_KERNEL, V_KERNEL, &s->kernel) ||
+           enum_field(c, n, "viscosity", N_VISC, V_VISC, &s->visc) ||
+           num_field(c, n, "alpha", 0, 0.01, GE(0.0), &s->alpha) ||
+           num_field(c, n, "density_diffusion", 0, 0.1, range(0.0, 0, 1.0, 0), &s->delta) ? -1 : 0;
+}
+
+static int read_numerics_time(const ctx *c, const sect *n, sl_scene *s)
+{
+    int integ;
+    if (num_field(c, n, "cfl", 0, 0.2, range(0.0, 1, 1.0, 0), &s->cfl) ||
+        num_field(c, n, "viscous_dt_coef", 0, 0.125, range(0.0, 1, 1.0, 0), &s->viscous_dt_coef) ||
+        enum_field(c, n, "integrator", N_INTEG, V_INTEG, &integ) ||
+        int_field(c, n, "verlet_steps", 40, GE(1.0), &s->verlet_steps) ||
+        enum_field(c, n, "precision", N_PREC, V_PREC, &s->float64))
+        return -1;
+    s->integrator = (sl_integrator)integ;
+    return 0;
+}
+
+static int read_numerics(const ctx *c, const sect *root, sl_scene *s, sect *n)
+{
+    return open_section(c, root, "numerics", K_NUMERICS, 1, n) || read_numerics_space(c, n, s) ||
+           read_numerics_time(c, n, s) ? -1 : 0;
+}
+
+static int read_run(const ctx *c, const sect *root, sl_scene *s)
+{
+    sect r;
+    if (open_section(c, root, "run", K_RUN, 1, &r) ||
+        num_field(c, &r, "end_time", 1, 0.0, GT(0.0), &s->t_end) ||
+        num_field(c, &r, "density_tolerance", 0, 0.1, GT(0.0), &s->rho_tol) ||
+        num_field(c, &r, "output_interval", 0, s->t_end / 20.0, GT(0.0), &s->output_interval))
+        return -1;
+    if (s->output_interval > s->t_end)
+        return fail(c, line_of_key(c, &r, "output_interval"), "run.output_interval",
+                    "must be <= run.end_time = %g (got %g)", s->t_end, s->output_interval);
+    return 0;
+}
+
+static int read_backend(const ctx *c, const sect *root, sl_scene *s)
+{
+    sect b;
+    int type;
+    if (open_section(c, root, "backend", K_BACKEND, 0, &b) ||
+        enum_field(c, &b, "type", N_BACKEND, V_BACKEND, &type) ||
+        int_field(c, &b, "platform", -1, GE(0.0), &s->platform) ||
+        int_field(c, &b, "device", -1, GE(0.0), &s->device))
+        return -1;
+    s->backend = (sl_backend_kind)type;
+    return 0;
+}
+
+/* ---- geometry pieces ---- */
+static int check_corners(const ctx *c, const sect *ps, const sl_piece *p)
+{
+    char key[96];
+    join_key(key, sizeof key, ps->name, "max");
+    for (int a = 0; a < c->dim; a++)
+        if (!(p->hi[a] > p->lo[a]))
+            return fail(c, line_of_key(c, ps, "max"), key, "must be > min on every axis "
+                        "(axis %c: max %g <= min %g)", AXES[a], p->hi[a], p->lo[a]);
+    return 0;
+}
+
+static int read_box(const ctx *c, const sect *ps, sl_piece *p)
+{
+    p->kind = SL_PIECE_BOX;
+    if (vec_field(c, ps, "min", 1, p->lo) || vec_field(c, ps, "max", 1, p->hi) ||
+        int_field(c, ps, "layers", 3, range(1.0, 0, 8.0, 0), &p->layers) ||
+        bool_field(c, ps, "open_top", 0, &p->open_top))
+        return -1;
+    return check_corners(c, ps, p);
+}
+
+static int read_fluid_block(const ctx *c, const sect *ps, sl_piece *p)
+{
+    p->kind = SL_PIECE_FLUID_BLOCK;
+    if (vec_field(c, ps, "min", 1, p->lo) || vec_field(c, ps, "max", 1, p->hi)) return -1;
+    return check_corners(c, ps, p);
+}
+
+static int read_channel(const ctx *c, const sect *ps, const sl_scene *s, sl_piece *p)
+{
+    p->kind = SL_PIECE_CHANNEL;
+    if (c->dim != 2) return fail(c, ps->line, ps->name, "channel is 2D only (dimensions is %d)", c->dim);
+    if (num_field(c, ps, "y_min", 1, 0.0, ANY, &p->lo[1]) ||
+        num_field(c, ps, "y_max", 1, 0.0, ANY, &p->hi[1]) ||
+        int_field(c, ps, "layers", 3, range(1.0, 0, 8.0, 0), &p->layers) ||
+        bool_field(c, ps, "fill", 1, &p->fill))
+        return -1;
+    p->lo[0] = s->domain_lo[0];
+    p->hi[0] = s->domain_hi[0];
+    char key[96];
+    join_key(key, sizeof key, ps->name, "y_max");
+    if (!(p->hi[1] > p->lo[1]))
+        return fail(c, line_of_key(c, ps, "y_max"), key, "must be > y_min (got %g <= %g)",
+                    p->hi[1], p->lo[1]);
+    return 0;
+}
+
+static int read_piece(const ctx *c, const yaml_node_t *item, int i, const sl_scene *s, sl_piece *p)
+{
+    sect parent, ps;
+    parent.map = item;
+    parent.line = line_of(item);
+    snprintf(parent.name, sizeof parent.name, "geometry[%d]", i);
+    memset(p, 0, sizeof *p);
+    p->line = parent.line;
+    if (item->type != YAML_MAPPING_NODE ||
+        item->data.mapping.pairs.top - item->data.mapping.pairs.start != 1)
+        return fail(c, parent.line, parent.name, "must be a mapping with exactly one key naming the "
+                    "piece (box, fluid_block, channel)");
+    if (check_keys(c, item, parent.name, K_PIECES)) return -1;
+    const char *kind = text_of(node_at(c, item->data.mapping.pairs.start->key));
+    int k = in_list(K_PIECES, kind);
+    const char *const *allowed = k == 0 ? K_BOX : k == 1 ? K_BLOCK : K_CHANNEL;
+    if (open_section(c, &parent, kind, allowed, 1, &ps)) return -1;
+    if (k == 0) return read_box(c, &ps, p);
+    if (k == 1) return read_fluid_block(c, &ps, p);
+    return read_channel(c, &ps, s, p);
+}
+
+static int read_geometry(const ctx *c, const sect *root, sl_scene *s)
+{
+    field f;
+    char buf[80];
+    if (field_get(c, root, "geometry", 1, &f)) return -1;
+    if (f.node->type != YAML_SEQUENCE_NODE)
+        return fail(c, f.line, f.key, "must be a list of pieces (got %s)", describe(f.node, buf, sizeof buf));
+    long n = (long)(f.node->data.sequence.items.top - f.node->data.sequence.items.start);
+    if (n < 1) return fail(c, f.line, f.key, "must list at least one piece");
+    if (n > SL_MAX_PIECES) return fail(c, f.line, f.key, "at most %d pieces (got %ld)", SL_MAX_PIECES, n);
+    for (int i = 0; i < (int)n; i++)
+        if (read_piece(c, node_at(c, f.node->data.sequence.items.start[i]), i, s, &s->pieces[i])) return -1;
+    s->n_pieces = (int)n;
+    return 0;
+}
+
+/* ---- checks that need arithmetic ---- */
+static const char *piece_name(const sl_piece *p, int i, char *buf, size_t len)
+{
+    static const char *const kinds[] = {"box", "fluid_block", "channel"};
+    snprintf(buf, len, "geometry[%d].%s", i, kinds[p->kind]);
+    return buf;
+}
+
+static int check_axis(const ctx *c, const sect *d, const sl_scene *s, int a)
+{
+    double len = s->domain_hi[a] - s->domain_lo[a], support = 2.0 * s->h_over_dp * s->dp;
+    double slack = 1e-9 * len;
+    if (!s->periodic[a] && len + slack < support)
+        return fail(c, line_of_key(c, d, "max"), "domain.max", "axis %c length %g is shorter than "
+                    "the kernel support 2h = %g", AXES[a], len, support);
+    if (!s->periodic[a]) return 0;
+    int line = line_of_key(c, d, "periodic");
+    if (len + slack < 3.0 * support)
+        return fail(c, line, "domain.periodic", "periodic axis %c needs length >= 3*2h = %g (got %g)",
+                    AXES[a], 3.0 * support, len);
+    double q = len / s->dp, k = q < 9e15 ? (double)(long long)(q + 0.5) : q; /* round (q >= 0) */
+    if (fabs(len - k * s->dp) > 1e-6 * len)
+        return fail(c, line, "domain.periodic", "periodic axis %c length %g is not an integer "
+                    "multiple of numerics.dp = %g", AXES[a], len, s->dp);
+    return 0;
+}
+
+static int check_axes(const ctx *c, const sect *d, const sl_scene *s)
+{
+    for (int a = 0; a < c->dim; a++)
+        if (check_axis(c, d, s, a)) return -1;
+    return 0;
+}
+
+static int inside(const sl_scene *s, int a, double lo, double hi)
+{
+    double slack = 1e-9 * (s->domain_hi[a] - s->domain_lo[a]);
+    return lo >= s->domain_lo[a] - slack && hi <= s->domain_hi[a] + slack;
+}
+
+static int check_box(const ctx *c, const sl_scene *s, const sl_piece *p, const char *name)
+{
+    double wall = p->layers * s->dp;
+    for (int a = 0; a < c->dim; a++) {
+        double lo = p->lo[a] - wall, hi = p->hi[a] + (p->open_top && a == c->dim - 1 ? 0.0 : wall);
+        if (!inside(s, a, lo, hi))
+            return fail(c, p->line, name, "box with its %d wall layers (dp %g) spans %c in [%g, %g], "
+                        "outside the domain [%g, %g]", p->layers, s->dp, AXES[a], lo, hi,
+                        s->domain_lo[a], s->domain_hi[a]);
+    }
+    return 0;
+}
+
+static int check_block(const ctx *c, const sl_scene *s, const sl_piece *p, const char *name)
+{
+    for (int a = 0; a < c->dim; a++)
+        if (!inside(s, a, p->lo[a], p->hi[a]))
+            return fail(c, p->line, name, "fluid block outside the domain (%c in [%g, %g], domain "
+                        "[%g, %g])", AXES[a], p->lo[a], p->hi[a], s->domain_lo[a], s->domain_hi[a]);
+    return 0;
+}
+
+static int check_channel(const ctx *c, const sl_scene *s, const sl_piece *p, const char *name)
+{
+    double wall = p->layers * s->dp, lo = p->lo[1] - wall, hi = p->hi[1] + wall;
+    if (!s->periodic[0])
+        return fail(c, p->line, name, "a channel needs domain.periodic[0] true (it spans the domain along x)");
+    if (!inside(s, 1, lo, hi))
+        return fail(c, p->line, name, "walls with %d layers (dp %g) span y in [%g, %g], outside the "
+                    "domain [%g, %g]", p->layers, s->dp, lo, hi, s->domain_lo[1], s->domain_hi[1]);
+    return 0;
+}
+
+static int check_pieces(const ctx *c, const sl_scene *s)
+{
+    char name[64];
+    for (int i = 0; i < s->n_pieces; i++) {
+        const sl_piece *p = &s->pieces[i];
+        piece_name(p, i, name, sizeof name);
+        int rc = p->kind == SL_PIECE_BOX ? check_box(c, s, p, name)
+               : p->kind == SL_PIECE_FLUID_BLOCK ? check_block(c, s, p, name)
+               : check_channel(c, s, p, name);
+        if (rc) return -1;
+    }
+    return 0;
+}
+
+/* Volume [m^dim] the piece fills with particles (a box: its wall shell). */
+static double piece_volume(const sl_scene *s, const sl_piece *p)
+{
+    double wall = p->layers * s->dp, inner = 1.0, outer = 1.0;
+    if (p->kind == SL_PIECE_CHANNEL)
+        return (p->hi[0] - p->lo[0]) * (2.0 * wall + (p->fill ? p->hi[1] - p->lo[1] : 0.0));
+    for (int a = 0; a < s->dim; a++) {
+        double len = p->hi[a] - p->lo[a];
+        inner *= len;
+        outer *= len + wall * (p->open_top && a == s->dim - 1 ? 1.0 : 2.0);
+    }
+    return p->kind == SL_PIECE_BOX ? outer - inner : inner;
+}
+
+static int check_count(const ctx *c, const sect *n, const sl_scene *s)
+{
+    double cell = 1.0, count = 0.0;
+    for (int a = 0; a < s->dim; a++) cell *= s->dp;
+    for (int i = 0; i < s->n_pieces; i++) count += piece_volume(s, &s->pieces[i]) / cell;
+    if (count <= MAX_PARTICLES) return 0;
+    int line = line_of_key(c, n, "dp");
+    if (!isfinite(count))
+        return fail(c, line, "numerics.dp", "scene would have too many particles to count (limit 2e9)");
+    return fail(c, line, "numerics.dp", "scene would have ~%.3g particles (limit 2e9)", count);
+}
+
+/* ---- the whole scene ---- */
+static int read_scene(ctx *c, sl_scene *s)
+{
+    sect root, dom, num;
+    root.map = yaml_document_get_root_node(c->doc);
+    root.line = line_of(root.map);
+    root.name[0] = '\0';
+    return check_keys(c, root.map, "", K_TOP) || read_name(c, &root, s) ||
+           read_dimensions(c, &root, s) || read_domain(c, &root, s, &dom) ||
+           read_fluid(c, &root, s) || read_forces(c, &root, s) ||
+           read_numerics(c, &root, s, &num) || read_run(c, &root, s) ||
+           read_backend(c, &root, s) || read_geometry(c, &root, s) ||
+           check_axes(c, &dom, s) || check_pieces(c, s) || check_count(c, &num, s) ? -1 : 0;
+}
+
+int sl_scene_load(const char *path, const char *const *overrides, int n_overrides,
+                  sl_scene *s, char *err, size_t errlen)
+{
+    yaml_document_t doc;
+    ctx c;
+    c.path = path ? path : "(null)";
+    c.doc = &doc;
+    c.err = err;
+    c.errlen = errlen;
+    c.dim = 0;
+    if (err && errlen) err[0] = '\0';
+    if (!path || !s || n_overrides < 0 || (n_overrides > 0 && !overrides))
+        return fail(&c, 0, "(arguments)", "sl_scene_load called with invalid arguments");
+    memset(s, 0, sizeof *s);
+    if (load_doc(&c)) return -1;
+    int rc = apply_overrides(&c, overrides, n_overrides) || read_scene(&c, s) ? -1 : 0;
+    yaml_document_delete(&doc);
+    return rc;
+}

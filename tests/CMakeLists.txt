@@ -1,0 +1,12 @@
+# Every tests/test_*.c is one cmocka executable and one ctest test, run from the build folder.
+file(GLOB SL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
+foreach(src ${SL_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE sluice_core PkgConfig::CMOCKA)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/kernels)
+  target_compile_definitions(${name} PRIVATE
+    SL_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SL_TEST_BINARY="$<TARGET_FILE:sluice>")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 1200 SKIP_RETURN_CODE 77)
+endforeach()

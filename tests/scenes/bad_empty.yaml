@@ -1,0 +1,1 @@
+# Malformed scene for tests/test_scene.c: a file with nothing but this comment

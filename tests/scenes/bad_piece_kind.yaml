@@ -1,0 +1,15 @@
+# Malformed scene for tests/test_scene.c: geometry[1]: sphere is not a piece kind (line 15)
+dimensions: 2
+domain:
+  min: [0.0, 0.0]
+  max: [1.0, 1.0]
+fluid:
+  density: 1000.0
+  sound_speed: 20.0
+numerics:
+  dp: 0.02
+run:
+  end_time: 1.0
+geometry:
+  - box: {min: [0.1, 0.1], max: [0.9, 0.9]}
+  - sphere: {radius: 0.1}

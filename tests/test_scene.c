@@ -1,0 +1,272 @@
+/* test_scene.c: sl_scene_load on the shipped cases, defaults, overrides and malformed scenes
+ * (tests/scenes/bad_*.yaml: each must fail naming the file, the line and the key). */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "sluice/scene.h"
+#include "params.h"
+
+#define ERRLEN 1024
+
+static void path_of(char *buf, size_t len, const char *rel)
+{
+    snprintf(buf, len, "%s/%s", SL_TEST_SOURCE_DIR, rel);
+}
+
+/* Loads rel (relative to the source tree) with overrides; returns sl_scene_load's result. */
+static int load(const char *rel, const char *const *ov, int n, sl_scene *s, char *err)
+{
+    char path[1024];
+    path_of(path, sizeof path, rel);
+    return sl_scene_load(path, ov, n, s, err, ERRLEN);
+}
+
+static void load_ok(const char *rel, const char *const *ov, int n, sl_scene *s)
+{
+    char err[ERRLEN];
+    int rc = load(rel, ov, n, s, err);
+    if (rc != 0) print_error("%s: unexpected error: %s\n", rel, err);
+    assert_int_equal(rc, 0);
+}
+
+/* Fails, and err contains every one of the NULL-terminated substrings. */
+static void expect_error(const char *rel, const char *const *ov, int n, const char *const *subs)
+{
+    sl_scene s;
+    char err[ERRLEN];
+    assert_int_not_equal(load(rel, ov, n, &s, err), 0);
+    assert_null(strchr(err, '\n'));
+    for (int i = 0; subs[i]; i++) {
+        if (!strstr(err, subs[i])) print_error("message '%s' lacks '%s'\n", err, subs[i]);
+        assert_non_null(strstr(err, subs[i]));
+    }
+}
+
+/* ---- shipped cases ---- */
+static void test_dam_break_2d(void **state)
+{
+    sl_scene s;
+    load_ok("cases/dam_break_2d.yaml", NULL, 0, &s);
+    assert_int_equal(s.dim, 2);
+    assert_string_equal(s.name, "dam_break_2d");
+    assert_true(s.dp == 0.01 && s.h_over_dp == 1.3 && s.rho0 == 1000.0 && s.c0 == 35.0);
+    assert_true(s.gravity[0] == 0.0 && s.gravity[1] == -9.81 && s.gravity[2] == 0.0);
+    assert_true(s.domain_lo[0] == -0.05 && s.domain_hi[1] == 1.2 && s.domain_hi[2] == 0.0);
+    assert_true(s.alpha == 0.1 && s.delta == 0.1 && s.cfl == 0.2 && s.nu == 1.0e-6);
+    assert_true(s.t_end == 1.0 && s.output_interval == 0.05 && s.rho_tol == 0.1);
+    assert_int_equal(s.kernel, SL_KERNEL_WENDLAND);
+    assert_int_equal(s.visc, SL_VISC_ARTIFICIAL);
+    assert_int_equal(s.n_pieces, 2);
+    assert_int_equal(s.pieces[0].kind, SL_PIECE_BOX);
+    assert_int_equal(s.pieces[0].layers, 3);
+    assert_int_equal(s.pieces[0].open_top, 1);
+    assert_true(s.pieces[0].hi[0] == 1.6 && s.pieces[0].hi[1] == 1.0);
+    assert_int_equal(s.pieces[1].kind, SL_PIECE_FLUID_BLOCK);
+    assert_true(s.pieces[1].hi[0] == 0.4 && s.pieces[1].hi[1] == 0.3);
+    assert_true(s.pieces[0].line > 0 && s.pieces[1].line == s.pieces[0].line + 1);
+}
+
+static void test_dam_break_3d(void **state)
+{
+    sl_scene s;
+    load_ok("cases/dam_break_3d.yaml", NULL, 0, &s);
+    assert_int_equal(s.dim, 3);
+    assert_true(s.dp == 0.02 && s.gravity[2] == -9.81 && s.domain_hi[2] == 0.9);
+    assert_int_equal(s.n_pieces, 2);
+    assert_true(s.pieces[0].hi[2] == 0.6 && s.pieces[1].hi[1] == 0.6 && s.pieces[1].hi[2] == 0.3);
+}
+
+static void test_poiseuille_2d(void **state)
+{
+    sl_scene s;
+    load_ok("cases/poiseuille_2d.yaml", NULL, 0, &s);
+    assert_int_equal(s.dim, 2);
+    assert_true(s.periodic[0] == 1 && s.periodic[1] == 0);
+    assert_int_equal(s.visc, SL_VISC_LAMINAR);
+    assert_true(s.dp == 5.0e-5 && s.body_force[0] == 2.0e-4 && s.c0 == 0.001);
+    assert_int_equal(s.n_pieces, 1);
+    const sl_piece *p = &s.pieces[0];
+    assert_int_equal(p->kind, SL_PIECE_CHANNEL);
+    assert_true(p->lo[1] == 0.0 && p->hi[1] == 0.001 && p->fill == 1 && p->layers == 3);
+    assert_true(p->lo[0] == s.domain_lo[0] && p->hi[0] == s.domain_hi[0]);
+}
+
+static void test_hydrostatic_2d(void **state)
+{
+    sl_scene s;
+    load_ok("cases/hydrostatic_2d.yaml", NULL, 0, &s);
+    assert_true(s.dim == 2 && s.dp == 0.02 && s.c0 == 25.0 && s.alpha == 0.05);
+    assert_true(s.t_end == 5.0 && s.output_interval == 0.25);
+    assert_int_equal(s.n_pieces, 2);
+    assert_true(s.pieces[1].hi[1] == 0.5);
+}
+
+/* ---- defaults ---- */
+static void test_defaults(void **state)
+{
+    sl_scene s;
+    load_ok("tests/scenes/minimal.yaml", NULL, 0, &s);
+    assert_string_equal(s.name, "minimal");
+    assert_non_null(strstr(s.path, "tests/scenes/minimal.yaml"));
+    assert_true(s.nu == 1.0e-6 && s.h_over_dp == 1.3 && s.alpha == 0.01 && s.delta == 0.1);
+    assert_true(s.cfl == 0.2 && s.viscous_dt_coef == 0.125 && s.rho_tol == 0.1);
+    assert_true(fabs(s.output_interval - 1.0 / 20.0) < 1e-15);
+    assert_int_equal(s.kernel, SL_KERNEL_WENDLAND);
+    assert_int_equal(s.visc, SL_VISC_ARTIFICIAL);
+    assert_int_equal(s.integrator, SL_INTEG_SYMPLECTIC);
+    assert_int_equal(s.verlet_steps, 40);
+    assert_int_equal(s.float64, 0);
+    assert_int_equal(s.backend, SL_BACKEND_DEFAULT);
+    assert_int_equal(s.platform, -1);
+    assert_int_equal(s.device, -1);
+    for (int a = 0; a < 3; a++) {
+        assert_true(s.gravity[a] == 0.0 && s.body_force[a] == 0.0);
+        assert_int_equal(s.periodic[a], 0);
+    }
+    assert_int_equal(s.pieces[0].layers, 3);
+    assert_int_equal(s.pieces[0].open_top, 0);
+}
+
+/* ---- overrides ---- */
+static void test_override_dp(void **state)
+{
+    sl_scene s;
+    const char *ov[] = {"numerics.dp=0.02"};
+    load_ok("cases/hydrostatic_2d.yaml", (const char *[]){"numerics.dp=0.01"}, 1, &s);
+    assert_true(s.dp == 0.01);
+    load_ok("cases/dam_break_3d.yaml", (const char *[]){"numerics.dp=0.03"}, 1, &s);
+    assert_true(s.dp == 0.03);
+    load_ok("tests/scenes/minimal.yaml", (const char *[]){"numerics.dp=0.01"}, 1, &s);
+    assert_true(s.dp == 0.01);
+    /* dam_break_2d's domain leaves 0.05 m outside the tank: 3 layers of 0.02 m do not fit */
+    expect_error("cases/dam_break_2d.yaml", ov, 1,
+                 (const char *[]){"dam_break_2d.yaml:", "geometry[0].box: ", "wall layers", NULL});
+}
+
+static void test_override_kinds(void **state)
+{
+    sl_scene s;
+    const char *ov[] = {"run.end_time=0.5", "backend.type=c", "forces.gravity=[0, -1.5]",
+                        "numerics.kernel = cubic_spline", "name=renamed", "numerics.precision=float64"};
+    load_ok("cases/dam_break_2d.yaml", ov, 6, &s);
+    assert_true(s.t_end == 0.5 && s.output_interval == 0.05);
+    assert_int_equal(s.backend, SL_BACKEND_C);
+    assert_true(s.gravity[0] == 0.0 && s.gravity[1] == -1.5);
+    assert_int_equal(s.kernel, SL_KERNEL_CUBIC);
+    assert_string_equal(s.name, "renamed");
+    assert_int_equal(s.float64, 1);
+    /* the last override of a key wins */
+    load_ok("tests/scenes/minimal.yaml", (const char *[]){"numerics.dp=0.01", "numerics.dp=0.025"}, 2, &s);
+    assert_true(s.dp == 0.025);
+    /* a section absent from the file is created */
+    load_ok("tests/scenes/minimal.yaml", (const char *[]){"backend.device=1", "forces.body_force=[1, 0]"}, 2, &s);
+    assert_int_equal(s.device, 1);
+    assert_true(s.body_force[0] == 1.0);
+}
+
+static void test_override_errors(void **state)
+{
+    const char *f = "cases/dam_break_2d.yaml";
+    expect_error(f, (const char *[]){"numerics.bogus=1"}, 1,
+                 (const char *[]){"override 'numerics.bogus=1': ", "numerics.bogus", "unknown key", "dp", NULL});
+    expect_error(f, (const char *[]){"numerics.dp"}, 1, (const char *[]){"override 'numerics.dp': ", NULL});
+    expect_error(f, (const char *[]){"a.b.c=1"}, 1, (const char *[]){"override 'a.b.c=1': ", NULL});
+    expect_error(f, (const char *[]){"=1"}, 1, (const char *[]){"override '=1': ", NULL});
+    expect_error(f, (const char *[]){"solver.dp=1"}, 1, (const char *[]){"override 'solver.dp=1': ", "solver", NULL});
+    expect_error(f, (const char *[]){"geometry=1"}, 1, (const char *[]){"override 'geometry=1': ", NULL});
+    expect_error(f, (const char *[]){"numerics=1"}, 1, (const char *[]){"override 'numerics=1': ", NULL});
+    /* an overridden value is validated like one in the file (reported at line 0) */
+    expect_error(f, (const char *[]){"numerics.dp=-1"}, 1,
+                 (const char *[]){"dam_break_2d.yaml:0: numerics.dp: ", "must be > 0", NULL});
+    expect_error(f, (const char *[]){"backend.type=cuda"}, 1, (const char *[]){":0: backend.type: ", NULL});
+    expect_error(f, (const char *[]){"forces.gravity=[0]"}, 1,
+                 (const char *[]){":0: forces.gravity: ", "list of 2", NULL});
+    expect_error(f, (const char *[]){"numerics.dp=nan"}, 1, (const char *[]){":0: numerics.dp: ", "finite", NULL});
+}
+
+/* ---- malformed scenes ---- */
+typedef struct bad_case { const char *file; const char *where; const char *what; } bad_case;
+
+static const bad_case BAD[] = {
+    {"bad_unknown_key", ":11: numerics.dpp: ", "unknown key (allowed: dp, h_over_dp"},
+    {"bad_unknown_piece_key", ":14: geometry[0].box.lyers: ", "unknown key (allowed: min, max, layers"},
+    {"bad_unknown_section", ":13: output: ", "unknown key"},
+    {"bad_type_dp", ":10: numerics.dp: ", "must be a number (got 'fine')"},
+    {"bad_quoted_number", ":10: numerics.dp: ", "must be a number"},
+    {"bad_trailing_junk", ":10: numerics.dp: ", "must be a number"},
+    {"bad_missing_density", ":6: fluid.density: ", "missing"},
+    {"bad_missing_section", ":2: run: ", "missing"},
+    {"bad_negative_dp", ":10: numerics.dp: ", "must be > 0 (got -0.01)"},
+    {"bad_h_over_dp", ":11: numerics.h_over_dp: ", "h must not be smaller than dp"},
+    {"bad_block_outside", ":15: geometry[1].fluid_block: ", "fluid block outside the domain"},
+    {"bad_box_walls", ":14: geometry[0].box: ", "outside the domain"},
+    {"bad_list_length", ":4: domain.min: ", "list of 2 numbers (got 3 entries)"},
+    {"bad_nan", ":7: fluid.density: ", "must be a finite number"},
+    {"bad_inf", ":8: fluid.sound_speed: ", "must be a finite number"},
+    {"bad_syntax", ":11: ", "did not find expected key"},
+    {"bad_bool", ":14: geometry[0].box.open_top: ", "true or false"},
+    {"bad_integer", ":14: geometry[0].box.layers: ", "integer"},
+    {"bad_layers_range", ":14: geometry[0].box.layers: ", "<= 8"},
+    {"bad_duplicate_key", ":9: fluid.density: ", "duplicate key (first given at line 7)"},
+    {"bad_enum", ":11: numerics.kernel: ", "wendland, cubic_spline"},
+    {"bad_piece_kind", ":15: geometry[1].sphere: ", "allowed: box, fluid_block, channel"},
+    {"bad_piece_two_kinds", ":15: geometry[1]: ", "exactly one key"},
+    {"bad_output_interval", ":13: run.output_interval: ", "run.end_time"},
+    {"bad_too_many_particles", ":10: numerics.dp: ", "particles (limit 2e9)"},
+    {"bad_dimensions", ":2: dimensions: ", "2 or 3"},
+    {"bad_piece_max", ":15: geometry[1].fluid_block.max: ", "must be > min"},
+    {"bad_empty_geometry", ":13: geometry: ", "at least one piece"},
+    {"bad_two_documents", ":17: ", "one YAML document"},
+    {"bad_empty", ":1: ", "empty"},
+    {"bad_periodic_short", ":6: domain.periodic: ", "periodic axis x needs length >= 3*2h = 0.156"},
+    {"bad_periodic_multiple", ":6: domain.periodic: ", "integer multiple of numerics.dp"},
+    {"bad_channel_not_periodic", ":15: geometry[0].channel: ", "domain.periodic[0]"},
+    {"bad_channel_3d", ":15: geometry[0].channel: ", "2D only"},
+};
+
+static void test_bad_scenes(void **state)
+{
+    for (size_t i = 0; i < sizeof BAD / sizeof BAD[0]; i++) {
+        char rel[256], where[256];
+        snprintf(rel, sizeof rel, "tests/scenes/%s.yaml", BAD[i].file);
+        snprintf(where, sizeof where, "%s.yaml%s", BAD[i].file, BAD[i].where);
+        expect_error(rel, NULL, 0, (const char *[]){where, BAD[i].what, NULL});
+    }
+}
+
+static void test_missing_file(void **state)
+{
+    expect_error("tests/scenes/no_such_scene.yaml", NULL, 0,
+                 (const char *[]){"no_such_scene.yaml: cannot open: ", "No such file", NULL});
+}
+
+static void test_small_err_buffer(void **state)
+{
+    sl_scene s;
+    char err[16];
+    char path[1024];
+    path_of(path, sizeof path, "tests/scenes/bad_unknown_key.yaml");
+    assert_int_not_equal(sl_scene_load(path, NULL, 0, &s, err, sizeof err), 0);
+    assert_int_equal(strlen(err), sizeof err - 1);
+    assert_int_not_equal(sl_scene_load(path, NULL, 0, &s, NULL, 0), 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_dam_break_2d),    cmocka_unit_test(test_dam_break_3d),
+        cmocka_unit_test(test_poiseuille_2d),   cmocka_unit_test(test_hydrostatic_2d),
+        cmocka_unit_test(test_defaults),        cmocka_unit_test(test_override_dp),
+        cmocka_unit_test(test_override_kinds),  cmocka_unit_test(test_override_errors),
+        cmocka_unit_test(test_bad_scenes),      cmocka_unit_test(test_missing_file),
+        cmocka_unit_test(test_small_err_buffer),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
