@@ -193,6 +193,19 @@ sluice_bench/fast:
 .PHONY : sluice_bench/fast
 
 #=============================================================================
+# Target rules for targets named test_kernels
+
+# Build rule for target.
+test_kernels: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_kernels
+.PHONY : test_kernels
+
+# fast build rule for target.
+test_kernels/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_kernels.dir/build.make tests/CMakeFiles/test_kernels.dir/build
+.PHONY : test_kernels/fast
+
+#=============================================================================
 # Target rules for targets named test_output
 
 # Build rule for target.
@@ -523,6 +536,7 @@ help:
 	@echo "... sluice_cbackend_f32"
 	@echo "... sluice_cbackend_f64"
 	@echo "... sluice_core"
+	@echo "... test_kernels"
 	@echo "... test_output"
 	@echo "... test_scene"
 	@echo "... backends/c/c_backend.o"

@@ -403,12 +403,20 @@ static void xdmf_velocity(sbuf *b, const char *file, size_t n, int dim, int prec
     sb_printf(b, "          </DataItem>\n        </Attribute>\n");
 }
 
+/* One Uniform grid per snapshot. ParaView's XDMF reader fails on a grid of no points, so such a
+ * snapshot is only named in an Information element; and its JOIN function fails on arrays of one value, so a
+ * single particle's velocity is given as the scalars vx, vy [, vz]. */
 static void xdmf_grid(sbuf *b, const sl_output *o, int i)
 {
+    static const char *comp[3] = { "vx", "vy", "vz" };
     const char *file = o->snap_file[i];
     size_t n = o->snap_n[i];
     int prec = o->float64 ? 8 : 4;
     int namelen = (int)strlen(file) - 3; /* without ".h5" */
+    if (n == 0) {
+        sb_printf(b, "      <Information Name=\"empty snapshot\" Value=\"%s\"/>\n", file);
+        return;
+    }
     sb_printf(b, "      <Grid Name=\"%.*s\" GridType=\"Uniform\">\n", namelen, file);
     sb_printf(b, "        <Time Value=\"%.17g\"/>\n", o->snap_time[i]);
     sb_printf(b, "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%zu\" NodesPerElement=\"1\"/>\n", n);
@@ -421,7 +429,9 @@ static void xdmf_grid(sbuf *b, const sl_output *o, int i)
     xdmf_scalar(b, "p", file, n, "Float", prec);
     xdmf_scalar(b, "kind", file, n, "Int", 4);
     xdmf_scalar(b, "id", file, n, "UInt", 4);
-    xdmf_velocity(b, file, n, o->dim, prec);
+    if (n > 1) xdmf_velocity(b, file, n, o->dim, prec);
+    else
+        for (int k = 0; k < o->dim; k++) xdmf_scalar(b, comp[k], file, n, "Float", prec);
     sb_printf(b, "      </Grid>\n");
 }
 

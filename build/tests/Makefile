@@ -128,6 +128,20 @@ depend:
 .PHONY : depend
 
 # Convenience name for target.
+tests/CMakeFiles/test_kernels.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/test_kernels.dir/rule
+.PHONY : tests/CMakeFiles/test_kernels.dir/rule
+
+# Convenience name for target.
+test_kernels: tests/CMakeFiles/test_kernels.dir/rule
+.PHONY : test_kernels
+
+# fast build rule for target.
+test_kernels/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_kernels.dir/build.make tests/CMakeFiles/test_kernels.dir/build
+.PHONY : test_kernels/fast
+
+# Convenience name for target.
 tests/CMakeFiles/test_output.dir/rule:
 	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/test_output.dir/rule
 .PHONY : tests/CMakeFiles/test_output.dir/rule
@@ -154,6 +168,30 @@ test_scene: tests/CMakeFiles/test_scene.dir/rule
 test_scene/fast:
 	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_scene.dir/build.make tests/CMakeFiles/test_scene.dir/build
 .PHONY : test_scene/fast
+
+test_kernels.o: test_kernels.c.o
+.PHONY : test_kernels.o
+
+# target to build an object file
+test_kernels.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_kernels.dir/build.make tests/CMakeFiles/test_kernels.dir/test_kernels.c.o
+.PHONY : test_kernels.c.o
+
+test_kernels.i: test_kernels.c.i
+.PHONY : test_kernels.i
+
+# target to preprocess a source file
+test_kernels.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_kernels.dir/build.make tests/CMakeFiles/test_kernels.dir/test_kernels.c.i
+.PHONY : test_kernels.c.i
+
+test_kernels.s: test_kernels.c.s
+.PHONY : test_kernels.s
+
+# target to generate assembly for a file
+test_kernels.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_kernels.dir/build.make tests/CMakeFiles/test_kernels.dir/test_kernels.c.s
+.PHONY : test_kernels.c.s
 
 test_output.o: test_output.c.o
 .PHONY : test_output.o
@@ -212,8 +250,12 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... test_kernels"
 	@echo "... test_output"
 	@echo "... test_scene"
+	@echo "... test_kernels.o"
+	@echo "... test_kernels.i"
+	@echo "... test_kernels.s"
 	@echo "... test_output.o"
 	@echo "... test_output.i"
 	@echo "... test_output.s"

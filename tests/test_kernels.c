@@ -1,0 +1,182 @@
+/* test_kernels.c: smoothing kernels (normalisation, gradient consistency, F = W'/r), the
+ * IEEE-only math of kernels/sl_math.h, and the cell neighbour search against brute force. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+#define SL_DOUBLE
+#include "sl_math.h"
+#include "sph_kernel.h"
+#undef SL_DOUBLE
+#include "test_util.h"
+
+static sl_params kernel_params(int kind, int dim, double h)
+{
+    sl_params P;
+    memset(&P, 0, sizeof(P));
+    P.h = h;
+    P.kernel_kind = kind;
+    P.dim = dim;
+    P.kernel_norm = sl_kernel_norm_host(kind, dim, h);
+    return P;
+}
+
+/* lattice sums over a regular lattice of spacing dp around a particle at the origin */
+static void lattice_moments(const sl_params *P, int dim, double dp, double *sum_w,
+                            double grad_sum[3], double *second)
+{
+    int R = (int)ceil(2.0 * P->h / dp) + 1;
+    *sum_w = *second = 0.0;
+    grad_sum[0] = grad_sum[1] = grad_sum[2] = 0.0;
+    double vol = pow(dp, dim);
+    for (int k = (dim == 3 ? -R : 0); k <= (dim == 3 ? R : 0); k++)
+        for (int j = -R; j <= R; j++)
+            for (int i = -R; i <= R; i++) {
+                /* offset lattice: the particle sits off the lattice nodes by a third */
+                double r[3] = {(i + 1.0 / 3.0) * dp, (j + 0.25) * dp, dim == 3 ? (k + 0.2) * dp : 0};
+                double q = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) / P->h;
+                *sum_w += sl_kernel_w(P, q) * vol;
+                double f = sl_kernel_f(P, q);
+                for (int a = 0; a < 3; a++) grad_sum[a] += -f * r[a] * vol; /* grad_a W, r_ab = -r */
+                *second += -f * r[0] * r[0] * vol;  /* sum V (r_b - r_a)_x (grad_a W)_x */
+            }
+}
+
+static void test_normalisation(void **state)
+{
+    for (int kind = 0; kind < 2; kind++)
+        for (int dim = 2; dim <= 3; dim++) {
+            sl_params P = kernel_params(kind, dim, 1.0);
+            double w, g[3], second;
+            lattice_moments(&P, dim, 1.0 / 3.0, &w, g, &second);   /* h/dp = 3 */
+            printf("# kernel %d, %dD: sum W V = %.6f, sum grad W V = (%.1e, %.1e, %.1e), "
+                   "sum x dW/dx V = %.6f\n", kind, dim, w, g[0], g[1], g[2], second);
+            assert_true(fabs(w - 1.0) < 1e-3);
+            for (int a = 0; a < 3; a++) assert_true(fabs(g[a]) < 1e-3);
+            assert_true(fabs(second - 1.0) < 1e-3);   /* first-order consistency */
+        }
+}
+
+/* on a lattice centred on the particle the gradient sum vanishes to rounding */
+static void test_gradient_sum_symmetric_lattice(void **state)
+{
+    for (int kind = 0; kind < 2; kind++)
+        for (int dim = 2; dim <= 3; dim++) {
+            sl_params P = kernel_params(kind, dim, 1.3);
+            double g[3] = {0, 0, 0};
+            for (int k = (dim == 3 ? -3 : 0); k <= (dim == 3 ? 3 : 0); k++)
+                for (int j = -3; j <= 3; j++)
+                    for (int i = -3; i <= 3; i++) {
+                        double r[3] = {i, j, k};
+                        double f = sl_kernel_f(&P, sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) / P.h);
+                        for (int a = 0; a < 3; a++) g[a] += f * r[a];
+                    }
+            for (int a = 0; a < 3; a++) assert_true(fabs(g[a]) < 1e-14);
+        }
+}
+
+static void test_gradient_factor_is_derivative(void **state)
+{
+    for (int kind = 0; kind < 2; kind++)
+        for (int dim = 2; dim <= 3; dim++) {
+            sl_params P = kernel_params(kind, dim, 0.7);
+            for (double q = 0.05; q < 2.0; q += 0.05) {
+                double r = q * P.h, e = 1e-6;
+                double dwdr = (sl_kernel_w(&P, (r + e) / P.h) - sl_kernel_w(&P, (r - e) / P.h)) / (2 * e);
+                double f = sl_kernel_f(&P, q);
+                assert_true(fabs(f * r - dwdr) < 1e-6 * P.kernel_norm / P.h);
+            }
+            assert_true(sl_kernel_w(&P, 2.0) == 0.0 && sl_kernel_f(&P, 2.0) == 0.0);
+        }
+}
+
+static void test_exp_and_root7(void **state)
+{
+    double worst = 0.0;
+    for (double x = -700.0; x <= 700.0; x += 0.37) {
+        double rel = fabs(sl_exp(x) - exp(x)) / exp(x);
+        if (rel > worst) worst = rel;
+    }
+    printf("# sl_exp (double): worst relative error %.2e\n", worst);
+    assert_true(worst < 1e-14);
+    worst = 0.0;
+    for (double a = 0.6; a <= 1.45; a += 0.001) {
+        double rel = fabs(sl_root7(a) - pow(a, 1.0 / 7.0)) / pow(a, 1.0 / 7.0);
+        if (rel > worst) worst = rel;
+    }
+    printf("# sl_root7 (double): worst relative error %.2e\n", worst);
+    assert_true(worst < 1e-15);
+    assert_true(sl_exp(-800.0) == 0.0);
+}
+
+/* the cell search finds exactly the pairs closer than 2h (nearest image on periodic axes) */
+static void check_neighbours(int dim, const int periodic[3], size_t n)
+{
+    double len = 1.0, dp = len / (dim == 2 ? 40.0 : 14.0);
+    sl_model m = tu_model(dim, periodic, len, dp, n, SL_KERNEL_WENDLAND, SL_VISC_ARTIFICIAL, 1);
+    sl_particles pt;
+    tu_random_particles(&m, &pt, 7 + (uint64_t)dim);
+    sl_backend *b;
+    char err[1024];
+    assert_int_equal(sl_backend_c_create(&m, &b, err, sizeof(err)), 0);
+    assert_int_equal(b->ops->upload(b, &pt, err, sizeof(err)), 0);
+    assert_int_equal(b->ops->sort(b, err, sizeof(err)), 0);
+    uint32_t *cnt = calloc(n, 4), *s1 = calloc(n, 4), *s2 = calloc(n, 4), *ids = calloc(n, 4);
+    assert_int_equal(b->ops->count_neighbours(b, cnt, s1, s2, err, sizeof(err)), 0);
+    assert_int_equal(b->ops->read_ufield(b, SL_U_ID, ids, err, sizeof(err)), 0);
+    double *x = calloc(n, 8), *y = calloc(n, 8), *z = calloc(n, 8);
+    for (size_t i = 0; i < n; i++) {   /* positions by id */
+        x[pt.id[i]] = pt.x[i]; y[pt.id[i]] = pt.y[i]; z[pt.id[i]] = pt.z[i];
+    }
+    long pairs = 0;
+    for (size_t i = 0; i < n; i++) {
+        uint32_t a = ids[i], c = 0, t1 = 0, t2 = 0;
+        for (uint32_t bb = 0; bb < n; bb++) {
+            if (bb == a) continue;
+            double d[3] = {x[a] - x[bb], y[a] - y[bb], z[a] - z[bb]};
+            for (int ax = 0; ax < dim; ax++)
+                if (m.periodic[ax]) d[ax] -= m.len[ax] * floor(d[ax] / m.len[ax] + 0.5);
+            if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < m.support * m.support) {
+                c++; t1 += bb; t2 += bb * bb;
+            }
+        }
+        assert_int_equal(cnt[i], c);
+        assert_int_equal(s1[i], t1);
+        assert_int_equal(s2[i], t2);
+        pairs += c;
+    }
+    printf("# %dD periodic (%d,%d,%d): %zu particles, %ld neighbour pairs, all equal to brute force\n",
+           dim, periodic[0], periodic[1], periodic[2], n, pairs);
+    assert_true(pairs > (long)n);
+    free(cnt); free(s1); free(s2); free(ids); free(x); free(y); free(z);
+    b->ops->destroy(b);
+    sl_particles_free(&pt);
+}
+
+static void test_neighbours_2d(void **state)
+{
+    check_neighbours(2, (int[3]){0, 0, 0}, 2000);
+    check_neighbours(2, (int[3]){1, 0, 0}, 2000);
+    check_neighbours(2, (int[3]){1, 1, 0}, 2000);
+}
+
+static void test_neighbours_3d(void **state)
+{
+    check_neighbours(3, (int[3]){0, 0, 0}, 3000);
+    check_neighbours(3, (int[3]){0, 1, 0}, 3000);
+    check_neighbours(3, (int[3]){1, 1, 1}, 3000);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_normalisation),
+        cmocka_unit_test(test_gradient_sum_symmetric_lattice),
+        cmocka_unit_test(test_gradient_factor_is_derivative),
+        cmocka_unit_test(test_exp_and_root7),
+        cmocka_unit_test(test_neighbours_2d),
+        cmocka_unit_test(test_neighbours_3d),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
