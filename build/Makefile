@@ -193,6 +193,32 @@ sluice_bench/fast:
 .PHONY : sluice_bench/fast
 
 #=============================================================================
+# Target rules for targets named test_bitequal
+
+# Build rule for target.
+test_bitequal: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_bitequal
+.PHONY : test_bitequal
+
+# fast build rule for target.
+test_bitequal/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_bitequal.dir/build.make tests/CMakeFiles/test_bitequal.dir/build
+.PHONY : test_bitequal/fast
+
+#=============================================================================
+# Target rules for targets named test_cli
+
+# Build rule for target.
+test_cli: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_cli
+.PHONY : test_cli
+
+# fast build rule for target.
+test_cli/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_cli.dir/build.make tests/CMakeFiles/test_cli.dir/build
+.PHONY : test_cli/fast
+
+#=============================================================================
 # Target rules for targets named test_kernels
 
 # Build rule for target.
@@ -536,6 +562,8 @@ help:
 	@echo "... sluice_cbackend_f32"
 	@echo "... sluice_cbackend_f64"
 	@echo "... sluice_core"
+	@echo "... test_bitequal"
+	@echo "... test_cli"
 	@echo "... test_kernels"
 	@echo "... test_output"
 	@echo "... test_scene"

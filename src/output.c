@@ -26,6 +26,13 @@
 /* ------------------------------------------------------------------------------------------ */
 /* errors                                                                                     */
 
+#if defined(__GNUC__)
+#define SL_PRINTF(f, a) __attribute__((format(printf, f, a)))
+#else
+#define SL_PRINTF(f, a)
+#endif
+
+static int fail(char *err, size_t errlen, const char *fmt, ...) SL_PRINTF(3, 4);
 static int fail(char *err, size_t errlen, const char *fmt, ...)
 {
     if (err && errlen > 0) {
@@ -260,11 +267,12 @@ static hid_t chk(hid_t r, h5ctx *c)
     return r;
 }
 
+/* "<path>: <verb>: <what> '<name>': <reason>", e.g. "run/snap_00001.h5: cannot write: dataset 'x':
+ * No space left on device". */
 static int h5_fail(h5ctx *c, const char *verb, const char *what, const char *name)
 {
-    char w[SL_PATH_MAX + 64];
-    snprintf(w, sizeof w, what, name);
-    return fail(c->err, c->errlen, "%s: %s: %s: %s", c->path, verb, w, c->reason[0] ? c->reason : "HDF5 error");
+    return fail(c->err, c->errlen, "%s: %s: %s '%s': %s", c->path, verb, what, name,
+                c->reason[0] ? c->reason : "HDF5 error");
 }
 
 static int write_attr(hid_t obj, const char *name, hid_t ftype, hid_t mtype, const void *val, h5ctx *c)
@@ -274,14 +282,14 @@ static int write_attr(hid_t obj, const char *name, hid_t ftype, hid_t mtype, con
     int ok = a >= 0 && chk(H5Awrite(a, mtype, val), c) >= 0;
     if (a >= 0) H5Aclose(a);
     if (s >= 0) H5Sclose(s);
-    return ok ? 0 : h5_fail(c, "cannot write", "attribute '%s'", name);
+    return ok ? 0 : h5_fail(c, "cannot write", "attribute", name);
 }
 
 static int write_str_attr(hid_t obj, const char *name, const char *val, h5ctx *c)
 {
     hid_t t = chk(H5Tcopy(H5T_C_S1), c);
     int ok = t >= 0 && chk(H5Tset_size(t, H5T_VARIABLE), c) >= 0 && chk(H5Tset_cset(t, H5T_CSET_UTF8), c) >= 0;
-    int rc = ok ? write_attr(obj, name, t, t, &val, c) : h5_fail(c, "cannot write", "attribute '%s'", name);
+    int rc = ok ? write_attr(obj, name, t, t, &val, c) : h5_fail(c, "cannot write", "attribute", name);
     if (t >= 0) H5Tclose(t);
     return rc;
 }
@@ -295,7 +303,7 @@ static int write_dataset(hid_t f, const char *name, hid_t ftype, hid_t mtype, co
     hid_t s = chk(H5Screate_simple(1, dims, NULL), c);
     hid_t d = s < 0 ? -1 : chk(H5Dcreate2(f, name, ftype, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), c);
     int ok = d >= 0 && chk(H5Dwrite(d, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf), c) >= 0;
-    int rc = ok ? write_str_attr(d, aname, aval, c) : h5_fail(c, "cannot write", "dataset '%s'", name);
+    int rc = ok ? write_str_attr(d, aname, aval, c) : h5_fail(c, "cannot write", "dataset", name);
     if (d >= 0) H5Dclose(d);
     if (s >= 0) H5Sclose(s);
     return rc;
@@ -335,9 +343,9 @@ static int write_contents(hid_t f, const sl_particles *pt, double time, long ste
 static int write_h5_file(const char *tmp, h5ctx *c, const sl_particles *pt, double time, long step, int float64)
 {
     hid_t f = chk(H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), c);
-    if (f < 0) return h5_fail(c, "cannot write", "creating %s", tmp);
+    if (f < 0) return h5_fail(c, "cannot write", "creating", tmp);
     int rc = write_contents(f, pt, time, step, float64, c);
-    if (chk(H5Fclose(f), c) < 0 && rc == 0) rc = h5_fail(c, "cannot write", "closing %s", tmp);
+    if (chk(H5Fclose(f), c) < 0 && rc == 0) rc = h5_fail(c, "cannot write", "closing", tmp);
     if (rc == 0 && sync_path(tmp) != 0)
         rc = fail(c->err, c->errlen, "%s: cannot write: fsync: %s", c->path, strerror(errno));
     return rc;
@@ -362,6 +370,7 @@ static int write_h5_atomic(const char *path, const sl_particles *pt, double time
 
 typedef struct { char *s; size_t len, cap; int oom; } sbuf;
 
+static void sb_printf(sbuf *b, const char *fmt, ...) SL_PRINTF(2, 3);
 static void sb_printf(sbuf *b, const char *fmt, ...)
 {
     for (int pass = 0; pass < 2 && !b->oom; pass++) {
@@ -521,7 +530,7 @@ static int read_attr(hid_t f, const char *name, hid_t mtype, void *out, h5ctx *c
     hid_t a = chk(H5Aopen(f, name, H5P_DEFAULT), c);
     int ok = a >= 0 && chk(H5Aread(a, mtype, out), c) >= 0;
     if (a >= 0) H5Aclose(a);
-    return ok ? 0 : h5_fail(c, "cannot read", "attribute '%s'", name);
+    return ok ? 0 : h5_fail(c, "cannot read", "attribute", name);
 }
 
 static int read_header(hid_t f, int *dim, size_t *n, double *time, long *step, h5ctx *c)
@@ -564,7 +573,7 @@ static int read_dataset(hid_t f, const char *name, hid_t mtype, void *out, size_
     if (d >= 0) H5Dclose(d);
     if (d >= 0 && !shape)
         return fail(c->err, c->errlen, "%s: dataset '%s' is not 1-D with n = %zu values", c->path, name, n);
-    return ok ? 0 : h5_fail(c, "cannot read", "dataset '%s'", name);
+    return ok ? 0 : h5_fail(c, "cannot read", "dataset", name);
 }
 
 static int read_fields(hid_t f, sl_particles *pt, size_t n, h5ctx *c)
@@ -581,8 +590,8 @@ static int read_fields(hid_t f, sl_particles *pt, size_t n, h5ctx *c)
 
 static int read_contents(hid_t f, sl_particles *pt, double *time, long *step, h5ctx *c)
 {
-    int dim;
-    size_t n;
+    int dim = 0;
+    size_t n = 0;
     if (read_header(f, &dim, &n, time, step, c) != 0) return -1;
     if (sl_particles_init(pt, dim, n) != 0)
         return fail(c->err, c->errlen, "%s: out of memory for %zu particles", c->path, n);

@@ -7,6 +7,7 @@
 
 #include <dirent.h>
 #include <hdf5.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -126,7 +127,10 @@ static int count_tmp_files(const char *dir)
 /* Open HDF5 files, datasets and attributes, to check that every path closes them. */
 static hsize_t h5_open_ids(void) { return (hsize_t)H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL); }
 
-static void path_in(char *buf, size_t len, const char *dir, const char *name) { snprintf(buf, len, "%s/%s", dir, name); }
+static void path_in(char *buf, size_t len, const char *dir, const char *name)
+{
+    assert_true(snprintf(buf, len, "%s/%s", dir, name) < (int)len);
+}
 
 /* ---------------------------------------------------------------- round trips */
 
@@ -200,19 +204,66 @@ static void test_roundtrip_2d_float64(void **state) { (void)state; roundtrip(2, 
 static void test_roundtrip_3d_float32(void **state) { (void)state; roundtrip(3, 0); }
 static void test_roundtrip_3d_float64(void **state) { (void)state; roundtrip(3, 1); }
 
-static void test_empty_snapshot(void **state)
+static int count_substr(const char *s, const char *sub)
+{
+    int k = 0;
+    for (const char *q = strstr(s, sub); q; q = strstr(q + 1, sub)) k++;
+    return k;
+}
+
+/* Snapshots of 0, 1 and 2 particles: all read back; in sluice.xdmf the empty one is named in an
+ * Information element and the single particle's velocity is given as scalars (ParaView's XDMF
+ * reader cannot read an empty grid or JOIN single values). */
+static void test_tiny_snapshots(void **state)
 {
     (void)state;
     char *tmp = make_tmpdir(), err[ERRLEN], path[4096];
     sl_output o;
     assert_int_equal(sl_output_open(&o, tmp, 3, 0, err, sizeof err), 0);
+    for (size_t n = 0; n < 3; n++) {
+        sl_particles pt, back;
+        make_particles(&pt, 3, n);
+        assert_int_equal(sl_output_write_snapshot(&o, &pt, 1.5 * (double)n, 7, NULL, 1, err, sizeof err), 0);
+        snprintf(path, sizeof path, "%s/snap_%05zu.h5", tmp, n);
+        assert_int_equal(sl_snapshot_read(path, &back, NULL, NULL, err, sizeof err), 0);
+        assert_same_particles(&pt, &back, 0);
+        sl_particles_free(&back);
+        sl_particles_free(&pt);
+    }
+    path_in(path, sizeof path, tmp, "sluice.xdmf");
+    char *x = slurp(path);
+    assert_non_null(strstr(x, "<Information Name=\"empty snapshot\" Value=\"snap_00000.h5\"/>"));
+    assert_null(strstr(x, "snap_00000.h5:/"));
+    assert_int_equal(count_substr(x, "<Grid Name=\"snap_"), 2);
+    assert_int_equal(count_substr(x, "<Attribute Name=\"vz\""), 1);
+    assert_int_equal(count_substr(x, "JOIN($0, $1, $2)"), 1);
+    free(x);
+    sl_output_close(&o);
+    rm_rf(tmp);
+    free(tmp);
+}
+
+/* A health-failure dump holds NaN and huge values: float32 keeps NaN, overflows to +-inf. */
+static void test_non_finite_float32(void **state)
+{
+    (void)state;
+    char *tmp = make_tmpdir(), err[ERRLEN], path[4096];
+    sl_output o;
     sl_particles pt, back;
-    make_particles(&pt, 3, 0);
-    assert_int_equal(sl_output_write_snapshot(&o, &pt, 1.5, 7, "empty", 0, err, sizeof err), 0);
-    path_in(path, sizeof path, tmp, "empty.h5");
+    make_particles(&pt, 2, 4);
+    pt.p[0] = NAN;
+    pt.p[1] = 1e300;
+    pt.p[2] = -1e300;
+    pt.rho[3] = INFINITY;
+    assert_int_equal(sl_output_open(&o, tmp, 2, 0, err, sizeof err), 0);
+    assert_int_equal(sl_output_write_snapshot(&o, &pt, 2.0, 3, "failed", 0, err, sizeof err), 0);
+    path_in(path, sizeof path, tmp, "failed.h5");
     assert_int_equal(sl_snapshot_read(path, &back, NULL, NULL, err, sizeof err), 0);
-    assert_int_equal(back.n, 0);
-    assert_int_equal(back.dim, 3);
+    assert_true(isnan(back.p[0]));
+    assert_true(isinf(back.p[1]) && back.p[1] > 0);
+    assert_true(isinf(back.p[2]) && back.p[2] < 0);
+    assert_true(isinf(back.rho[3]));
+    assert_true(back.p[3] == (double)(float)pt.p[3]);
     sl_particles_free(&back);
     sl_particles_free(&pt);
     sl_output_close(&o);
@@ -435,7 +486,8 @@ int main(void)
         cmocka_unit_test(test_roundtrip_2d_float64),
         cmocka_unit_test(test_roundtrip_3d_float32),
         cmocka_unit_test(test_roundtrip_3d_float64),
-        cmocka_unit_test(test_empty_snapshot),
+        cmocka_unit_test(test_tiny_snapshots),
+        cmocka_unit_test(test_non_finite_float32),
         cmocka_unit_test(test_prepare_dir_refuses_non_empty),
         cmocka_unit_test(test_prepare_dir_bad_paths),
         cmocka_unit_test(test_failed_write_keeps_earlier),

@@ -128,6 +128,34 @@ depend:
 .PHONY : depend
 
 # Convenience name for target.
+tests/CMakeFiles/test_bitequal.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/test_bitequal.dir/rule
+.PHONY : tests/CMakeFiles/test_bitequal.dir/rule
+
+# Convenience name for target.
+test_bitequal: tests/CMakeFiles/test_bitequal.dir/rule
+.PHONY : test_bitequal
+
+# fast build rule for target.
+test_bitequal/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_bitequal.dir/build.make tests/CMakeFiles/test_bitequal.dir/build
+.PHONY : test_bitequal/fast
+
+# Convenience name for target.
+tests/CMakeFiles/test_cli.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/test_cli.dir/rule
+.PHONY : tests/CMakeFiles/test_cli.dir/rule
+
+# Convenience name for target.
+test_cli: tests/CMakeFiles/test_cli.dir/rule
+.PHONY : test_cli
+
+# fast build rule for target.
+test_cli/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_cli.dir/build.make tests/CMakeFiles/test_cli.dir/build
+.PHONY : test_cli/fast
+
+# Convenience name for target.
 tests/CMakeFiles/test_kernels.dir/rule:
 	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/test_kernels.dir/rule
 .PHONY : tests/CMakeFiles/test_kernels.dir/rule
@@ -168,6 +196,54 @@ test_scene: tests/CMakeFiles/test_scene.dir/rule
 test_scene/fast:
 	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_scene.dir/build.make tests/CMakeFiles/test_scene.dir/build
 .PHONY : test_scene/fast
+
+test_bitequal.o: test_bitequal.c.o
+.PHONY : test_bitequal.o
+
+# target to build an object file
+test_bitequal.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_bitequal.dir/build.make tests/CMakeFiles/test_bitequal.dir/test_bitequal.c.o
+.PHONY : test_bitequal.c.o
+
+test_bitequal.i: test_bitequal.c.i
+.PHONY : test_bitequal.i
+
+# target to preprocess a source file
+test_bitequal.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_bitequal.dir/build.make tests/CMakeFiles/test_bitequal.dir/test_bitequal.c.i
+.PHONY : test_bitequal.c.i
+
+test_bitequal.s: test_bitequal.c.s
+.PHONY : test_bitequal.s
+
+# target to generate assembly for a file
+test_bitequal.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_bitequal.dir/build.make tests/CMakeFiles/test_bitequal.dir/test_bitequal.c.s
+.PHONY : test_bitequal.c.s
+
+test_cli.o: test_cli.c.o
+.PHONY : test_cli.o
+
+# target to build an object file
+test_cli.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_cli.dir/build.make tests/CMakeFiles/test_cli.dir/test_cli.c.o
+.PHONY : test_cli.c.o
+
+test_cli.i: test_cli.c.i
+.PHONY : test_cli.i
+
+# target to preprocess a source file
+test_cli.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_cli.dir/build.make tests/CMakeFiles/test_cli.dir/test_cli.c.i
+.PHONY : test_cli.c.i
+
+test_cli.s: test_cli.c.s
+.PHONY : test_cli.s
+
+# target to generate assembly for a file
+test_cli.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_cli.dir/build.make tests/CMakeFiles/test_cli.dir/test_cli.c.s
+.PHONY : test_cli.c.s
 
 test_kernels.o: test_kernels.c.o
 .PHONY : test_kernels.o
@@ -250,9 +326,17 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... test_bitequal"
+	@echo "... test_cli"
 	@echo "... test_kernels"
 	@echo "... test_output"
 	@echo "... test_scene"
+	@echo "... test_bitequal.o"
+	@echo "... test_bitequal.i"
+	@echo "... test_bitequal.s"
+	@echo "... test_cli.o"
+	@echo "... test_cli.i"
+	@echo "... test_cli.s"
 	@echo "... test_kernels.o"
 	@echo "... test_kernels.i"
 	@echo "... test_kernels.s"

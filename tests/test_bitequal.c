@@ -1,0 +1,211 @@
+/* test_bitequal.c: the C backend and OpenCL (PoCL here) give byte-identical results.
+ * Every stage kernel on random valid input, in several model flavours (2D/3D, both kernels,
+ * both viscosities, periodic axes, float32/float64); then 200 steps of every shipped scene;
+ * then two runs on the same backend. Skips (with the reason) when no OpenCL device exists. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include "test_util.h"
+#include "sluice/sim.h"
+
+static int have_cl;
+
+typedef struct pair { sl_model m; sl_backend *b[2]; } pair;
+
+static void fill_random_field(pair *p, sl_field f, double scale, double offset, uint64_t seed)
+{
+    size_t n = p->m.n, rs = p->m.float64 ? 8 : 4;
+    unsigned char *buf = malloc(n * rs);
+    uint64_t s = seed;
+    for (size_t i = 0; i < n; i++) {
+        double v = offset + scale * (tu_rand(&s) - 0.5);
+        if (rs == 8) ((double *)buf)[i] = v;
+        else ((float *)buf)[i] = (float)v;
+    }
+    char err[512];
+    for (int k = 0; k < 2; k++) assert_int_equal(p->b[k]->ops->write_field(p->b[k], f, buf, err, sizeof(err)), 0);
+    free(buf);
+}
+
+static void make_pair(pair *p, const sl_model *m, uint64_t seed)
+{
+    char err[2048];
+    sl_particles pt;
+    p->m = *m;
+    tu_random_particles(m, &pt, seed);
+    assert_int_equal(sl_backend_c_create(m, &p->b[0], err, sizeof(err)), 0);
+    if (sl_backend_opencl_create(m, -1, -1, &p->b[1], err, sizeof(err)) != 0) fail_msg("%s", err);
+    for (int k = 0; k < 2; k++) assert_int_equal(p->b[k]->ops->upload(p->b[k], &pt, err, sizeof(err)), 0);
+    sl_particles_free(&pt);
+    /* the stage inputs that upload does not set */
+    const sl_field f[] = {SL_F_VX0, SL_F_VY0, SL_F_VZ0, SL_F_RHO0, SL_F_AX, SL_F_AY, SL_F_AZ,
+                          SL_F_DRHO, SL_F_P, SL_F_DTP};
+    const double scale[] = {1, 1, 1, 20, 20, 20, 20, 200, 1e4, 1e-4};
+    const double offset[] = {0, 0, 0, 1000, 0, 0, 0, 0, 0, 1e-3};
+    for (int i = 0; i < 10; i++)
+        if (sl_field_present(m, f[i])) fill_random_field(p, f[i], scale[i], offset[i], seed + 11 * i);
+}
+
+static void free_pair(pair *p)
+{
+    for (int k = 0; k < 2; k++) p->b[k]->ops->destroy(p->b[k]);
+}
+
+static void assert_same_bytes(pair *p, const char *after)
+{
+    size_t n = p->m.n, rs = p->m.float64 ? 8 : 4;
+    unsigned char *a = malloc(n * rs), *b = malloc(n * rs);
+    char err[512];
+    for (int f = 0; f < SL_F_COUNT; f++) {
+        if (!sl_field_present(&p->m, (sl_field)f)) continue;
+        assert_int_equal(p->b[0]->ops->read_field(p->b[0], (sl_field)f, a, err, sizeof(err)), 0);
+        assert_int_equal(p->b[1]->ops->read_field(p->b[1], (sl_field)f, b, err, sizeof(err)), 0);
+        if (memcmp(a, b, n * rs) != 0) {
+            size_t i = 0;
+            while (memcmp(a + i * rs, b + i * rs, rs) == 0) i++;
+            fail_msg("after %s: field %s differs first at index %zu", after, sl_field_name((sl_field)f), i);
+        }
+    }
+    for (int u = 0; u < SL_U_COUNT; u++) {
+        assert_int_equal(p->b[0]->ops->read_ufield(p->b[0], (sl_ufield)u, (uint32_t *)a, err, sizeof(err)), 0);
+        assert_int_equal(p->b[1]->ops->read_ufield(p->b[1], (sl_ufield)u, (uint32_t *)b, err, sizeof(err)), 0);
+        if (memcmp(a, b, n * 4) != 0) fail_msg("after %s: %s differs", after, u ? "kind" : "id");
+    }
+    free(a);
+    free(b);
+}
+
+#define BOTH(call) for (int k_ = 0; k_ < 2; k_++) { sl_backend *b_ = p.b[k_]; \
+    assert_int_equal(b_->ops->call, 0); }
+
+static void check_flavour(const char *name, int dim, const int periodic[3], int kernel, int visc,
+                          int float64)
+{
+    if (!have_cl) skip();
+    double dp = dim == 2 ? 1.0 / 40 : 1.0 / 12;
+    size_t n = dim == 2 ? 1500 : 1800;
+    sl_model m = tu_model(dim, periodic, 1.0, dp, n, kernel, visc, float64);
+    pair p;
+    char err[512];
+    make_pair(&p, &m, 42 + (uint64_t)dim);
+    BOTH(sort(b_, err, sizeof(err)));
+    assert_same_bytes(&p, "sort");
+    BOTH(eos(b_, err, sizeof(err)));
+    assert_same_bytes(&p, "eos");
+    BOTH(forces(b_, err, sizeof(err)));
+    assert_same_bytes(&p, "forces");
+    double dt[2];
+    for (int k = 0; k < 2; k++) assert_int_equal(p.b[k]->ops->min_dtp(p.b[k], &dt[k], err, sizeof(err)), 0);
+    assert_true(dt[0] == dt[1] && dt[0] > 0);
+    BOTH(sym_predict(b_, 1e-3, err, sizeof(err)));
+    assert_same_bytes(&p, "sym_predict");
+    BOTH(sort(b_, err, sizeof(err)));
+    BOTH(forces(b_, err, sizeof(err)));
+    BOTH(sym_correct(b_, 1e-3, err, sizeof(err)));
+    assert_same_bytes(&p, "sym_correct");
+    BOTH(verlet(b_, 1e-3, 0, err, sizeof(err)));
+    assert_same_bytes(&p, "verlet");
+    BOTH(verlet(b_, 1e-3, 1, err, sizeof(err)));
+    assert_same_bytes(&p, "verlet (Euler step)");
+    sl_health h[2];
+    for (int k = 0; k < 2; k++) assert_int_equal(p.b[k]->ops->health(p.b[k], &h[k], err, sizeof(err)), 0);
+    assert_true(h[0].first_bad == h[1].first_bad && h[0].code == h[1].code &&
+                h[0].max_rho_dev == h[1].max_rho_dev);
+    uint32_t *c[2][3];
+    for (int k = 0; k < 2; k++) {
+        for (int j = 0; j < 3; j++) c[k][j] = calloc(n, 4);
+        assert_int_equal(p.b[k]->ops->count_neighbours(p.b[k], c[k][0], c[k][1], c[k][2], err, sizeof(err)), 0);
+    }
+    for (int j = 0; j < 3; j++) {
+        assert_memory_equal(c[0][j], c[1][j], n * 4);
+        free(c[0][j]);
+        free(c[1][j]);
+    }
+    printf("# %s: every stage byte-identical on C and OpenCL (%zu particles, dt %.6g s)\n", name, n, dt[0]);
+    free_pair(&p);
+}
+
+static void test_2d_wendland_artificial_f32(void **s) { check_flavour("2D Wendland artificial float32", 2, (int[3]){0, 0, 0}, 0, 0, 0); }
+static void test_2d_cubic_laminar_periodic_f32(void **s) { check_flavour("2D cubic laminar periodic-x float32", 2, (int[3]){1, 0, 0}, 1, 1, 0); }
+static void test_3d_cubic_laminar_periodic_f32(void **s) { check_flavour("3D cubic laminar periodic-xz float32", 3, (int[3]){1, 0, 1}, 1, 1, 0); }
+static void test_3d_wendland_artificial_f32(void **s) { check_flavour("3D Wendland artificial float32", 3, (int[3]){0, 0, 0}, 0, 0, 0); }
+static void test_2d_wendland_laminar_f64(void **s) { check_flavour("2D Wendland laminar periodic-xy float64", 2, (int[3]){1, 1, 0}, 0, 1, 1); }
+static void test_3d_wendland_artificial_f64(void **s) { check_flavour("3D Wendland artificial float64", 3, (int[3]){0, 0, 0}, 0, 0, 1); }
+
+/* ---- whole runs ---- */
+
+static void run_steps(const char *scene, int kind, long steps, sl_sim *s)
+{
+    char path[1024], err[2048];
+    sl_scene sc;
+    snprintf(path, sizeof(path), "%s/cases/%s", SL_TEST_SOURCE_DIR, scene);
+    if (sl_scene_load(path, NULL, 0, &sc, err, sizeof(err)) != 0) fail_msg("%s", err);
+    sl_backend_request req = {kind, -1, -1};
+    if (sl_sim_create(s, &sc, &req, err, sizeof(err)) != 0) fail_msg("%s", err);
+    for (long k = 0; k < steps; k++)
+        if (sl_sim_step(s, 0.0, err, sizeof(err)) != SL_STEP_OK) fail_msg("%s step %ld: %s", scene, k, err);
+}
+
+static void assert_same_runs(sl_sim *a, sl_sim *b, const char *what)
+{
+    pair p = {a->model, {a->b, b->b}};
+    assert_true(a->t == b->t && a->dt == b->dt && a->step == b->step);
+    assert_same_bytes(&p, what);
+}
+
+static void compare_scene(const char *scene, long steps)
+{
+    if (!have_cl) skip();
+    sl_sim c, cl;
+    run_steps(scene, SL_BACKEND_C, steps, &c);
+    run_steps(scene, SL_BACKEND_OPENCL, steps, &cl);
+    assert_same_runs(&c, &cl, scene);
+    printf("# %s: %ld steps, %zu particles, t = %.6g s: C and OpenCL byte-identical\n", scene,
+           steps, c.model.n, c.t);
+    sl_sim_destroy(&c);
+    sl_sim_destroy(&cl);
+}
+
+static void test_run_dam_break_2d(void **s) { compare_scene("dam_break_2d.yaml", 200); }
+static void test_run_dam_break_3d(void **s) { compare_scene("dam_break_3d.yaml", 200); }
+static void test_run_poiseuille_2d(void **s) { compare_scene("poiseuille_2d.yaml", 200); }
+static void test_run_hydrostatic_2d(void **s) { compare_scene("hydrostatic_2d.yaml", 200); }
+
+static void test_repeat_same_backend(void **state)
+{
+    for (int kind = SL_BACKEND_C; kind <= SL_BACKEND_OPENCL; kind++) {
+        if (kind == SL_BACKEND_OPENCL && !have_cl) {
+            printf("# OpenCL repeat skipped: no OpenCL device\n");
+            continue;
+        }
+        sl_sim a, b;
+        run_steps("dam_break_2d.yaml", kind, 200, &a);
+        run_steps("dam_break_2d.yaml", kind, 200, &b);
+        assert_same_runs(&a, &b, "a repeated run");
+        printf("# dam_break_2d on %s twice: byte-identical\n", a.b->name);
+        sl_sim_destroy(&a);
+        sl_sim_destroy(&b);
+    }
+}
+
+int main(void)
+{
+    have_cl = tu_have_opencl();
+    if (!have_cl) printf("# SKIP: the C-vs-OpenCL comparisons need an OpenCL device; none found\n");
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_2d_wendland_artificial_f32),
+        cmocka_unit_test(test_2d_cubic_laminar_periodic_f32),
+        cmocka_unit_test(test_3d_cubic_laminar_periodic_f32),
+        cmocka_unit_test(test_3d_wendland_artificial_f32),
+        cmocka_unit_test(test_2d_wendland_laminar_f64),
+        cmocka_unit_test(test_3d_wendland_artificial_f64),
+        cmocka_unit_test(test_run_dam_break_2d),
+        cmocka_unit_test(test_run_poiseuille_2d),
+        cmocka_unit_test(test_run_hydrostatic_2d),
+        cmocka_unit_test(test_run_dam_break_3d),
+        cmocka_unit_test(test_repeat_same_backend),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
