@@ -23,7 +23,6 @@
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <time.h>
 
 #include "sluice/output.h"
 #include "sluice/particles.h"
@@ -118,17 +117,16 @@ static result run_argv(const char *cwd, char *const argv[])
         close(fo);
         close(fe);
         if (cwd && chdir(cwd) != 0) _exit(126);
-        setenv("OMP_NUM_THREADS", "2", 0);
+        /* one thread: these runs are tiny, and a 2-thread OpenMP run on a loaded 2-core
+         * machine is ~10x slower (spinning threads), which made this file take 10-30 s */
+        setenv("OMP_NUM_THREADS", "1", 1);
         alarm(CHILD_TIMEOUT_S);
         execv(argv[0], argv);
         _exit(127);
     }
-    struct timespec t0, t1; clock_gettime(CLOCK_MONOTONIC, &t0);
     int st = 0;
     while (waitpid(pid, &st, 0) < 0)
         assert_int_equal(errno, EINTR);
-    clock_gettime(CLOCK_MONOTONIC, &t1);
-    fprintf(stderr, "TIMING %.3f %s %s\n", (t1.tv_sec-t0.tv_sec)+1e-9*(t1.tv_nsec-t0.tv_nsec), argv[1] ? argv[1] : "", argv[1]&&argv[2] ? argv[2] : "");
     result r;
     r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
     r.out = slurp(outp, NULL);

@@ -1,0 +1,156 @@
+/* test_validation.c: error norms against analytic solutions (shared/reference/validation.md).
+ *  - 2D Poiseuille start-up against the Morris, Fox & Zhu (1997) series at tau = 0.1 and 0.5,
+ *    at three resolutions (error must fall with dp);
+ *  - hydrostatic tank: pressure against rho0 g depth, and spurious velocities over a long run;
+ *  - 2D dam break: the shipped scene runs to its end time without a health-check failure. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include "test_util.h"
+#include "sluice/sim.h"
+
+static void load_case(const char *name, const char *const *ov, int nov, sl_scene *sc)
+{
+    char path[1024], err[2048];
+    snprintf(path, sizeof(path), "%s/cases/%s", SL_TEST_SOURCE_DIR, name);
+    if (sl_scene_load(path, ov, nov, sc, err, sizeof(err)) != 0) fail_msg("%s", err);
+}
+
+static void start(sl_sim *s, const sl_scene *sc)
+{
+    char err[2048];
+    sl_backend_request req = {SL_BACKEND_C, -1, -1};
+    if (sl_sim_create(s, sc, &req, err, sizeof(err)) != 0) fail_msg("%s", err);
+}
+
+/* steps until exactly t_target (the last dt is capped), then downloads */
+static void run_to(sl_sim *s, double t_target)
+{
+    char err[2048];
+    while (s->t < t_target * (1.0 - 1e-12)) {
+        int rc = sl_sim_step(s, t_target - s->t, err, sizeof(err));
+        if (rc != SL_STEP_OK) fail_msg("%s", err);
+    }
+    if (sl_sim_download(s, err, sizeof(err)) != 0) fail_msg("%s", err);
+}
+
+/* Morris et al. (1997) eq. for start-up channel flow, plates at y = 0 and y = L */
+static double morris_u(double y, double t, double F, double nu, double L)
+{
+    const double pi = 3.14159265358979323846;
+    double u = F / (2.0 * nu) * y * (L - y);
+    for (int n = 0; n < 400; n++) {
+        double k = 2.0 * n + 1.0;
+        u -= 4.0 * F * L * L / (nu * pi * pi * pi * k * k * k) * sin(k * pi * y / L) *
+             exp(-k * k * pi * pi * nu * t / (L * L));
+    }
+    return u;
+}
+
+static double poiseuille_l2(const sl_sim *s, double L)
+{
+    double num = 0.0, den = 0.0;
+    const sl_particles *p = &s->host;
+    for (size_t i = 0; i < p->n; i++) {
+        if (p->kind[i] != SL_KIND_FLUID) continue;
+        double ue = morris_u(p->y[i], s->t, s->scene.body_force[0], s->scene.nu, L);
+        num += (p->vx[i] - ue) * (p->vx[i] - ue);
+        den += ue * ue;
+    }
+    return sqrt(num / den);
+}
+
+static void test_poiseuille_morris(void **state)
+{
+    const double L = 1e-3, nu = 1e-6, times[2] = {0.1, 0.5};   /* tau = nu t / L^2 */
+    const int cells[3] = {10, 20, 40};
+    double err[3][2];
+    for (int r = 0; r < 3; r++) {
+        char dp[64];
+        snprintf(dp, sizeof(dp), "numerics.dp=%.10g", L / cells[r]);
+        const char *ov[] = {dp, "domain.min=[0,-0.0004]", "domain.max=[0.0008,0.0014]"};
+        sl_scene sc;
+        sl_sim s;
+        load_case("poiseuille_2d.yaml", ov, 3, &sc);
+        start(&s, &sc);
+        for (int k = 0; k < 2; k++) {
+            run_to(&s, times[k] * L * L / nu);
+            err[r][k] = poiseuille_l2(&s, L);
+        }
+        printf("# Poiseuille L/dp = %d (%zu particles, %ld steps): L2_rel(tau=0.1) = %.4f, "
+               "L2_rel(tau=0.5) = %.4f\n", cells[r], s.model.n, s.step, err[r][0], err[r][1]);
+        sl_sim_destroy(&s);
+    }
+    for (int k = 0; k < 2; k++) {
+        printf("# tau = %.1f: observed order %.2f (10->20), %.2f (20->40)\n", times[k],
+               log(err[0][k] / err[1][k]) / log(2.0), log(err[1][k] / err[2][k]) / log(2.0));
+        assert_true(err[1][k] < 0.20);          /* shipped resolution, DBC walls */
+        assert_true(err[2][k] < err[1][k] && err[1][k] < err[0][k]);
+    }
+}
+
+static void test_hydrostatic_tank(void **state)
+{
+    sl_scene sc;
+    sl_sim s;
+    load_case("hydrostatic_2d.yaml", NULL, 0, &sc);
+    start(&s, &sc);
+    const double g = 9.81, H = 0.5, rho0 = sc.rho0, ug = sqrt(g * H);
+    run_to(&s, sc.t_end);
+    const sl_particles *p = &s.host;
+    double top = -1e30, num = 0, den = 0, vmax = 0, pb = 0;
+    int nb = 0;
+    for (size_t i = 0; i < p->n; i++)
+        if (p->kind[i] == SL_KIND_FLUID && p->y[i] > top) top = p->y[i];
+    double surface = top + 0.5 * sc.dp;   /* measured surface: the column shortens under gravity */
+    for (size_t i = 0; i < p->n; i++) {
+        if (p->kind[i] != SL_KIND_FLUID) continue;
+        double pe = rho0 * g * (surface - p->y[i]);
+        num += (p->p[i] - pe) * (p->p[i] - pe);
+        den += pe * pe;
+        double v = sqrt(p->vx[i] * p->vx[i] + p->vy[i] * p->vy[i]);
+        if (v > vmax) vmax = v;
+        if (p->y[i] < sc.dp) { pb += p->p[i]; nb++; }
+    }
+    double l2 = sqrt(num / den);
+    double pb_err = fabs(pb / nb - rho0 * g * (surface - 0.5 * sc.dp)) / (rho0 * g * H);
+    printf("# hydrostatic, t sqrt(g/H) = %.1f (%ld steps): pressure L2_rel = %.4f, bottom-layer "
+           "pressure error = %.4f, max|u|/sqrt(gH) = %.2e, surface drop %.2e m\n",
+           s.t * sqrt(g / H), s.step, l2, pb_err, vmax / ug, H - surface);
+    assert_true(l2 < 0.05);
+    assert_true(pb_err < 0.03);
+    assert_true(vmax / ug < 0.02);
+    sl_sim_destroy(&s);
+}
+
+static void test_dam_break_to_end(void **state)
+{
+    sl_scene sc;
+    sl_sim s;
+    load_case("dam_break_2d.yaml", NULL, 0, &sc);
+    start(&s, &sc);
+    size_t nfluid = sl_particles_count_kind(&s.host, SL_KIND_FLUID);
+    run_to(&s, sc.t_end);
+    double front = 0;
+    for (size_t i = 0; i < s.host.n; i++)
+        if (s.host.kind[i] == SL_KIND_FLUID && s.host.x[i] > front) front = s.host.x[i];
+    printf("# dam break 2D: %ld steps to t = %.3f s, max |rho/rho0-1| = %.4f, fluid front at x = %.3f m\n",
+           s.step, s.t, s.max_rho_dev, front);
+    assert_true(s.t >= sc.t_end * (1 - 1e-12));
+    assert_int_equal(sl_particles_count_kind(&s.host, SL_KIND_FLUID), nfluid);
+    assert_true(front > 1.5);     /* the surge reached the far wall (at x = 1.6 m) */
+    assert_true(s.max_rho_dev < sc.rho_tol);
+    sl_sim_destroy(&s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_poiseuille_morris),
+        cmocka_unit_test(test_hydrostatic_tank),
+        cmocka_unit_test(test_dam_break_to_end),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
