@@ -180,14 +180,14 @@ static int cmd_check(cli *c)
     sl_sim s;
     char err[1024];
     if (load_scene(c, &sc) != 0) return 2;
-    sl_backend_request req = {SL_BACKEND_C, -1, -1};
-    if (sl_sim_create(&s, &sc, &req, err, sizeof(err)) != 0) {
+    /* the first dt is the same on every backend; the chosen one is built to prove it works */
+    if (sl_sim_create(&s, &sc, &c->run.backend, err, sizeof(err)) != 0) {
         fprintf(stderr, "%s\n", err);
         return 2;
     }
     int rc = sl_sim_step(&s, 0.0, err, sizeof(err));
     size_t nf = sl_particles_count_kind(&s.host, SL_KIND_FLUID);
-    printf("scene %s: OK\n", sc.path);
+    printf("scene %s: OK (backend %s: %s)\n", sc.path, s.b->name, s.b->device);
     printf("particles: %zu (%zu fluid, %zu fixed boundary), %dD, dp %.4g m, h %.4g m, cells %d x %d x %d\n",
            s.model.n, nf, s.model.n - nf, s.model.dim, sc.dp, s.model.h, s.model.ncell[0],
            s.model.ncell[1], s.model.ncell[2]);

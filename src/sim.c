@@ -76,12 +76,16 @@ static int describe_failure(sl_sim *s, char *err, size_t errlen)
     }
     size_t i = (size_t)s->health.first_bad;
     const sl_particles *p = &s->host;
+    char limit[64] = "";
+    if (s->health.code == SL_HEALTH_DENSITY)
+        snprintf(limit, sizeof(limit), ", |rho/rho0 - 1| = %.3g > %.3g", fabs(p->rho[i] / s->model.rho0 - 1.0),
+                 s->model.rho_tol);
     snprintf(err, errlen,
              "step %ld (t = %.6g s): particle id %u (%s) at (%.6g, %.6g, %.6g) m: %s "
-             "(v = (%.4g, %.4g, %.4g) m/s, rho = %.6g kg/m^3, limit %.3g)",
+             "(v = (%.4g, %.4g, %.4g) m/s, rho = %.6g kg/m^3%s)",
              s->step, s->t, p->id[i], p->kind[i] == SL_KIND_FLUID ? "fluid" : "boundary",
              p->x[i], p->y[i], p->z[i], health_reason(s->health.code), p->vx[i], p->vy[i],
-             p->vz[i], p->rho[i], s->model.rho_tol);
+             p->vz[i], p->rho[i], limit);
     return SL_STEP_UNHEALTHY;
 }
 

@@ -8,5 +8,7 @@ foreach(src ${SL_TEST_SOURCES})
   target_compile_definitions(${name} PRIVATE
     SL_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SL_TEST_BINARY="$<TARGET_FILE:sluice>")
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 1200 SKIP_RETURN_CODE 77)
+  # passive OpenMP waits: spinning threads starve each other on a shared 2-core machine
+  set_tests_properties(${name} PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endforeach()

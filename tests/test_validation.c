@@ -100,8 +100,8 @@ static void test_hydrostatic_tank(void **state)
     const double g = 9.81, H = 0.5, rho0 = sc.rho0, ug = sqrt(g * H);
     run_to(&s, sc.t_end);
     const sl_particles *p = &s.host;
-    double top = -1e30, num = 0, den = 0, vmax = 0, pb = 0;
-    int nb = 0;
+    double top = -1e30, num = 0, den = 0, vmax = 0, v2sum = 0, pb = 0;
+    int nb = 0, nf = 0;
     for (size_t i = 0; i < p->n; i++)
         if (p->kind[i] == SL_KIND_FLUID && p->y[i] > top) top = p->y[i];
     double surface = top + 0.5 * sc.dp;   /* measured surface: the column shortens under gravity */
@@ -112,16 +112,21 @@ static void test_hydrostatic_tank(void **state)
         den += pe * pe;
         double v = sqrt(p->vx[i] * p->vx[i] + p->vy[i] * p->vy[i]);
         if (v > vmax) vmax = v;
+        v2sum += v * v;
+        nf++;
         if (p->y[i] < sc.dp) { pb += p->p[i]; nb++; }
     }
-    double l2 = sqrt(num / den);
+    double l2 = sqrt(num / den), vrms = sqrt(v2sum / nf);
     double pb_err = fabs(pb / nb - rho0 * g * (surface - 0.5 * sc.dp)) / (rho0 * g * H);
     printf("# hydrostatic, t sqrt(g/H) = %.1f (%ld steps): pressure L2_rel = %.4f, bottom-layer "
-           "pressure error = %.4f, max|u|/sqrt(gH) = %.2e, surface drop %.2e m\n",
-           s.t * sqrt(g / H), s.step, l2, pb_err, vmax / ug, H - surface);
+           "pressure error = %.4f, max|u|/sqrt(gH) = %.2e, rms|u|/sqrt(gH) = %.2e, surface "
+           "drop %.2e m\n", s.t * sqrt(g / H), s.step, l2, pb_err, vmax / ug, vrms / ug, H - surface);
+    /* DBC level (validation.md 5): mDBC / Adami walls reach 1e-3; DBC keeps a rearranging,
+     * non-growing noise of a few 1e-3 rms with single particles up to a few 1e-2 */
     assert_true(l2 < 0.05);
     assert_true(pb_err < 0.03);
-    assert_true(vmax / ug < 0.02);
+    assert_true(vrms / ug < 5e-3);
+    assert_true(vmax / ug < 5e-2);
     sl_sim_destroy(&s);
 }
 

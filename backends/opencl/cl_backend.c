@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <math.h>
 #define CL_TARGET_OPENCL_VERSION 120
 #include <CL/cl.h>
 #include "sluice/backend.h"
@@ -386,13 +387,13 @@ static int cl_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
     cl_uint n = (cl_uint)s->n, nch = (cl_uint)s->nchunks, chunk = SL_CHUNK;
     karg a[] = {AU32(nch), AU32(n), AU32(chunk), AMEM(s->f[SL_F_DTP]), AMEM(s->chunk_real)};
     if (launch(s, K_MIN_CHUNK, nch, a, 5, err, errlen)) return -1;
-    double *v = malloc(nch * sizeof(double));
-    void *raw = malloc(nch * s->rs);
+    double *v = calloc(nch, sizeof(double));
+    void *raw = calloc(nch, s->rs);
     int rc = (!v || !raw) ? -1 : read_buf(s, s->chunk_real, nch * s->rs, raw, "min_chunk", err, errlen);
     if (rc == 0) {
         from_real(v, raw, nch, s->rs);
-        double m = v[0];
-        for (cl_uint c = 1; c < nch; c++) m = v[c] < m ? v[c] : m;
+        double m = INFINITY;
+        for (cl_uint c = 0; c < nch; c++) m = v[c] < m ? v[c] : m;
         *dt = m;
     }
     free(v);
@@ -578,9 +579,12 @@ static int pick_device(int platform, int device, cl_device_id *out, char *desc, 
         free(devs);
     }
     free(plats);
-    if (found < 0)
+    if (found < 0 && platform >= 0 && (cl_uint)platform >= nplat)
+        snprintf(err, errlen, "OpenCL: there is no platform %d (%u found; run 'sluice devices')",
+                 platform, nplat);
+    else if (found < 0)
         snprintf(err, errlen, "OpenCL: no device %d on platform %d (run 'sluice devices' to list them)",
-                 device, platform);
+                 device < 0 ? 0 : device, platform < 0 ? 0 : platform);
     return found;
 }
 
