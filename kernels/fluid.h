@@ -45,7 +45,7 @@ static INLINE void k_eos(uint i, CONST sl_params *P, GLOBAL const REAL *rho, GLO
 static INLINE REAL sl_hydrostatic_drho(CONST sl_params *P, REAL dx, REAL dy, REAL dz)
 {
     REAL ph = -P->rho0 * (P->gravity[0] * dx + P->gravity[1] * dy + P->gravity[2] * dz);
-    return P->rho0 * (sl_root7(R(1.0) + ph / P->tait_b) - R(1.0));
+    return P->rho0 * sl_root7m1(ph / P->tait_b);
 }
 
 /* All interactions of particle a: density rate, acceleration (fluid only; gravity and body

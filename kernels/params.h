@@ -17,6 +17,7 @@ typedef struct sl_params {
     REAL support;      /* kernel support radius 2h [m] */
     REAL support2;     /* (2h)^2 [m^2] */
     REAL kernel_norm;  /* alpha_D of the kernel [1/m^dim] */
+    REAL grad_norm;    /* alpha_D / h^2, the scale of F = W'/r [1/m^(dim+2)] */
     REAL eta2;         /* 0.01 h^2 [m^2] */
     REAL lo[3];        /* domain lower corner [m] */
     REAL len[3];       /* domain lengths [m] */

@@ -42,14 +42,13 @@ static INLINE REAL sl_kernel_w(CONST sl_params *P, REAL q)
 static INLINE REAL sl_kernel_f(CONST sl_params *P, REAL q)
 {
     if (q >= R(2.0)) return R(0.0);
-    REAL inv_h2 = R(1.0) / (P->h * P->h);
     if (CFG(kernel_kind) == SL_KERNEL_WENDLAND) {
         REAL a = R(1.0) - R(0.5) * q;
-        return P->kernel_norm * R(-5.0) * a * a * a * inv_h2;
+        return P->grad_norm * R(-5.0) * a * a * a;
     }
-    if (q <= R(1.0)) return P->kernel_norm * (R(-3.0) + R(2.25) * q) * inv_h2;
+    if (q <= R(1.0)) return P->grad_norm * (R(-3.0) + R(2.25) * q);
     REAL b = R(2.0) - q;
-    return P->kernel_norm * R(-0.75) * b * b * inv_h2 / q;
+    return P->grad_norm * R(-0.75) * b * b / q;
 }
 
 #endif

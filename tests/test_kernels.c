@@ -19,6 +19,7 @@ static sl_params kernel_params(int kind, int dim, double h)
     P.kernel_kind = kind;
     P.dim = dim;
     P.kernel_norm = sl_kernel_norm_host(kind, dim, h);
+    P.grad_norm = P.kernel_norm / (h * h);
     return P;
 }
 
@@ -107,6 +108,14 @@ static void test_exp_and_root7(void **state)
     }
     printf("# sl_root7 (double): worst relative error %.2e\n", worst);
     assert_true(worst < 1e-15);
+    worst = 0.0;
+    for (double x = -0.2; x <= 0.2; x += 1e-4) {
+        double ref = expm1(log1p(x) / 7.0);
+        double rel = fabs(sl_root7m1(x) - ref) / (fabs(ref) + 1e-300);
+        if (rel > worst) worst = rel;
+    }
+    printf("# sl_root7m1 (double): worst relative error %.2e\n", worst);
+    assert_true(worst < 5e-8);
     assert_true(sl_exp(-800.0) == 0.0);
 }
 

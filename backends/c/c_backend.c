@@ -16,11 +16,14 @@
 
 #define SL_CHUNK 256u
 
+/* below this many work-items a loop runs on one thread: a parallel region costs more */
+#define SL_PARALLEL_MIN 8192
+
 /* run BODY for every work-item i in [0, n) */
 #define SL_LOOP(n, BODY)                                                  \
     do {                                                                  \
         long n_ = (long)(n);                                              \
-        _Pragma("omp parallel for schedule(static)")                      \
+        _Pragma("omp parallel for schedule(static) if(n_ >= SL_PARALLEL_MIN)") \
         for (long ii_ = 0; ii_ < n_; ii_++) {                             \
             uint i = (uint)ii_;                                           \
             BODY;                                                         \
@@ -35,6 +38,7 @@ size_t SL_CNAME(sl_params_fill)(const sl_model *m, void *blob)
     P.support = (REAL)m->support;
     P.support2 = (REAL)(m->support * m->support);
     P.kernel_norm = (REAL)m->kernel_norm;
+    P.grad_norm = (REAL)(m->kernel_norm / (m->h * m->h));
     P.eta2 = (REAL)m->eta2;
     for (int a = 0; a < 3; a++) {
         P.lo[a] = (REAL)m->lo[a];
