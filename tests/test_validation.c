@@ -91,40 +91,68 @@ static void test_poiseuille_morris(void **state)
     }
 }
 
+/* sum_b V_b (-F_ab) x_ab^2 over a regular lattice around a node: the factor by which the SPH
+ * pressure gradient of a linear field falls short at this h/dp (1 in the continuum limit) */
+static double lattice_first_moment(const sl_sim *s)
+{
+    sl_params P;
+    memset(&P, 0, sizeof(P));
+    P.h = (float)s->model.h;
+    P.kernel_kind = s->model.kernel;
+    P.dim = s->model.dim;
+    P.grad_norm = (float)(s->model.kernel_norm / (s->model.h * s->model.h));
+    double dp = s->scene.dp, m1 = 0.0;
+    for (int j = -4; j <= 4; j++)
+        for (int i = -4; i <= 4; i++) {
+            double x = i * dp, y = j * dp, q = sqrt(x * x + y * y) / s->model.h;
+            if (i || j) m1 += -sl_kernel_f(&P, (float)q) * x * x * dp * dp;
+        }
+    return m1;
+}
+
 static void test_hydrostatic_tank(void **state)
 {
     sl_scene sc;
     sl_sim s;
     load_case("hydrostatic_2d.yaml", NULL, 0, &sc);
     start(&s, &sc);
+    /* water depth from the mass (the fluid block): the weight above a particle does not depend
+     * on how much the column compressed */
     const double g = 9.81, H = 0.5, rho0 = sc.rho0, ug = sqrt(g * H);
     run_to(&s, sc.t_end);
     const sl_particles *p = &s.host;
-    double top = -1e30, num = 0, den = 0, vmax = 0, v2sum = 0, pb = 0;
-    int nb = 0, nf = 0;
-    for (size_t i = 0; i < p->n; i++)
-        if (p->kind[i] == SL_KIND_FLUID && p->y[i] > top) top = p->y[i];
-    double surface = top + 0.5 * sc.dp;   /* measured surface: the column shortens under gravity */
+    double num = 0, den = 0, vmax = 0, v2sum = 0, sy = 0, sp = 0, syy = 0, syp = 0;
+    int nf = 0, nfit = 0;
     for (size_t i = 0; i < p->n; i++) {
         if (p->kind[i] != SL_KIND_FLUID) continue;
-        double pe = rho0 * g * (surface - p->y[i]);
+        double pe = rho0 * g * (H - p->y[i]);
         num += (p->p[i] - pe) * (p->p[i] - pe);
         den += pe * pe;
         double v = sqrt(p->vx[i] * p->vx[i] + p->vy[i] * p->vy[i]);
         if (v > vmax) vmax = v;
         v2sum += v * v;
         nf++;
-        if (p->y[i] < sc.dp) { pb += p->p[i]; nb++; }
+        if (p->x[i] > 0.2 && p->x[i] < 0.8 && p->y[i] < H - 2.0 * s.model.support) {
+            sy += p->y[i]; sp += p->p[i]; syy += p->y[i] * p->y[i]; syp += p->y[i] * p->p[i];
+            nfit++;
+        }
     }
     double l2 = sqrt(num / den), vrms = sqrt(v2sum / nf);
-    double pb_err = fabs(pb / nb - rho0 * g * (surface - 0.5 * sc.dp)) / (rho0 * g * H);
-    printf("# hydrostatic, t sqrt(g/H) = %.1f (%ld steps): pressure L2_rel = %.4f, bottom-layer "
-           "pressure error = %.4f, max|u|/sqrt(gH) = %.2e, rms|u|/sqrt(gH) = %.2e, surface "
-           "drop %.2e m\n", s.t * sqrt(g / H), s.step, l2, pb_err, vmax / ug, vrms / ug, H - surface);
+    double slope = -(nfit * syp - sy * sp) / (nfit * syy - sy * sy) / (rho0 * g);
+    double m1 = lattice_first_moment(&s);
+    printf("# hydrostatic, t sqrt(g/H) = %.1f (%ld steps): pressure L2_rel = %.4f, dp/dy = %.4f "
+           "rho0 g (lattice moment %.4f: product %.4f), max|u|/sqrt(gH) = %.2e, "
+           "rms|u|/sqrt(gH) = %.2e\n", s.t * sqrt(g / H), s.step, l2, slope, m1, slope * m1,
+           vmax / ug, vrms / ug);
+    /* 5 % (validation.md 5: DBC pressures are the noisy ones; Adami / mDBC walls reach a few %).
+     * At h/dp = 1.3 the symmetric pressure gradient is short by the lattice moment m1, so the
+     * pressure needed to hold the column up is about 1/m1 = 2.7 % above rho0 g depth; that part
+     * does not shrink with dp at fixed h/dp (Quinlan et al. 2006). */
+    assert_true(l2 < 0.05);
+    assert_true(fabs(slope - 1.0) < 0.05);
+    assert_true(slope * m1 > 0.98 && slope * m1 < 1.05);
     /* DBC level (validation.md 5): mDBC / Adami walls reach 1e-3; DBC keeps a rearranging,
      * non-growing noise of a few 1e-3 rms with single particles up to a few 1e-2 */
-    assert_true(l2 < 0.05);
-    assert_true(pb_err < 0.03);
     assert_true(vrms / ug < 5e-3);
     assert_true(vmax / ug < 5e-2);
     sl_sim_destroy(&s);
