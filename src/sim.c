@@ -181,6 +181,9 @@ static void log_header(run_ctx *c, const sl_run_options *o)
            s->scene.path, s->model.n, sl_particles_count_kind(&s->host, SL_KIND_FLUID),
            s->model.dim, s->scene.dp, s->model.h);
     sl_log("backend %s: %s\n", s->b->name, s->b->device);
+    if (s->scene.integrator == SL_INTEG_VERLET && s->dt_visc < s->model.cfl * s->model.h / s->model.c0)
+        sl_log("warning: the viscous limit C h^2/nu sets dt; Verlet's leapfrog is unstable for such "
+               "viscosity-dominated flow (docs/physics.md): use numerics.integrator: symplectic\n");
 }
 
 static int fail_health(run_ctx *c, const char *why, char *err, size_t errlen)

@@ -93,6 +93,49 @@ static void test_poiseuille_morris(void **state)
 
 /* sum_b V_b (-F_ab) x_ab^2 over a regular lattice around a node: the factor by which the SPH
  * pressure gradient of a linear field falls short at this h/dp (1 in the continuum limit) */
+/* the other kernel on the shipped Poiseuille resolution */
+static void test_poiseuille_cubic_spline(void **state)
+{
+    const double L = 1e-3, nu = 1e-6;
+    const char *ov[] = {"numerics.kernel=cubic_spline"};
+    sl_scene sc;
+    sl_sim s;
+    load_case("poiseuille_2d.yaml", ov, 1, &sc);
+    start(&s, &sc);
+    run_to(&s, 0.5 * L * L / nu);
+    double e = poiseuille_l2(&s, L);
+    printf("# Poiseuille L/dp = 20, cubic spline: L2_rel(tau=0.5) = %.4f\n", e);
+    assert_true(e < 0.20);
+    sl_sim_destroy(&s);
+}
+
+/* Verlet (3.21-3.23) against symplectic on a Courant-limited flow: the dam-break surge front.
+ * (Verlet's leapfrog is unstable for viscosity-dominated flows such as Poiseuille at the
+ * viscous time-step limit: docs/physics.md.) */
+static double dam_break_front(const char *integrator, double t)
+{
+    const char *ov[] = {integrator};
+    sl_scene sc;
+    sl_sim s;
+    load_case("dam_break_2d.yaml", ov, 1, &sc);
+    start(&s, &sc);
+    run_to(&s, t);
+    double front = 0.0;
+    for (size_t i = 0; i < s.host.n; i++)
+        if (s.host.kind[i] == SL_KIND_FLUID && s.host.x[i] > front) front = s.host.x[i];
+    sl_sim_destroy(&s);
+    return front;
+}
+
+static void test_verlet_against_symplectic(void **state)
+{
+    double fs = dam_break_front("numerics.integrator=symplectic", 0.25);
+    double fv = dam_break_front("numerics.integrator=verlet", 0.25);
+    printf("# dam break front at t = 0.25 s: symplectic %.4f m, Verlet %.4f m\n", fs, fv);
+    assert_true(fs > 0.8);                      /* the surge has left the column (x = 0.4 m) */
+    assert_true(fabs(fv - fs) < 0.02 * fs);
+}
+
 static double lattice_first_moment(const sl_sim *s)
 {
     sl_params P;
@@ -182,6 +225,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_poiseuille_morris),
+        cmocka_unit_test(test_poiseuille_cubic_spline),
+        cmocka_unit_test(test_verlet_against_symplectic),
         cmocka_unit_test(test_hydrostatic_tank),
         cmocka_unit_test(test_dam_break_to_end),
     };
