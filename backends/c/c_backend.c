@@ -16,19 +16,24 @@
 
 #define SL_CHUNK 256u
 
-/* below this many work-items a loop runs on one thread: a parallel region costs more */
-#define SL_PARALLEL_MIN 8192
+/* Below these many work-items a loop runs on one thread, where a parallel region would cost
+ * more than it saves: light kernels (a few loads and stores per item) and heavy ones (a
+ * neighbour loop per item). */
+#define SL_PARALLEL_MIN_LIGHT 8192
+#define SL_PARALLEL_MIN_HEAVY 256
 
 /* run BODY for every work-item i in [0, n) */
-#define SL_LOOP(n, BODY)                                                  \
+#define SL_LOOP_IF(n, MIN, BODY)                                          \
     do {                                                                  \
         long n_ = (long)(n);                                              \
-        _Pragma("omp parallel for schedule(static) if(n_ >= SL_PARALLEL_MIN)") \
+        _Pragma("omp parallel for schedule(static) if(n_ >= min_)")       \
         for (long ii_ = 0; ii_ < n_; ii_++) {                             \
             uint i = (uint)ii_;                                           \
             BODY;                                                         \
         }                                                                 \
     } while (0)
+#define SL_LOOP(n, BODY) do { const long min_ = SL_PARALLEL_MIN_LIGHT; SL_LOOP_IF(n, min_, BODY); } while (0)
+#define SL_LOOP_HEAVY(n, BODY) do { const long min_ = SL_PARALLEL_MIN_HEAVY; SL_LOOP_IF(n, min_, BODY); } while (0)
 
 size_t SL_CNAME(sl_params_fill)(const sl_model *m, void *blob)
 {
@@ -188,7 +193,7 @@ static int c_forces(sl_backend *b, char *err, size_t errlen)
     cstate *s = S(b);
     const sl_params *P = &s->P;
     REAL **f = s->f;
-    SL_LOOP(s->n, k_fluid_forces(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
+    SL_LOOP_HEAVY(s->n, k_fluid_forces(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
                                  f[SL_F_VZ], f[SL_F_RHO], f[SL_F_P], s->u[SL_U_KIND], s->cbeg,
                                  s->cend, f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO],
                                  f[SL_F_DTP]));
@@ -200,7 +205,7 @@ static int c_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
     cstate *s = S(b);
     uint n = (uint)s->n, nch = (uint)s->nchunks;
     REAL *v = s->f[SL_F_DTP], *out = s->chunk_real;
-    SL_LOOP(nch, k_min_chunk(i, n, SL_CHUNK, v, out));
+    SL_LOOP_HEAVY(nch, k_min_chunk(i, n, SL_CHUNK, v, out));
     REAL m = out[0];
     for (uint c = 1; c < nch; c++) m = sl_min(m, out[c]);
     *dt = (double)m;
@@ -251,7 +256,7 @@ static int c_health(sl_backend *b, sl_health *h, char *err, size_t errlen)
     uint n = (uint)s->n, nch = (uint)s->nchunks;
     sl_i32 *first = s->chunk_first, *code = s->chunk_code;
     REAL *dev = s->chunk_real;
-    SL_LOOP(nch, k_health_chunk(i, P, n, SL_CHUNK, s->u[SL_U_KIND], f[SL_F_X], f[SL_F_Y],
+    SL_LOOP_HEAVY(nch, k_health_chunk(i, P, n, SL_CHUNK, s->u[SL_U_KIND], f[SL_F_X], f[SL_F_Y],
                                 f[SL_F_Z], f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ], f[SL_F_RHO],
                                 first, code, dev));
     h->first_bad = -1;
@@ -291,7 +296,7 @@ static int c_count_neighbours(sl_backend *b, uint32_t *count, uint32_t *idsum, u
     cstate *s = S(b);
     const sl_params *P = &s->P;
     REAL **f = s->f;
-    SL_LOOP(s->n, k_count_neighbours(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], s->u[SL_U_ID],
+    SL_LOOP_HEAVY(s->n, k_count_neighbours(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], s->u[SL_U_ID],
                                      s->cbeg, s->cend, count, idsum, idsq));
     return 0;
 }
