@@ -5,7 +5,12 @@
 #ifndef SL_PORTABLE_H
 #define SL_PORTABLE_H
 
-#ifdef __OPENCL_VERSION__
+/* OpenCL C compilers define __OPENCL_C_VERSION__ (and drivers __OPENCL_VERSION__) */
+#if defined(__OPENCL_C_VERSION__) || defined(__OPENCL_VERSION__)
+#define SL_OPENCL_C 1
+#endif
+
+#ifdef SL_OPENCL_C
 #pragma OPENCL FP_CONTRACT OFF
 #ifdef SL_DOUBLE
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
@@ -42,7 +47,7 @@ typedef double REAL;
 typedef float REAL;
 /* literal in working precision: write R(0.5), never R(1) (the suffix is pasted on) */
 #define R(x) (x##f)
-#ifdef __OPENCL_VERSION__
+#ifdef SL_OPENCL_C
 #define sl_sqrt(x) sqrt(x)
 #define sl_fabs(x) fabs(x)
 #else

@@ -13,7 +13,7 @@
 #define SL_SPH_KERNEL_H
 #include "params.h"
 
-#ifndef __OPENCL_VERSION__
+#ifndef SL_OPENCL_C
 /* alpha_D for the host (double precision); kernels read it from the parameter block */
 static INLINE double sl_kernel_norm_host(int kind, int dim, double h)
 {
