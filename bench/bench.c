@@ -56,7 +56,7 @@ static int bench_backend(const sl_scene *sc, int kind, int steps, FILE *csv)
                      median(ts + 3 * steps, steps)};
     double n = (double)s.model.n;
     /* symplectic step = 2 x (sort + interaction) + predictor + corrector + health */
-    printf("%-8s %-44.44s n=%-8.0f sort %8.3f ms  interact %8.3f ms  integrate %7.3f ms  step %8.3f ms\n",
+    printf("%-8s %-60.60s n=%-8.0f sort %8.3f ms  interact %8.3f ms  integrate %7.3f ms  step %8.3f ms\n",
            b->name, b->device, n, 1e3 * t.sort, 1e3 * t.inter, 1e3 * t.integ, 1e3 * t.step);
     printf("         particle-steps/s %.3e   interactions/s %.3e (%.1f neighbours per particle)\n",
            n / t.step, 2.0 * pairs / t.step, pairs / n);

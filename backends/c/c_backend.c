@@ -151,17 +151,51 @@ static int c_read_ufield(sl_backend *b, sl_ufield f, uint32_t *dst, char *err, s
 static void swap_real(REAL **a, REAL **b) { REAL *t = *a; *a = *b; *b = t; }
 static void swap_u32(sl_u32 **a, sl_u32 **b) { sl_u32 *t = *a; *a = *b; *b = t; }
 
+/* The order (cell, id) is unique, so any correct sort reproduces the bitonic network that the
+ * OpenCL backend runs (kernels/cells.h); on a CPU a counting sort by cell followed by an
+ * insertion sort by id inside each cell (a dozen particles) is much cheaper. Fills perm and the
+ * cell tables; empty cells get begin = end = 0 as on the other backends. */
+static void sort_cells_then_ids(cstate *s)
+{
+    const sl_u64 *key = s->key;
+    sl_u32 *perm = s->perm, *cbeg = s->cbeg, *cend = s->cend;
+    size_t n = s->n, nc = s->ncells;
+    memset(cbeg, 0, nc * sizeof(*cbeg));
+    for (size_t i = 0; i < n; i++) cbeg[key[i] >> 32]++;
+    sl_u32 off = 0;
+    for (size_t c = 0; c < nc; c++) {
+        cend[c] = off;
+        off += cbeg[c];
+    }
+    for (size_t i = 0; i < n; i++) perm[cend[key[i] >> 32]++] = (sl_u32)i;
+    for (size_t c = 0; c < nc; c++) {
+        if (cbeg[c] == 0) {
+            cend[c] = 0;
+            continue;
+        }
+        cbeg[c] = cend[c] - cbeg[c];
+        for (sl_u32 j = cbeg[c] + 1; j < cend[c]; j++) {
+            sl_u32 p = perm[j], k = j;
+            sl_u64 kp = key[p];
+            while (k > cbeg[c] && key[perm[k - 1]] > kp) {
+                perm[k] = perm[k - 1];
+                k--;
+            }
+            perm[k] = p;
+        }
+    }
+}
+
 static int c_sort(sl_backend *b, char *err, size_t errlen)
 {
     cstate *s = S(b);
     const sl_params *P = &s->P;
-    uint n = (uint)s->n, npad = (uint)s->npad;
+    uint n = (uint)s->n;
     REAL **f = s->f;
     sl_u64 *key = s->key;
     sl_u32 *perm = s->perm;
-    SL_LOOP(npad, k_cell_keys(i, P, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], s->u[SL_U_ID], key, perm));
-    for (uint k = 2; k <= npad; k <<= 1)
-        for (uint j = k >> 1; j > 0; j >>= 1) SL_LOOP(npad, k_bitonic_pass(i, j, k, key, perm));
+    SL_LOOP(n, k_cell_keys(i, P, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], s->u[SL_U_ID], key, perm));
+    sort_cells_then_ids(s);
     for (int a = 0; a < SL_F_SORTED_COUNT; a++) {
         if (!f[a]) continue;
         REAL *src = f[a], *dst = s->tmp;
@@ -173,9 +207,6 @@ static int c_sort(sl_backend *b, char *err, size_t errlen)
         SL_LOOP(n, k_gather_u32(i, perm, src, dst));
         swap_u32(&s->u[a], &s->utmp);
     }
-    sl_u32 *cbeg = s->cbeg, *cend = s->cend;
-    SL_LOOP(s->ncells, k_cell_clear(i, cbeg, cend));
-    SL_LOOP(n, k_cell_bounds(i, n, key, cbeg, cend));
     return 0;
 }
 
@@ -361,8 +392,8 @@ int SL_CNAME(sl_backend_c_create)(const sl_model *m, sl_backend **out, char *err
     b->model = *m;
     b->real_size = sizeof(REAL);
     snprintf(b->name, sizeof(b->name), "c");
-    snprintf(b->device, sizeof(b->device), "host CPU, C loops, %s, %d OpenMP threads",
-             sizeof(REAL) == 8 ? "float64" : "float32", sl_openmp_threads());
+    snprintf(b->device, sizeof(b->device), "%s, C loops, %s, %d OpenMP threads",
+             sl_host_cpu_name(), sizeof(REAL) == 8 ? "float64" : "float32", sl_openmp_threads());
     SL_CNAME(sl_params_fill)(m, &s->P);
     s->n = m->n;
     s->npad = 1;

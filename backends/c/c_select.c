@@ -21,6 +21,27 @@ int sl_openmp_threads(void)
 #endif
 }
 
+/* the CPU model from /proc/cpuinfo (Linux), for logs and bench rows */
+const char *sl_host_cpu_name(void)
+{
+    static char name[128];
+    if (name[0]) return name;
+    snprintf(name, sizeof(name), "unknown CPU");
+    FILE *f = fopen("/proc/cpuinfo", "r");
+    if (!f) return name;
+    char line[256];
+    while (fgets(line, sizeof(line), f)) {
+        char *colon = strchr(line, ':');
+        if (strncmp(line, "model name", 10) == 0 && colon) {
+            snprintf(name, sizeof(name), "%s", colon + 2);
+            name[strcspn(name, "\n")] = 0;
+            break;
+        }
+    }
+    fclose(f);
+    return name;
+}
+
 int sl_backend_c_create(const sl_model *m, sl_backend **out, char *err, size_t errlen)
 {
     return m->float64 ? sl_backend_c_create_f64(m, out, err, errlen)

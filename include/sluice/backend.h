@@ -77,6 +77,7 @@ int sl_backend_opencl_create(const sl_model *m, int platform, int device, sl_bac
 int sl_opencl_list_devices(void);
 int sl_field_present(const sl_model *m, sl_field f);
 int sl_openmp_threads(void);
+const char *sl_host_cpu_name(void);
 const char *sl_field_name(sl_field f);
 
 #endif
