@@ -243,15 +243,18 @@ static int c_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
     return 0;
 }
 
+/* the arguments every integration kernel body takes after dt, in kernels/integrate.h order */
+#define SL_INTEGRATION_FIELDS(s, f)                                                             \
+    (s)->u[SL_U_KIND], f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ],     \
+        f[SL_F_RHO], f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_VX0], f[SL_F_VY0], \
+        f[SL_F_VZ0], f[SL_F_RHO0]
+
 static int c_sym_predict(sl_backend *b, double dt, char *err, size_t errlen)
 {
     cstate *s = S(b);
     const sl_params *P = &s->P;
     REAL **f = s->f, rdt = (REAL)dt;
-    SL_LOOP(s->n, k_sym_predict(i, P, rdt, s->u[SL_U_KIND], f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
-                                f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ], f[SL_F_RHO], f[SL_F_AX],
-                                f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_VX0], f[SL_F_VY0],
-                                f[SL_F_VZ0], f[SL_F_RHO0]));
+    SL_LOOP(s->n, k_sym_predict(i, P, rdt, SL_INTEGRATION_FIELDS(s, f)));
     return 0;
 }
 
@@ -260,10 +263,7 @@ static int c_sym_correct(sl_backend *b, double dt, char *err, size_t errlen)
     cstate *s = S(b);
     const sl_params *P = &s->P;
     REAL **f = s->f, rdt = (REAL)dt;
-    SL_LOOP(s->n, k_sym_correct(i, P, rdt, s->u[SL_U_KIND], f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
-                                f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ], f[SL_F_RHO], f[SL_F_AX],
-                                f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_VX0], f[SL_F_VY0],
-                                f[SL_F_VZ0], f[SL_F_RHO0]));
+    SL_LOOP(s->n, k_sym_correct(i, P, rdt, SL_INTEGRATION_FIELDS(s, f)));
     return 0;
 }
 
@@ -272,10 +272,7 @@ static int c_verlet(sl_backend *b, double dt, int euler, char *err, size_t errle
     cstate *s = S(b);
     const sl_params *P = &s->P;
     REAL **f = s->f, rdt = (REAL)dt;
-    SL_LOOP(s->n, k_verlet(i, P, rdt, euler, s->u[SL_U_KIND], f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
-                           f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ], f[SL_F_RHO], f[SL_F_AX], f[SL_F_AY],
-                           f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_VX0], f[SL_F_VY0], f[SL_F_VZ0],
-                           f[SL_F_RHO0]));
+    SL_LOOP(s->n, k_verlet(i, P, rdt, euler, SL_INTEGRATION_FIELDS(s, f)));
     return 0;
 }
 
