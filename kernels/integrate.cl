@@ -6,22 +6,22 @@
     GLOBAL const REAL *ax, GLOBAL const REAL *ay, GLOBAL const REAL *az, GLOBAL const REAL *drho
 
 __kernel void sym_predict(CONST sl_params *P, uint n, REAL dt, SL_STATE_ARGS,
-                          GLOBAL REAL *vx0, GLOBAL REAL *vy0, GLOBAL REAL *vz0, GLOBAL REAL *rho0)
+                          GLOBAL REAL *vx0, GLOBAL REAL *vy0, GLOBAL REAL *vz0, GLOBAL REAL *rho_n)
 {
     uint i = get_global_id(0);
     if (i < n)
         k_sym_predict(i, P, dt, kind, x, y, z, vx, vy, vz, rho, ax, ay, az, drho,
-                      vx0, vy0, vz0, rho0);
+                      vx0, vy0, vz0, rho_n);
 }
 
 __kernel void sym_correct(CONST sl_params *P, uint n, REAL dt, SL_STATE_ARGS,
                           GLOBAL const REAL *vx0, GLOBAL const REAL *vy0, GLOBAL const REAL *vz0,
-                          GLOBAL const REAL *rho0)
+                          GLOBAL const REAL *rho_n)
 {
     uint i = get_global_id(0);
     if (i < n)
         k_sym_correct(i, P, dt, kind, x, y, z, vx, vy, vz, rho, ax, ay, az, drho,
-                      vx0, vy0, vz0, rho0);
+                      vx0, vy0, vz0, rho_n);
 }
 
 __kernel void verlet(CONST sl_params *P, uint n, REAL dt, int euler, SL_STATE_ARGS,

@@ -39,12 +39,12 @@ static INLINE void k_sym_predict(uint i, CONST sl_params *P, REAL dt,
                                  GLOBAL const REAL *ax, GLOBAL const REAL *ay, GLOBAL const REAL *az,
                                  GLOBAL const REAL *drho,
                                  GLOBAL REAL *vx0, GLOBAL REAL *vy0, GLOBAL REAL *vz0,
-                                 GLOBAL REAL *rho0)
+                                 GLOBAL REAL *rho_n)
 {
     const int three = CFG(dim) == 3;
     const REAL hdt = R(0.5) * dt;
     REAL r = rho[i];
-    rho0[i] = r;
+    rho_n[i] = r;
     r = r + hdt * drho[i];
     if (kind[i] != SL_KIND_FLUID) {
         rho[i] = sl_wall_density(P, r);
@@ -70,11 +70,11 @@ static INLINE void k_sym_correct(uint i, CONST sl_params *P, REAL dt,
                                  GLOBAL const REAL *ax, GLOBAL const REAL *ay, GLOBAL const REAL *az,
                                  GLOBAL const REAL *drho,
                                  GLOBAL const REAL *vx0, GLOBAL const REAL *vy0,
-                                 GLOBAL const REAL *vz0, GLOBAL const REAL *rho0)
+                                 GLOBAL const REAL *vz0, GLOBAL const REAL *rho_n)
 {
     const int three = CFG(dim) == 3;
     const REAL e = -(drho[i] / rho[i]) * dt;
-    const REAL r = rho0[i] * (R(2.0) - e) / (R(2.0) + e);
+    const REAL r = rho_n[i] * (R(2.0) - e) / (R(2.0) + e);
     if (kind[i] != SL_KIND_FLUID) {
         rho[i] = sl_wall_density(P, r);
         return;

@@ -6,11 +6,13 @@
 #define SL_REDUCE_H
 #include "params.h"
 
+/* minimum of a chunk; a NaN anywhere makes the result NaN (so a broken dt limit is seen) */
 static INLINE void k_min_chunk(uint i, uint n, uint chunk, GLOBAL const REAL *v, GLOBAL REAL *out)
 {
     uint b = i * chunk, e = sl_min(n, b + chunk);
     REAL m = v[b];
-    for (uint j = b + 1; j < e; j++) m = sl_min(m, v[j]);
+    for (uint j = b + 1; j < e; j++)
+        if (m == m && !(v[j] >= m)) m = v[j];
     out[i] = m;
 }
 

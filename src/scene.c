@@ -883,6 +883,70 @@ static int check_channel(const ctx *c, const sl_scene *s, const sl_piece *p, con
     return 0;
 }
 
+/* the fluid a piece fills: a fluid block, or the gap of a filled channel */
+static int fluid_extent(const sl_piece *p, double lo[3], double hi[3])
+{
+    if (p->kind == SL_PIECE_BOX || (p->kind == SL_PIECE_CHANNEL && !p->fill)) return 0;
+    memcpy(lo, p->lo, 3 * sizeof(double));
+    memcpy(hi, p->hi, 3 * sizeof(double));
+    return 1;
+}
+
+/* do [lo, hi] and [qlo, qhi] share a positive volume (beyond a rounding slack)? */
+static int boxes_overlap(const double lo[3], const double hi[3], const double qlo[3],
+                         const double qhi[3], int dim, double slack)
+{
+    for (int a = 0; a < dim; a++) {
+        double l = lo[a] > qlo[a] ? lo[a] : qlo[a], h = hi[a] < qhi[a] ? hi[a] : qhi[a];
+        if (h - l <= slack) return 0;
+    }
+    return 1;
+}
+
+/* does the fluid [lo, hi] reach into the boundary particles of piece q? */
+static int fluid_hits_walls(const sl_scene *s, const double lo[3], const double hi[3],
+                            const sl_piece *q, double slack)
+{
+    double w = q->layers * s->dp, elo[3] = {0, 0, 0}, ehi[3] = {0, 0, 0};
+    if (q->kind == SL_PIECE_BOX) {
+        for (int a = 0; a < s->dim; a++) {
+            elo[a] = q->lo[a] - w;
+            ehi[a] = q->hi[a] + (q->open_top && a == s->dim - 1 ? 0.0 : w);
+        }
+        if (!boxes_overlap(lo, hi, elo, ehi, s->dim, slack)) return 0;
+        for (int a = 0; a < s->dim; a++)
+            if (lo[a] < q->lo[a] - slack || hi[a] > q->hi[a] + slack) return 1;
+        return 0;
+    }
+    if (q->kind != SL_PIECE_CHANNEL) return 0;
+    double blo[3] = {q->lo[0], q->lo[1] - w, 0}, bhi[3] = {q->hi[0], q->lo[1], 0};
+    double tlo[3] = {q->lo[0], q->hi[1], 0}, thi[3] = {q->hi[0], q->hi[1] + w, 0};
+    return boxes_overlap(lo, hi, blo, bhi, 2, slack) || boxes_overlap(lo, hi, tlo, thi, 2, slack);
+}
+
+/* fluid must not overlap walls or other fluid: coincident particles double the mass */
+static int check_overlaps(const ctx *c, const sl_scene *s)
+{
+    char name[64], other[64];
+    double slack = 1e-9 * s->dp;
+    for (int i = 0; i < s->n_pieces; i++) {
+        double lo[3], hi[3], qlo[3], qhi[3];
+        if (!fluid_extent(&s->pieces[i], lo, hi)) continue;
+        piece_name(&s->pieces[i], i, name, sizeof name);
+        for (int j = 0; j < s->n_pieces; j++) {
+            if (j == i) continue;
+            const sl_piece *q = &s->pieces[j];
+            piece_name(q, j, other, sizeof other);
+            int clash = fluid_hits_walls(s, lo, hi, q, slack) ||
+                        (j > i && fluid_extent(q, qlo, qhi) && boxes_overlap(lo, hi, qlo, qhi, s->dim, slack));
+            if (clash)
+                return fail(c, s->pieces[i].line, name, "its fluid overlaps %s (pieces must not "
+                            "share space: particles would coincide)", other);
+        }
+    }
+    return 0;
+}
+
 static int check_pieces(const ctx *c, const sl_scene *s)
 {
     char name[64];
@@ -894,7 +958,7 @@ static int check_pieces(const ctx *c, const sl_scene *s)
                : check_channel(c, s, p, name);
         if (rc) return -1;
     }
-    return 0;
+    return check_overlaps(c, s);
 }
 
 /* Volume [m^dim] the piece fills with particles (a box: its wall shell). */

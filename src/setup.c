@@ -58,18 +58,9 @@ double sl_setup_viscous_dt(const sl_model *m)
     return m->viscous_dt_coef * m->h * m->h / m->nu0;
 }
 
-static int inside(const double r[3], const double lo[3], const double hi[3], int dim)
-{
-    for (int a = 0; a < dim; a++)
-        if (r[a] < lo[a] || r[a] > hi[a]) return 0;
-    return 1;
-}
-
-/* every lattice point of [lo, hi] (spacing dp, offset dp/2) that keep() accepts */
-typedef int (*keep_fn)(const double r[3], const sl_piece *p, int dim);
-
+/* every lattice point of [lo, hi] (spacing dp, offset dp/2) */
 static int fill_lattice(sl_particles *pt, const double lo[3], const double hi[3], double dp,
-                        int dim, const sl_piece *p, keep_fn keep, int32_t kind)
+                        int dim, int32_t kind)
 {
     long n[3] = {1, 1, 1};
     for (int a = 0; a < dim; a++) n[a] = lattice_count(hi[a] - lo[a], dp);
@@ -78,93 +69,179 @@ static int fill_lattice(sl_particles *pt, const double lo[3], const double hi[3]
             for (long i = 0; i < n[0]; i++) {
                 double r[3] = {lo[0] + (i + 0.5) * dp, lo[1] + (j + 0.5) * dp,
                                dim == 3 ? lo[2] + (k + 0.5) * dp : 0.0};
-                if (keep && !keep(r, p, dim)) continue;
                 if (sl_particles_push(pt, r, 0.0, kind) != 0) return -1;
             }
     return 0;
 }
 
-static int outside_interior(const double r[3], const sl_piece *p, int dim)
+/* lattice coordinates of a box along one axis: the interior points from the lower face, and
+ * the wall layers outward from each face, so that every wall keeps its layers whether or not
+ * the extent is a multiple of dp */
+typedef struct { double v[4096]; int n; } coord_list;
+
+static int axis_coords(coord_list *c, double lo, double hi, double dp, int layers, int low_layers,
+                       int interior, int high_layers)
 {
-    return !inside(r, p->lo, p->hi, dim);
+    c->n = 0;
+    long ni = lattice_count(hi - lo, dp);
+    long total = (low_layers ? layers : 0) + (interior ? ni : 0) + (high_layers ? layers : 0);
+    if (total > 4096) return -1;
+    for (int k = layers - 1; low_layers && k >= 0; k--) c->v[c->n++] = lo - (k + 0.5) * dp;
+    for (long i = 0; interior && i < ni; i++) c->v[c->n++] = lo + (i + 0.5) * dp;
+    for (int k = 0; high_layers && k < layers; k++) c->v[c->n++] = hi + (k + 0.5) * dp;
+    return 0;
 }
 
+/* The wall shell is split into slabs without overlap: a point belongs to the slab of the first
+ * axis along which it lies outside the interior. Slab (a, side): the layers of that side along
+ * a, interior points along earlier axes, interior and both layer sets along later axes. */
 static int add_box(sl_particles *pt, const sl_piece *p, double dp, int dim)
 {
-    double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
-    for (int a = 0; a < dim; a++) {
-        lo[a] = p->lo[a] - p->layers * dp;
-        hi[a] = p->hi[a] + p->layers * dp;
-    }
-    if (p->open_top) hi[dim - 1] = p->hi[dim - 1];
-    return fill_lattice(pt, lo, hi, dp, dim, p, outside_interior, SL_KIND_BOUNDARY);
+    static coord_list c[3];
+    int top = dim - 1;
+    for (int a = 0; a < dim; a++)
+        for (int side = 0; side < 2; side++) {
+            if (side == 1 && a == top && p->open_top) continue;
+            for (int b = 0; b < dim; b++) {
+                int lowl = 0, inner = 1, highl = 0;
+                if (b == a) { inner = 0; lowl = side == 0; highl = side == 1; }
+                else if (b > a) { lowl = 1; highl = !(b == top && p->open_top); }
+                if (axis_coords(&c[b], p->lo[b], p->hi[b], dp, p->layers, lowl, inner, highl) != 0)
+                    return -1;
+            }
+            int nz = dim == 3 ? c[2].n : 1;
+            for (int k = 0; k < nz; k++)
+                for (int j = 0; j < c[1].n; j++)
+                    for (int i = 0; i < c[0].n; i++) {
+                        double r[3] = {c[0].v[i], c[1].v[j], dim == 3 ? c[2].v[k] : 0.0};
+                        if (sl_particles_push(pt, r, 0.0, SL_KIND_BOUNDARY) != 0) return -1;
+                    }
+        }
+    return 0;
 }
 
 static int add_channel(sl_particles *pt, const sl_piece *p, double dp)
 {
     double lo[3] = {p->lo[0], p->lo[1] - p->layers * dp, 0};
     double hi[3] = {p->hi[0], p->lo[1], 0};
-    if (fill_lattice(pt, lo, hi, dp, 2, p, NULL, SL_KIND_BOUNDARY) != 0) return -1;
+    if (fill_lattice(pt, lo, hi, dp, 2, SL_KIND_BOUNDARY) != 0) return -1;
     lo[1] = p->hi[1];
     hi[1] = p->hi[1] + p->layers * dp;
-    if (fill_lattice(pt, lo, hi, dp, 2, p, NULL, SL_KIND_BOUNDARY) != 0) return -1;
+    if (fill_lattice(pt, lo, hi, dp, 2, SL_KIND_BOUNDARY) != 0) return -1;
     if (!p->fill) return 0;
     lo[1] = p->lo[1];
     hi[1] = p->hi[1];
-    return fill_lattice(pt, lo, hi, dp, 2, p, NULL, SL_KIND_FLUID);
+    return fill_lattice(pt, lo, hi, dp, 2, SL_KIND_FLUID);
 }
 
-/* hydrostatic Tait density under the highest fluid surface along gravity */
-static void hydrostatic_density(const sl_model *m, sl_particles *pt, double dp)
+/* a region filled with fluid and the particles it generated */
+typedef struct fluid_region { double lo[3], hi[3]; size_t first, last; } fluid_region;
+
+static double dot_up(const double up[3], double x, double y, double z)
+{
+    return x * up[0] + y * up[1] + z * up[2];
+}
+
+/* highest level (along -g) of a region's corners: its free surface */
+static double region_top(const fluid_region *r, const double up[3], int dim)
+{
+    double top = -INFINITY;
+    for (int c = 0; c < (1 << dim); c++) {
+        double v[3] = {0, 0, 0};
+        for (int a = 0; a < dim; a++) v[a] = (c >> a) & 1 ? r->hi[a] : r->lo[a];
+        double l = dot_up(up, v[0], v[1], v[2]);
+        if (l > top) top = l;
+    }
+    return top;
+}
+
+/* is the point under (or beside, within the support) the region, looking along gravity? */
+static int under_region(const fluid_region *r, const double up[3], const double x[3], int dim,
+                        double reach)
+{
+    for (int a = 0; a < dim; a++)
+        if (fabs(up[a]) < 0.5 && (x[a] < r->lo[a] - reach || x[a] > r->hi[a] + reach)) return 0;
+    return 1;
+}
+
+/* Hydrostatic Tait density: fluid below the surface of its own region, walls below the highest
+ * region above them (within 2h sideways); dry walls stay at rho0. Horizontal means the axes
+ * across gravity, exact when gravity lies along an axis. */
+static void hydrostatic_density(const sl_model *m, sl_particles *pt, const fluid_region *reg,
+                                int nreg)
 {
     double g = sqrt(m->gravity[0] * m->gravity[0] + m->gravity[1] * m->gravity[1] +
                     m->gravity[2] * m->gravity[2]);
     for (size_t i = 0; i < pt->n; i++) pt->rho[i] = m->rho0;
     if (g == 0.0) return;
     double up[3] = {-m->gravity[0] / g, -m->gravity[1] / g, -m->gravity[2] / g};
-    double surface = -INFINITY;
     for (size_t i = 0; i < pt->n; i++) {
-        if (pt->kind[i] != SL_KIND_FLUID) continue;
-        double level = pt->x[i] * up[0] + pt->y[i] * up[1] + pt->z[i] * up[2];
-        if (level > surface) surface = level;
-    }
-    if (surface == -INFINITY) return;
-    surface += 0.5 * dp;
-    for (size_t i = 0; i < pt->n; i++) {
-        double depth = surface - (pt->x[i] * up[0] + pt->y[i] * up[1] + pt->z[i] * up[2]);
+        double x[3] = {pt->x[i], pt->y[i], pt->z[i]}, surface = -INFINITY;
+        for (int k = 0; k < nreg; k++) {
+            int mine = i >= reg[k].first && i < reg[k].last;
+            if (pt->kind[i] == SL_KIND_FLUID ? !mine : !under_region(&reg[k], up, x, m->dim, m->support))
+                continue;
+            double top = region_top(&reg[k], up, m->dim);
+            if (top > surface) surface = top;
+        }
+        double depth = surface - dot_up(up, x[0], x[1], x[2]);
         if (depth > 0.0) pt->rho[i] = m->rho0 * pow(1.0 + m->rho0 * g * depth / m->tait_b, 1.0 / 7.0);
     }
 }
 
-int sl_setup_build(const sl_scene *sc, sl_model *m, sl_particles *pt, char *err, size_t errlen)
+static int check_cells(const sl_scene *sc, const sl_model *m, char *err, size_t errlen)
 {
-    derive_model(sc, m);
+    double cells = (double)m->ncell[0] * m->ncell[1] * m->ncell[2];
+    if (cells > 1.0e9) {
+        snprintf(err, errlen, "%s: domain: the cell grid would have %.3g cells of 2h = %g m "
+                 "(limit 1e9): shrink domain.min/max or coarsen numerics.dp", sc->path, cells,
+                 m->support);
+        return -1;
+    }
     for (int a = 0; a < sc->dim; a++)
         if (m->periodic[a] && m->ncell[a] < 3) {
             snprintf(err, errlen, "%s: domain: periodic axis %c holds %d cells of 2h, needs 3",
                      sc->path, "xyz"[a], m->ncell[a]);
             return -1;
         }
+    return 0;
+}
+
+int sl_setup_build(const sl_scene *sc, sl_model *m, sl_particles *pt, char *err, size_t errlen)
+{
+    fluid_region reg[SL_MAX_PIECES];
+    int nreg = 0;
+    derive_model(sc, m);
+    if (check_cells(sc, m, err, errlen) != 0) return -1;
     if (sl_particles_init(pt, sc->dim, 1024) != 0) goto oom;
     for (int k = 0; k < sc->n_pieces; k++) {
         const sl_piece *p = &sc->pieces[k];
+        size_t first = pt->n;
         int rc = 0;
         if (p->kind == SL_PIECE_BOX) rc = add_box(pt, p, sc->dp, sc->dim);
         else if (p->kind == SL_PIECE_FLUID_BLOCK)
-            rc = fill_lattice(pt, p->lo, p->hi, sc->dp, sc->dim, p, NULL, SL_KIND_FLUID);
+            rc = fill_lattice(pt, p->lo, p->hi, sc->dp, sc->dim, SL_KIND_FLUID);
         else rc = add_channel(pt, p, sc->dp);
         if (rc != 0) goto oom;
+        if (p->kind == SL_PIECE_FLUID_BLOCK || (p->kind == SL_PIECE_CHANNEL && p->fill)) {
+            fluid_region *r = &reg[nreg++];
+            memcpy(r->lo, p->lo, sizeof(r->lo));
+            memcpy(r->hi, p->hi, sizeof(r->hi));
+            r->first = first;
+            r->last = pt->n;
+        }
     }
     if (pt->n == 0 || pt->n > 0x7fffffffu) {
         snprintf(err, errlen, "%s: geometry: the scene generates %zu particles", sc->path, pt->n);
         sl_particles_free(pt);
         return -1;
     }
-    hydrostatic_density(m, pt, sc->dp);
+    hydrostatic_density(m, pt, reg, nreg);
     m->n = pt->n;
     return 0;
 oom:
-    snprintf(err, errlen, "%s: geometry: out of memory generating particles", sc->path);
+    snprintf(err, errlen, "%s: geometry: out of memory generating particles (or a box wider "
+             "than 4096 dp)", sc->path);
     sl_particles_free(pt);
     return -1;
 }

@@ -10,6 +10,8 @@
 #include "params.h"
 #include "setup.h"
 
+static int describe_failure(sl_sim *s, char *err, size_t errlen);
+
 int sl_sim_create(sl_sim *s, const sl_scene *sc, const sl_backend_request *req, char *err,
                   size_t errlen)
 {
@@ -19,7 +21,18 @@ int sl_sim_create(sl_sim *s, const sl_scene *sc, const sl_backend_request *req, 
     s->dt_visc = sl_setup_viscous_dt(&s->model);
     if (sl_backend_create(req, &s->model, &s->b, err, errlen) != 0 ||
         s->b->ops->upload(s->b, &s->host, err, errlen) != 0 ||
-        s->b->ops->backup(s->b, err, errlen) != 0) {
+        s->b->ops->backup(s->b, err, errlen) != 0 ||
+        s->b->ops->health(s->b, &s->health, err, errlen) != 0) {
+        sl_sim_destroy(s);
+        return -1;
+    }
+    s->max_rho_dev = s->health.max_rho_dev;
+    if (s->health.first_bad >= 0) {
+        char why[768];
+        describe_failure(s, why, sizeof(why));
+        snprintf(err, errlen, "%s: the initial state fails the health check (raise "
+                 "run.density_tolerance above the initial hydrostatic deviation %.3g, or fix the "
+                 "geometry): %s", sc->path, s->health.max_rho_dev, why);
         sl_sim_destroy(s);
         return -1;
     }
@@ -49,8 +62,9 @@ static int choose_dt(sl_sim *s, double dt_cap, char *err, size_t errlen)
     if (s->dt_visc < dt) dt = s->dt_visc;
     if (dt_cap > 0.0 && dt_cap < dt) dt = dt_cap;
     if (!(dt > 0.0) || !isfinite(dt)) {
-        snprintf(err, errlen, "step %ld (t = %.6g s): time step is %g s", s->step, s->t, dt);
-        return SL_STEP_UNHEALTHY;
+        snprintf(err, errlen, "step %ld (t = %.6g s): the time step limit is %g s (a non-finite "
+                 "or vanishing acceleration or sound-speed term)", s->step + 1, s->t, dt);
+        return SL_STEP_BAD_DT;
     }
     s->dt = dt;
     return 0;
@@ -76,8 +90,17 @@ static int describe_failure(sl_sim *s, char *err, size_t errlen)
     }
     size_t i = (size_t)s->health.first_bad;
     const sl_particles *p = &s->host;
-    char limit[64] = "";
-    if (s->health.code == SL_HEALTH_DENSITY)
+    char limit[96] = "";
+    if (s->health.code == SL_HEALTH_NAN) {
+        const double v[7] = {p->x[i], p->y[i], p->z[i], p->vx[i], p->vy[i], p->vz[i], p->rho[i]};
+        const char *names[7] = {"x", "y", "z", "vx", "vy", "vz", "rho"};
+        snprintf(limit, sizeof(limit), "; non-finite:");
+        for (int k = 0; k < 7; k++)
+            if (!isfinite(v[k])) {
+                size_t used = strlen(limit);
+                snprintf(limit + used, sizeof(limit) - used, " %s", names[k]);
+            }
+    } else if (s->health.code == SL_HEALTH_DENSITY)
         snprintf(limit, sizeof(limit), ", |rho/rho0 - 1| = %.3g > %.3g", fabs(p->rho[i] / s->model.rho0 - 1.0),
                  s->model.rho_tol);
     snprintf(err, errlen,
@@ -128,6 +151,8 @@ int sl_sim_restore_last_good(sl_sim *s, char *err, size_t errlen)
 }
 
 /* ---- a whole run ---- */
+
+static double sl_min_d(double a, double b) { return a < b ? a : b; }
 
 typedef struct run_ctx {
     sl_sim sim;
@@ -186,13 +211,16 @@ static void log_header(run_ctx *c, const sl_run_options *o)
                "viscosity-dominated flow (docs/physics.md): use numerics.integrator: symplectic\n");
 }
 
-static int fail_health(run_ctx *c, const char *why, char *err, size_t errlen)
+/* advanced: the bad state is one step past the last good one (else nothing moved yet) */
+static int fail_health(run_ctx *c, const char *why, int advanced, char *err, size_t errlen)
 {
     char e2[512];
     sl_log_err("error: health check failed at %s\n", why);
     if (write_snapshot(c, "failed", 0, e2, sizeof(e2)) != 0) sl_log_err("error: %s\n", e2);
     long bad_step = c->sim.step;
-    if (sl_sim_restore_last_good(&c->sim, e2, sizeof(e2)) == 0) {
+    if (!advanced) {
+        if (write_snapshot(c, "last_good", 0, e2, sizeof(e2)) != 0) sl_log_err("error: %s\n", e2);
+    } else if (sl_sim_restore_last_good(&c->sim, e2, sizeof(e2)) == 0) {
         c->sim.t -= c->sim.dt;
         c->sim.step--;
         if (write_snapshot(c, "last_good", 0, e2, sizeof(e2)) != 0) sl_log_err("error: %s\n", e2);
@@ -210,8 +238,10 @@ static int time_loop(run_ctx *c, const sl_run_options *o, char *err, size_t errl
     c->next_out = interval;
     while (s->t < c->t_stop * (1.0 - 1e-12) && (o->max_steps <= 0 || s->step < o->max_steps)) {
         char why[1024];
-        int rc = sl_sim_step(s, c->t_stop - s->t, why, sizeof(why));
-        if (rc == SL_STEP_UNHEALTHY) return fail_health(c, why, err, errlen);
+        double cap = sl_min_d(c->t_stop, c->next_out) - s->t;   /* land on output times */
+        int rc = sl_sim_step(s, cap, why, sizeof(why));
+        if (rc == SL_STEP_UNHEALTHY || rc == SL_STEP_BAD_DT)
+            return fail_health(c, why, rc == SL_STEP_UNHEALTHY, err, errlen);
         if (rc != SL_STEP_OK) {
             snprintf(err, errlen, "%s", why);
             return 1;

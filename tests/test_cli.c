@@ -707,14 +707,30 @@ static void test_health_density(void **state)
 {
     (void)state;
     char scene[700], dir[600];
-    src_path(scene, sizeof scene, "cases/dam_break_2d.yaml");
-    fresh_path(dir, sizeof dir, "tolerance");
-    result r = sluice("run", scene, "--backend", "c", "--quiet", "--max-steps", "50",
-                      "--set", "run.density_tolerance=1e-9", "--out", dir, NULL);
+    src_path(scene, sizeof scene, "tests/scenes/cli_slam.yaml");
+    fresh_path(dir, sizeof dir, "slam");
+    result r = sluice("run", scene, "--backend", "c", "--quiet", "--max-steps", "400",
+                      "--out", dir, NULL);
     expect_status("density tolerance", &r, 1);
     failure f = parse_failure(&r, "density deviation");
-    assert_int_equal(f.step, 1);
-    check_failure_files(dir, &f, 2298); /* what sluice check reports for the case */
+    assert_true(f.step > 1);
+    check_failure_files(dir, &f, 326); /* what sluice check reports for the scene */
+    result_free(&r);
+}
+
+/* a tolerance the initial hydrostatic state already breaks is a scene error: exit 2, no output */
+static void test_health_initial_state(void **state)
+{
+    (void)state;
+    char scene[700], dir[600];
+    src_path(scene, sizeof scene, "cases/dam_break_2d.yaml");
+    fresh_path(dir, sizeof dir, "tolerance");
+    result r = sluice("run", scene, "--backend", "c", "--quiet", "--max-steps", "5",
+                      "--set", "run.density_tolerance=1e-9", "--out", dir, NULL);
+    expect_status("initial health", &r, 2);
+    expect_contains("initial health", r.err, "the initial state fails the health check");
+    expect_contains("initial health", r.err, "run.density_tolerance");
+    assert_int_equal(access(dir, F_OK), -1);
     result_free(&r);
 }
 
@@ -868,6 +884,7 @@ int main(void)
         cmocka_unit_test(test_until_and_set),
         cmocka_unit_test(test_health_left_domain),
         cmocka_unit_test(test_health_density),
+        cmocka_unit_test(test_health_initial_state),
         cmocka_unit_test(test_check_poiseuille),
         cmocka_unit_test(test_help_and_version),
         cmocka_unit_test(test_cli_errors),

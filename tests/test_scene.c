@@ -60,7 +60,7 @@ static void test_dam_break_2d(void **state)
     assert_true(s.gravity[0] == 0.0 && s.gravity[1] == -9.81 && s.gravity[2] == 0.0);
     assert_true(s.domain_lo[0] == -0.05 && s.domain_hi[1] == 1.2 && s.domain_hi[2] == 0.0);
     assert_true(s.alpha == 0.1 && s.delta == 0.1 && s.cfl == 0.2 && s.nu == 1.0e-6);
-    assert_true(s.t_end == 1.0 && s.output_interval == 0.05 && s.rho_tol == 0.1);
+    assert_true(s.t_end == 1.0 && s.output_interval == 0.05 && s.rho_tol == 0.15);
     assert_int_equal(s.kernel, SL_KERNEL_WENDLAND);
     assert_int_equal(s.visc, SL_VISC_ARTIFICIAL);
     assert_int_equal(s.n_pieces, 2);
@@ -206,6 +206,8 @@ static const bad_case BAD[] = {
     {"bad_negative_dp", ":10: numerics.dp: ", "must be > 0 (got -0.01)"},
     {"bad_h_over_dp", ":11: numerics.h_over_dp: ", "h must not be smaller than dp"},
     {"bad_block_outside", ":15: geometry[1].fluid_block: ", "fluid block outside the domain"},
+    {"bad_overlap", ":9: geometry[1].fluid_block: ", "its fluid overlaps geometry[0].box"},
+    {"bad_overlap_fluid", ":9: geometry[1].fluid_block: ", "overlaps geometry[2].fluid_block"},
     {"bad_box_walls", ":14: geometry[0].box: ", "outside the domain"},
     {"bad_list_length", ":4: domain.min: ", "list of 2 numbers (got 3 entries)"},
     {"bad_nan", ":7: fluid.density: ", "must be a finite number"},

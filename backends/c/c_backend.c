@@ -237,9 +237,11 @@ static int c_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
     uint n = (uint)s->n, nch = (uint)s->nchunks;
     REAL *v = s->f[SL_F_DTP], *out = s->chunk_real;
     SL_LOOP_HEAVY(nch, k_min_chunk(i, n, SL_CHUNK, v, out));
-    REAL m = out[0];
-    for (uint c = 1; c < nch; c++) m = sl_min(m, out[c]);
-    *dt = (double)m;
+    double *d = malloc(nch * sizeof(double));
+    if (!d) return fail(err, errlen, "min_dtp: out of memory");
+    for (uint c = 0; c < nch; c++) d[c] = (double)out[c];
+    *dt = sl_combine_min(d, nch);
+    free(d);
     return 0;
 }
 

@@ -2,6 +2,7 @@
  * backend for a run. */
 #include <stdio.h>
 #include <string.h>
+#include <math.h>
 #include "sluice/backend.h"
 #include "sluice/scene.h"
 #include "params.h"
@@ -46,6 +47,14 @@ int sl_backend_c_create(const sl_model *m, sl_backend **out, char *err, size_t e
 {
     return m->float64 ? sl_backend_c_create_f64(m, out, err, errlen)
                       : sl_backend_c_create_f32(m, out, err, errlen);
+}
+
+double sl_combine_min(const double *v, size_t n)
+{
+    double m = n ? v[0] : INFINITY;
+    for (size_t i = 1; i < n; i++)
+        if (m == m && !(v[i] >= m)) m = v[i];
+    return m;
 }
 
 size_t sl_params_fill(const sl_model *m, void *blob)

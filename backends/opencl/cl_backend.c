@@ -40,6 +40,7 @@ typedef struct clstate {
     cl_mem f[SL_F_COUNT], backup[SL_F_SORTED_COUNT], u[SL_U_COUNT], ubackup[SL_U_COUNT];
     cl_mem key, perm, cbeg, cend, tmp, utmp, chunk_real, chunk_first, chunk_code;
     cl_mem nb_count, nb_sum, nb_sq;
+    int exact_div_sqrt;   /* device rounds float32 / and sqrt correctly (bit-comparable) */
 } clstate;
 
 const char *sl_cl_error_name(cl_int e)
@@ -178,9 +179,12 @@ static size_t pick_local(clstate *s, cl_kernel k)
 static int build_all(clstate *s, const sl_model *m, char *err, size_t errlen)
 {
     char defines[512], options[768];
+    cl_device_fp_config fp = 0;
+    clGetDeviceInfo(s->dev, CL_DEVICE_SINGLE_FP_CONFIG, sizeof(fp), &fp, NULL);
+    s->exact_div_sqrt = (fp & CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT) != 0;
     sl_model_defines(m, defines, sizeof(defines));
-    snprintf(options, sizeof(options), "-cl-std=CL1.2 -cl-fp32-correctly-rounded-divide-sqrt %s",
-             defines);
+    snprintf(options, sizeof(options), "-cl-std=CL1.2 %s%s",
+             s->exact_div_sqrt ? "-cl-fp32-correctly-rounded-divide-sqrt " : "", defines);
     for (int p = 0; p < 4; p++)
         if (build_program(s, p, options, err, errlen) != 0) return -1;
     for (int k = 0; k < K_COUNT; k++) {
@@ -338,8 +342,9 @@ static int cl_sort(sl_backend *b, char *err, size_t errlen)
     karg keys[] = {AMEM(s->params), AU32(n), AU32(npad), AMEM(s->f[SL_F_X]), AMEM(s->f[SL_F_Y]),
                    AMEM(s->f[SL_F_Z]), AMEM(s->u[SL_U_ID]), AMEM(s->key), AMEM(s->perm)};
     if (launch(s, K_CELL_KEYS, npad, keys, 9, err, errlen)) return -1;
-    for (cl_uint k = 2; k <= npad; k <<= 1)
-        for (cl_uint j = k >> 1; j > 0; j >>= 1) {
+    for (cl_ulong kk = 2; kk <= npad; kk <<= 1)
+        for (cl_uint j = (cl_uint)(kk >> 1); j > 0; j >>= 1) {
+            cl_uint k = (cl_uint)kk;
             karg a[] = {AU32(npad), AU32(j), AU32(k), AMEM(s->key), AMEM(s->perm)};
             if (launch(s, K_BITONIC, npad, a, 5, err, errlen)) return -1;
         }
@@ -392,9 +397,7 @@ static int cl_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
     int rc = (!v || !raw) ? -1 : read_buf(s, s->chunk_real, nch * s->rs, raw, "min_chunk", err, errlen);
     if (rc == 0) {
         from_real(v, raw, nch, s->rs);
-        double m = INFINITY;
-        for (cl_uint c = 0; c < nch; c++) m = v[c] < m ? v[c] : m;
-        *dt = m;
+        *dt = sl_combine_min(v, nch);
     }
     free(v);
     free(raw);
@@ -716,6 +719,11 @@ int sl_backend_opencl_create(const sl_model *m, int platform, int device, sl_bac
         if (e != CL_SUCCESS) rc = clfail(err, errlen, e, "clCreateCommandQueue", b->device);
     }
     if (rc == 0) rc = build_all(s, m, err, errlen);
+    if (rc == 0 && !s->exact_div_sqrt && !m->float64) {
+        size_t used = strlen(b->device);
+        snprintf(b->device + used, sizeof(b->device) - used, " [no correctly rounded float32 "
+                 "divide/sqrt: results may differ from the C backend in the last bit]");
+    }
     if (rc == 0) rc = alloc_buffers(s, m, err, errlen);
     if (rc != 0) {
         cl_destroy(b);

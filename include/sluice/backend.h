@@ -77,6 +77,8 @@ int sl_backend_opencl_create(const sl_model *m, int platform, int device, sl_bac
 int sl_opencl_list_devices(void);
 int sl_field_present(const sl_model *m, sl_field f);
 int sl_openmp_threads(void);
+/* the host side of every min reduction over chunk results: NaN-sticky, in chunk order */
+double sl_combine_min(const double *v, size_t n);
 const char *sl_host_cpu_name(void);
 const char *sl_field_name(sl_field f);
 

@@ -20,7 +20,8 @@ typedef struct sl_sim {
     sl_health health;         /* of the last step */
 } sl_sim;
 
-enum { SL_STEP_OK = 0, SL_STEP_ERROR = -1, SL_STEP_UNHEALTHY = -2 };
+/* SL_STEP_BAD_DT: no usable time step, nothing was advanced (the state is the last good one) */
+enum { SL_STEP_OK = 0, SL_STEP_ERROR = -1, SL_STEP_UNHEALTHY = -2, SL_STEP_BAD_DT = -3 };
 
 int  sl_sim_create(sl_sim *s, const sl_scene *sc, const sl_backend_request *req, char *err,
                    size_t errlen);
