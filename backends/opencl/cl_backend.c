@@ -569,8 +569,20 @@ static int pick_device(int platform, int device, cl_device_id *out, char *desc, 
         cl_uint nd = 0;
         if (clGetDeviceIDs(plats[p], CL_DEVICE_TYPE_ALL, 0, NULL, &nd) != CL_SUCCESS || nd == 0) continue;
         cl_device_id *devs = calloc(nd, sizeof(cl_device_id));
-        clGetDeviceIDs(plats[p], CL_DEVICE_TYPE_ALL, nd, devs, NULL);
+        if (!devs || clGetDeviceIDs(plats[p], CL_DEVICE_TYPE_ALL, nd, devs, NULL) != CL_SUCCESS) {
+            free(devs);
+            continue;
+        }
         int d = device >= 0 ? device : 0;
+        cl_bool avail = CL_FALSE;
+        if ((cl_uint)d < nd)
+            clGetDeviceInfo(devs[d], CL_DEVICE_AVAILABLE, sizeof(avail), &avail, NULL);
+        if ((cl_uint)d < nd && !avail) {
+            snprintf(err, errlen, "OpenCL: device %d of platform %u is not available", d, p);
+            free(devs);
+            free(plats);
+            return -1;
+        }
         if ((cl_uint)d < nd) {
             *out = devs[d];
             char pname[128] = "", dname[128] = "";

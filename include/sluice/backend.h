@@ -29,6 +29,8 @@ typedef struct sl_health {
 typedef struct sl_backend sl_backend;
 
 typedef struct sl_backend_ops {
+    /* ids must be unique (0..n-1 from the generators): the sort order (cell, id) is then a
+     * function of the positions alone, identical on every backend */
     int  (*upload)(sl_backend *b, const sl_particles *pt, char *err, size_t errlen);
     int  (*download)(sl_backend *b, sl_particles *pt, char *err, size_t errlen);
     /* raw working-precision access, for tests: n elements of 4 or 8 bytes */
