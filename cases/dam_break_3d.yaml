@@ -31,7 +31,7 @@ run:
   end_time: 1.0             # s
   output_interval: 0.05     # s
   # |rho/rho0 - 1| above this stops the run. The surge hits the far wall at u ~ 2.9 m/s, a
-  # water-hammer spike of about u/c0 = 0.08 in the corner (0.089 measured at dp = 0.01), so
+  # water-hammer spike of about u/c0 = 0.08 in the corner (about 0.04 measured at dp = 0.02), so
   # the guard sits well above that.
   density_tolerance: 0.15
 
