@@ -873,6 +873,28 @@ static void test_devices(void **state)
     result_free(&r);
 }
 
+/* an OpenCL program that fails to build: exit 2, the build log in the message, nothing written */
+static void test_opencl_build_error(void **state)
+{
+    (void)state;
+    if (clinfo_platforms() <= 0) {
+        print_message("skipping test_opencl_build_error: no OpenCL platform to build on\n");
+        skip();
+    }
+    char scene[700], dir[600];
+    src_path(scene, sizeof scene, "cases/dam_break_2d.yaml");
+    fresh_path(dir, sizeof dir, "clbuild");
+    setenv("SLUICE_CL_OPTIONS", "-DSL_CFG_dim=not_a_number", 1);
+    result r = sluice("run", scene, "--backend", "opencl", "--max-steps", "2", "--out", dir, NULL);
+    unsetenv("SLUICE_CL_OPTIONS");
+    expect_status("OpenCL build error", &r, 2);
+    expect_contains("OpenCL build error", r.err, "OpenCL: building kernels/");
+    expect_contains("OpenCL build error", r.err, "CL_BUILD_PROGRAM_FAILURE");
+    expect_contains("OpenCL build error", r.err, "not_a_number");   /* the build log */
+    assert_int_equal(access(dir, F_OK), -1);
+    result_free(&r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -889,6 +911,7 @@ int main(void)
         cmocka_unit_test(test_help_and_version),
         cmocka_unit_test(test_cli_errors),
         cmocka_unit_test(test_devices),
+        cmocka_unit_test(test_opencl_build_error),
     };
     return cmocka_run_group_tests(tests, group_setup, group_teardown);
 }

@@ -183,8 +183,11 @@ static int build_all(clstate *s, const sl_model *m, char *err, size_t errlen)
     clGetDeviceInfo(s->dev, CL_DEVICE_SINGLE_FP_CONFIG, sizeof(fp), &fp, NULL);
     s->exact_div_sqrt = (fp & CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT) != 0;
     sl_model_defines(m, defines, sizeof(defines));
-    snprintf(options, sizeof(options), "-cl-std=CL1.2 %s%s",
-             s->exact_div_sqrt ? "-cl-fp32-correctly-rounded-divide-sqrt " : "", defines);
+    /* SLUICE_CL_OPTIONS: extra build options for experiments (and the build-error test) */
+    const char *extra = getenv("SLUICE_CL_OPTIONS");
+    snprintf(options, sizeof(options), "-cl-std=CL1.2 %s%s%s%s",
+             s->exact_div_sqrt ? "-cl-fp32-correctly-rounded-divide-sqrt " : "", defines,
+             extra ? " " : "", extra ? extra : "");
     for (int p = 0; p < 4; p++)
         if (build_program(s, p, options, err, errlen) != 0) return -1;
     for (int k = 0; k < K_COUNT; k++) {
