@@ -77,13 +77,14 @@ size_t SL_CNAME(sl_params_fill)(const sl_model *m, void *blob)
 
 typedef struct cstate {
     sl_params P;
-    size_t n, npad, ncells, nchunks;
+    size_t n, ncells, nchunks;
     REAL *f[SL_F_COUNT];
     REAL *backup[SL_F_SORTED_COUNT];
     sl_u32 *u[SL_U_COUNT], *ubackup[SL_U_COUNT];
     sl_u64 *key;
     sl_u32 *perm, *cbeg, *cend, *utmp;
     REAL *tmp, *chunk_real;
+    double *chunk_double;
     sl_i32 *chunk_first, *chunk_code;
 } cstate;
 
@@ -237,11 +238,9 @@ static int c_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
     uint n = (uint)s->n, nch = (uint)s->nchunks;
     REAL *v = s->f[SL_F_DTP], *out = s->chunk_real;
     SL_LOOP_HEAVY(nch, k_min_chunk(i, n, SL_CHUNK, v, out));
-    double *d = malloc(nch * sizeof(double));
-    if (!d) return fail(err, errlen, "min_dtp: out of memory");
+    double *d = s->chunk_double;
     for (uint c = 0; c < nch; c++) d[c] = (double)out[c];
     *dt = sl_combine_min(d, nch);
-    free(d);
     return 0;
 }
 
@@ -345,7 +344,7 @@ static void c_destroy(sl_backend *b)
             free(s->ubackup[a]);
         }
         free(s->key); free(s->perm); free(s->cbeg); free(s->cend); free(s->utmp);
-        free(s->tmp); free(s->chunk_real); free(s->chunk_first); free(s->chunk_code);
+        free(s->tmp); free(s->chunk_real); free(s->chunk_double); free(s->chunk_first); free(s->chunk_code);
         free(s);
     }
     free(b);
@@ -369,10 +368,10 @@ static int alloc_all(cstate *s, const sl_model *m)
         ALLOC(s->u[a], s->n);
         ALLOC(s->ubackup[a], s->n);
     }
-    ALLOC(s->key, s->npad); ALLOC(s->perm, s->npad);
+    ALLOC(s->key, s->n); ALLOC(s->perm, s->n);
     ALLOC(s->cbeg, s->ncells); ALLOC(s->cend, s->ncells);
     ALLOC(s->utmp, s->n); ALLOC(s->tmp, s->n);
-    ALLOC(s->chunk_real, s->nchunks); ALLOC(s->chunk_first, s->nchunks);
+    ALLOC(s->chunk_real, s->nchunks); ALLOC(s->chunk_double, s->nchunks); ALLOC(s->chunk_first, s->nchunks);
     ALLOC(s->chunk_code, s->nchunks);
 #undef ALLOC
     return ok ? 0 : -1;
@@ -395,8 +394,6 @@ int SL_CNAME(sl_backend_c_create)(const sl_model *m, sl_backend **out, char *err
              sl_host_cpu_name(), sizeof(REAL) == 8 ? "float64" : "float32", sl_openmp_threads());
     SL_CNAME(sl_params_fill)(m, &s->P);
     s->n = m->n;
-    s->npad = 1;
-    while (s->npad < s->n) s->npad <<= 1;
     s->ncells = (size_t)m->ncell[0] * m->ncell[1] * m->ncell[2];
     s->nchunks = (s->n + SL_CHUNK - 1) / SL_CHUNK;
     if (alloc_all(s, m) != 0) {
