@@ -57,6 +57,7 @@ endforeach()
 
 set(SL_CORE_SOURCES
   src/scene.c src/output.c src/particles.c src/setup.c src/sim.c src/log.c
+  src/analytic.c src/analyze.c
   backends/c/c_select.c
   ${CMAKE_BINARY_DIR}/kernel_sources.c)
 if(SLUICE_OPENCL)

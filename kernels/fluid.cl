@@ -1,10 +1,38 @@
-/* fluid.cl: OpenCL entry points of the fluid interaction (bodies in fluid.h) */
+/* fluid.cl: OpenCL entry points of the fluid stages (bodies in fluid.h, rheology.h, mdbc.h) */
 #include "fluid.h"
+#include "rheology.h"
+#include "mdbc.h"
 
 __kernel void eos(CONST sl_params *P, uint n, GLOBAL const REAL *rho, GLOBAL REAL *p)
 {
     uint i = get_global_id(0);
     if (i < n) k_eos(i, P, rho, p);
+}
+
+__kernel void mdbc(CONST sl_params *P, uint n,
+                   GLOBAL const REAL *x, GLOBAL const REAL *y, GLOBAL const REAL *z,
+                   GLOBAL const REAL *vx, GLOBAL const REAL *vy, GLOBAL const REAL *vz,
+                   GLOBAL REAL *rho, GLOBAL const sl_u32 *kind,
+                   GLOBAL const REAL *gox, GLOBAL const REAL *goy, GLOBAL const REAL *goz,
+                   GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                   GLOBAL REAL *wvx, GLOBAL REAL *wvy, GLOBAL REAL *wvz)
+{
+    uint i = get_global_id(0);
+    if (i < n)
+        k_mdbc(i, P, x, y, z, vx, vy, vz, rho, kind, gox, goy, goz, cbeg, cend, wvx, wvy, wvz);
+}
+
+__kernel void strain_rate(CONST sl_params *P, uint n,
+                          GLOBAL const REAL *x, GLOBAL const REAL *y, GLOBAL const REAL *z,
+                          GLOBAL const REAL *vx, GLOBAL const REAL *vy, GLOBAL const REAL *vz,
+                          GLOBAL const REAL *wvx, GLOBAL const REAL *wvy, GLOBAL const REAL *wvz,
+                          GLOBAL const REAL *rho, GLOBAL const sl_u32 *kind,
+                          GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                          GLOBAL REAL *mu, GLOBAL REAL *gdot)
+{
+    uint i = get_global_id(0);
+    if (i < n)
+        k_strain_rate(i, P, x, y, z, vx, vy, vz, wvx, wvy, wvz, rho, kind, cbeg, cend, mu, gdot);
 }
 
 __kernel void fluid_forces(CONST sl_params *P, uint n,
@@ -13,11 +41,13 @@ __kernel void fluid_forces(CONST sl_params *P, uint n,
                            GLOBAL const REAL *rho, GLOBAL const REAL *press,
                            GLOBAL const sl_u32 *kind,
                            GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                           GLOBAL const REAL *mu, GLOBAL const REAL *wvx,
+                           GLOBAL const REAL *wvy, GLOBAL const REAL *wvz,
                            GLOBAL REAL *ax, GLOBAL REAL *ay, GLOBAL REAL *az,
                            GLOBAL REAL *drho, GLOBAL REAL *dtp)
 {
     uint i = get_global_id(0);
     if (i < n)
-        k_fluid_forces(i, P, x, y, z, vx, vy, vz, rho, press, kind, cbeg, cend,
-                       ax, ay, az, drho, dtp);
+        k_fluid_forces(i, P, x, y, z, vx, vy, vz, rho, press, kind, cbeg, cend, mu, wvx, wvy,
+                       wvz, ax, ay, az, drho, dtp);
 }

@@ -16,7 +16,15 @@
  *      rho^H_ab = rho0 ((1 + P^H_ab / B)^(1/7) - 1),  P^H_ab = -rho0 g . r_ab  (= rho0 g z_ab, 3.15).
  *  - Eq 3.29 uses v_a; Monaghan & Kos (1999) use v_ab, as here, taken in absolute value.
  *  - DBC (3.4.1): boundary particles take the continuity equation from fluid neighbours only,
- *    never move, and never fall below rho0 (as DualSPHysics, so walls do not attract fluid). */
+ *    never move, and never fall below rho0 (as DualSPHysics, so walls do not attract fluid).
+ *  - mDBC (3.4.3, mdbc.h): wall densities come from their ghost nodes instead (no continuity
+ *    for walls), and a wall presents its no-slip velocity to the viscous term.
+ *  - Non-Newtonian (rheology.h): the laminar term with a per-particle viscosity is the form of
+ *    Morris, Fox & Zhu (1997) with the arithmetic mean of the pair's dynamic viscosities,
+ *      dv_a/dt += sum_b m (mu_a + mu_b) / (rho_a rho_b) (r_ab . grad_a W) / (r^2 + eta^2) v_ab,
+ *    which for one viscosity is the Lo & Shao term above; a wall neighbour takes mu_a. The
+ *    particle's time step also obeys dt <= C h^2 rho_a / mu_a (the viscous limit of 3.30 with
+ *    the local viscosity, C = numerics.viscous_dt_coef). */
 #ifndef SL_FLUID_H
 #define SL_FLUID_H
 #include "cells.h"
@@ -56,6 +64,8 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
                                   GLOBAL const REAL *rho, GLOBAL const REAL *press,
                                   GLOBAL const sl_u32 *kind,
                                   GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                                  GLOBAL const REAL *mueff, GLOBAL const REAL *wvx,
+                                  GLOBAL const REAL *wvy, GLOBAL const REAL *wvz,
                                   GLOBAL REAL *ax, GLOBAL REAL *ay, GLOBAL REAL *az,
                                   GLOBAL REAL *drho, GLOBAL REAL *dtp)
 {
@@ -64,6 +74,8 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
     const REAL xa = x[i], ya = y[i], za = three ? z[i] : R(0.0);
     const REAL vxa = vx[i], vya = vy[i], vza = three ? vz[i] : R(0.0);
     const REAL rhoa = rho[i], pa = press[i], ca = sl_sound_speed(P, rhoa);
+    const REAL mua = CFG(rheology) ? mueff[i] : R(0.0);
+    const int mdbc = CFG(walls) == SL_WALLS_MDBC;
     const REAL m = P->mass, h = P->h, inv_h = R(1.0) / P->h;
     const REAL diff_coef = R(2.0) * P->delta * h * P->c0;
     REAL accx = R(0.0), accy = R(0.0), accz = R(0.0), dsum = R(0.0), visc_max = R(0.0);
@@ -103,10 +115,21 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
             accy += s * dy;
             accz += s * dz;
             if (CFG(visc) == SL_VISC_LAMINAR) {
-                REAL l = m * R(4.0) * P->nu0 * (f * r2) / ((rhoa + rhob) * (r2 + P->eta2));
-                accx += l * dvx;
-                accy += l * dvy;
-                accz += l * dvz;
+                REAL l;
+                if (CFG(rheology))
+                    l = m * (mua + (fluid_b ? mueff[j] : mua)) * (f * r2) /
+                        (rhoa * rhob * (r2 + P->eta2));
+                else
+                    l = m * R(4.0) * P->nu0 * (f * r2) / ((rhoa + rhob) * (r2 + P->eta2));
+                if (mdbc && !fluid_b) {
+                    accx += l * (vxa - wvx[j]);
+                    accy += l * (vya - wvy[j]);
+                    if (three) accz += l * (vza - wvz[j]);
+                } else {
+                    accx += l * dvx;
+                    accy += l * dvy;
+                    accz += l * dvz;
+                }
             }
         }
     })
@@ -118,10 +141,13 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
         accz += P->gravity[2] + P->body_force[2];
         REAL fmag = sl_sqrt(accx * accx + accy * accy + accz * accz);
         REAL dt_f = fmag > R(0.0) ? sl_sqrt(h / fmag) : dt_cv;
-        dtp[i] = sl_min(dt_f, dt_cv);
+        REAL dta = sl_min(dt_f, dt_cv);
+        if (CFG(rheology)) dta = sl_min(dta, P->visc_dt_over_cfl * h * h * rhoa / mua);
+        dtp[i] = dta;
     } else {
         accx = accy = accz = R(0.0);
         dtp[i] = dt_cv;
+        if (mdbc) dsum = R(0.0);
     }
     ax[i] = accx;
     ay[i] = accy;

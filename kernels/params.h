@@ -9,6 +9,7 @@
 enum { SL_KIND_FLUID = 0, SL_KIND_BOUNDARY = 1 };
 enum { SL_KERNEL_WENDLAND = 0, SL_KERNEL_CUBIC = 1 };
 enum { SL_VISC_ARTIFICIAL = 0, SL_VISC_LAMINAR = 1 };
+enum { SL_WALLS_DBC = 0, SL_WALLS_MDBC = 1 };
 enum { SL_HEALTH_OK = 0, SL_HEALTH_NAN = 1, SL_HEALTH_DENSITY = 2, SL_HEALTH_DOMAIN = 3 };
 
 typedef struct sl_params {
@@ -34,12 +35,22 @@ typedef struct sl_params {
     REAL gravity[3];   /* [m/s^2] */
     REAL body_force[3];/* constant body force per unit mass [m/s^2] */
     REAL rho_tol;      /* health: largest |rho/rho0 - 1| allowed for fluid [-] */
+    /* Herschel-Bulkley-Papanastasiou rheology (rheology.h) */
+    REAL hbp_k;        /* consistency [Pa s^n] */
+    REAL hbp_n;        /* flow index [-] */
+    REAL hbp_tau_y;    /* yield stress [Pa] */
+    REAL hbp_m;        /* Papanastasiou exponent [s] */
+    REAL hbp_mu_max;   /* viscosity cap [Pa s] */
+    REAL visc_dt_over_cfl; /* C / cfl: the per-particle limit C h^2 rho / mu, before the CFL factor */
+    REAL mdbc_det_min; /* mDBC: smallest |det A| for the first-order extrapolation [-] */
     /* integer switches (also -D flags for OpenCL) */
     sl_i32 dim;        /* 2 or 3 */
     sl_i32 kernel_kind;/* SL_KERNEL_* ("kernel" is an OpenCL keyword) */
     sl_i32 visc;       /* SL_VISC_* */
     sl_i32 use_delta;  /* density diffusion (delta-SPH) on */
     sl_i32 hydrostatic;/* hydrostatic correction of the diffusion term (gravity non-zero) */
+    sl_i32 rheology;   /* HBP effective viscosity per particle (needs visc = laminar) */
+    sl_i32 walls;      /* SL_WALLS_*: DBC or mDBC boundary density and velocity */
     sl_i32 periodic_x; /* axis wraps (cell grid and positions) */
     sl_i32 periodic_y;
     sl_i32 periodic_z;

@@ -68,4 +68,39 @@ static INLINE REAL sl_exp(REAL x)
     return s * sl_pow2i(k1) * sl_pow2i(k - k1);
 }
 
+/* natural logarithm of x > 0 (x = 0 gives -inf; negative x and NaN give NaN): x = 2^k f with
+ * f in [sqrt(1/2), sqrt(2)) found by exact scalings, then ln f = 2 atanh(s), s = (f-1)/(f+1),
+ * |s| < 0.172, by its odd series (to s^23 in double, s^13 in float); k ln 2 in two parts.
+ * Relative error below 4 ulp away from x = 1, absolute below 2 ulp near it. */
+static INLINE REAL sl_log(REAL x)
+{
+    if (!(x > R(0.0))) return x == R(0.0) ? -R(1.0) / R(0.0) : (x - x) / R(0.0);
+    if (x - x != R(0.0)) return x;                 /* +inf */
+    int k = 0;
+    REAL f = x;
+    while (f >= R(65536.0)) { f = f * R(1.52587890625e-05); k += 16; }
+    while (f < R(1.52587890625e-05)) { f = f * R(65536.0); k -= 16; }
+    while (f >= R(1.4142135623730951)) { f = f * R(0.5); k += 1; }
+    while (f < R(0.70710678118654757)) { f = f * R(2.0); k -= 1; }
+    REAL s = (f - R(1.0)) / (f + R(1.0));
+    REAL s2 = s * s;
+#ifdef SL_DOUBLE
+    const int terms = 12;
+#else
+    const int terms = 7;
+#endif
+    REAL sum = R(0.0);
+    for (int j = terms - 1; j >= 0; j--) sum = R(1.0) / (REAL)(2 * j + 1) + s2 * sum;
+    const REAL ln2_hi = R(0.693145751953125);
+    const REAL ln2_lo = R(1.4286068203094172e-06);
+    return ((REAL)k * ln2_hi + R(2.0) * s * sum) + (REAL)k * ln2_lo;
+}
+
+/* x^y for x > 0 as e^(y ln x); x = 0 gives 0 for y > 0 and +inf for y < 0. */
+static INLINE REAL sl_pow(REAL x, REAL y)
+{
+    if (x == R(0.0)) return y > R(0.0) ? R(0.0) : R(1.0) / R(0.0);
+    return sl_exp(y * sl_log(x));
+}
+
 #endif

@@ -2,11 +2,13 @@
  *   sluice run SCENE [options]     run a scene, writing snapshots to a run folder
  *   sluice check SCENE [--set k=v] validate a scene and print what a run would use
  *   sluice devices                 list OpenCL platforms and devices
+ *   sluice analyze profile RUN     steady velocity profile of a run against the analytic one
  * Exit status: 0 success, 1 the run failed (health check, I/O), 2 bad command line or scene. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "sluice/analyze.h"
 #include "sluice/sim.h"
 #include "log.h"
 #include "params.h"
@@ -28,8 +30,10 @@ static void usage(FILE *f)
             "                        [--set section.key=value ...]\n"
             "       sluice check SCENE [--backend ...] [--set section.key=value ...]\n"
             "       sluice devices\n"
+            "       sluice analyze profile RUN [--from T] [--to T] [--bins N] [--semi] [--force]\n"
+            "                                  [--no-plot]\n"
             "       sluice --version | --help\n"
-            "Scene keys: docs/scene.md. Output layout: docs/output.md.\n");
+            "Scene keys: docs/scene.md. Output layout: docs/output.md. Analyses: docs/analysis.md.\n");
 }
 
 static int need_value(int i, int argc, const char *opt)
@@ -235,6 +239,7 @@ int main(int argc, char **argv)
         printf("sluice %s\n", SLUICE_VERSION);
         return 0;
     }
+    if (argc >= 2 && !strcmp(argv[1], "analyze")) return sl_analyze_main(argc - 1, argv + 1);
     if (parse_cli(&c, argc, argv) != 0) {
         usage(stderr);
         return 2;

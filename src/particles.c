@@ -3,7 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define SL_PT_REALS(X) X(x) X(y) X(z) X(vx) X(vy) X(vz) X(rho) X(p)
+#define SL_PT_REALS(X) X(x) X(y) X(z) X(vx) X(vy) X(vz) X(rho) X(p) X(gox) X(goy) X(goz)
 
 static int grow(sl_particles *pt, size_t cap)
 {
@@ -30,6 +30,7 @@ int sl_particles_push(sl_particles *pt, const double r[3], double rho, int32_t k
     pt->vx[i] = pt->vy[i] = pt->vz[i] = 0.0;
     pt->rho[i] = rho;
     pt->p[i] = 0.0;
+    pt->gox[i] = pt->goy[i] = pt->goz[i] = 0.0;
     pt->kind[i] = kind;
     pt->id[i] = (uint32_t)i;
     return 0;
@@ -41,6 +42,7 @@ int sl_particles_resize(sl_particles *pt, size_t n)
     for (size_t i = pt->n; i < n; i++) {
         pt->x[i] = pt->y[i] = pt->z[i] = pt->vx[i] = pt->vy[i] = pt->vz[i] = 0.0;
         pt->rho[i] = pt->p[i] = 0.0;
+        pt->gox[i] = pt->goy[i] = pt->goz[i] = 0.0;
         pt->kind[i] = 0;
         pt->id[i] = (uint32_t)i;
     }

@@ -1,6 +1,7 @@
 /* scene.c: loads a YAML scene file (libyaml document API) into sl_scene and validates it
  * (include/sluice/scene.h, DESIGN.md 6; every key is described in docs/scene.md).
- * Flow: load the document -> apply "section.key=value" overrides to the tree -> read every
+ * Flow: load the document -> apply "section.key=value" overrides (any depth, e.g.
+ * "fluid.rheology.flow_index=0.6") to the tree -> read every
  * section with type and range checks -> checks that need arithmetic (axes, pieces, count).
  * Every error is one line "path:line: dotted.key: what is wrong"; line 0 means the value
  * came from an override. */
@@ -20,27 +21,36 @@
 #define OVR_LINE SIZE_MAX          /* start_mark.line of nodes made by an override */
 #define MAX_PARTICLES 2e9
 #define AXES "xyz"
+#define PI 3.14159265358979323846
 
 /* ---- schema: allowed keys per mapping ---- */
 static const char *const K_TOP[] = {"name", "dimensions", "domain", "fluid", "forces",
-                                    "numerics", "run", "backend", "geometry", NULL};
+                                    "numerics", "run", "backend", "analysis", "geometry", NULL};
 static const char *const K_DOMAIN[] = {"min", "max", "periodic", NULL};
-static const char *const K_FLUID[] = {"density", "viscosity", "sound_speed", NULL};
+static const char *const K_FLUID[] = {"density", "viscosity", "sound_speed", "rheology", NULL};
+static const char *const K_RHEOLOGY[] = {"consistency", "flow_index", "yield_stress",
+                                         "papanastasiou", "max_viscosity", NULL};
 static const char *const K_FORCES[] = {"gravity", "body_force", NULL};
 static const char *const K_NUMERICS[] = {"dp", "h_over_dp", "kernel", "viscosity", "alpha",
                                          "density_diffusion", "cfl", "viscous_dt_coef",
-                                         "integrator", "verlet_steps", "precision", NULL};
+                                         "integrator", "verlet_steps", "precision", "walls", NULL};
 static const char *const K_RUN[] = {"end_time", "output_interval", "density_tolerance", NULL};
 static const char *const K_BACKEND[] = {"type", "platform", "device", NULL};
-static const char *const K_PIECES[] = {"box", "fluid_block", "channel", NULL};
+static const char *const K_ANALYSIS[] = {"reference", "average_from", "bins", NULL};
+static const char *const K_PIECES[] = {"box", "fluid_block", "channel", "pipe", NULL};
 static const char *const K_BOX[] = {"min", "max", "layers", "open_top", NULL};
 static const char *const K_BLOCK[] = {"min", "max", NULL};
 static const char *const K_CHANNEL[] = {"y_min", "y_max", "layers", "fill", NULL};
+static const char *const K_PIPE[] = {"centre", "diameter", "layers", "fill", NULL};
+/* keys of each piece kind, in the order of K_PIECES (and of sl_piece_kind) */
+static const char *const *const K_PIECE_KEYS[] = {K_BOX, K_BLOCK, K_CHANNEL, K_PIPE};
 
+/* mappings an override may reach, by dotted path (the top level is K_TOP) */
 typedef struct section_keys { const char *name; const char *const *keys; } section_keys;
 static const section_keys SECTIONS[] = {
-    {"domain", K_DOMAIN}, {"fluid", K_FLUID}, {"forces", K_FORCES}, {"numerics", K_NUMERICS},
-    {"run", K_RUN}, {"backend", K_BACKEND}, {NULL, NULL}};
+    {"domain", K_DOMAIN}, {"fluid", K_FLUID}, {"fluid.rheology", K_RHEOLOGY},
+    {"forces", K_FORCES}, {"numerics", K_NUMERICS}, {"run", K_RUN}, {"backend", K_BACKEND},
+    {"analysis", K_ANALYSIS}, {NULL, NULL}};
 
 static const char *const N_KERNEL[] = {"wendland", "cubic_spline", NULL};
 static const int V_KERNEL[] = {SL_KERNEL_WENDLAND, SL_KERNEL_CUBIC};
@@ -50,8 +60,14 @@ static const char *const N_INTEG[] = {"symplectic", "verlet", NULL};
 static const int V_INTEG[] = {SL_INTEG_SYMPLECTIC, SL_INTEG_VERLET};
 static const char *const N_PREC[] = {"float32", "float64", NULL};
 static const int V_PREC[] = {0, 1};
+static const char *const N_WALLS[] = {"dbc", "mdbc", NULL};
+static const int V_WALLS[] = {SL_WALL_DBC, SL_WALL_MDBC};
 static const char *const N_BACKEND[] = {"default", "c", "opencl", NULL};
 static const int V_BACKEND[] = {SL_BACKEND_DEFAULT, SL_BACKEND_C, SL_BACKEND_OPENCL};
+static const char *const N_REF[] = {"none", "newtonian", "power_law", "bingham",
+                                    "herschel_bulkley", NULL};
+static const int V_REF[] = {SL_REF_NONE, SL_REF_NEWTONIAN, SL_REF_POWER_LAW, SL_REF_BINGHAM,
+                            SL_REF_HERSCHEL_BULKLEY};
 
 /* ---- context, sections, fields ---- */
 typedef struct ctx {
@@ -254,19 +270,36 @@ static void trim_copy(char *dst, const char *s, size_t n)
     dst[n] = '\0';
 }
 
-/* "sec.key=val" or "key=val" -> parts; non-zero when malformed. */
-static int split_override(const char *t, char *sec, char *key, char *val)
+/* "a.b.key=val": the dotted path split at the dots, at most OVR_DEPTH names */
+#define OVR_DEPTH 4
+typedef struct ovr_path { int n; char seg[OVR_DEPTH][64]; } ovr_path;
+
+/* "sec.key=val", "sec.sub.key=val" or "key=val" -> parts; non-zero when malformed. */
+static int split_override(const char *t, ovr_path *path, char *val)
 {
     const char *eq = strchr(t, '=');
     if (!eq || strlen(eq + 1) >= 512) return -1;
-    const char *dot = memchr(t, '.', (size_t)(eq - t));
-    const char *ks = dot ? dot + 1 : t;
-    if ((dot && dot - t >= 64) || eq - ks >= 64) return -1;
-    trim_copy(sec, t, dot ? (size_t)(dot - t) : 0);
-    trim_copy(key, ks, (size_t)(eq - ks));
+    path->n = 0;
+    for (const char *s = t;;) {
+        const char *dot = memchr(s, '.', (size_t)(eq - s));
+        const char *stop = dot ? dot : eq;
+        if (path->n == OVR_DEPTH || stop - s >= 64) return -1;
+        trim_copy(path->seg[path->n], s, (size_t)(stop - s));
+        if (path->seg[path->n++][0] == '\0') return -1;
+        if (!dot) break;
+        s = dot + 1;
+    }
     trim_copy(val, eq + 1, strlen(eq + 1));
-    if (key[0] == '\0' || strchr(key, '.') || (dot && sec[0] == '\0')) return -1;
     return 0;
+}
+
+/* the first n names of the path joined by dots */
+static void path_prefix(const ovr_path *p, int n, char *buf, size_t len)
+{
+    size_t k = 0;
+    buf[0] = '\0';
+    for (int i = 0; i < n && k < len; i++)
+        k += (size_t)snprintf(buf + k, len - k, "%s%s", i ? "." : "", p->seg[i]);
 }
 
 static int check_top_override(const ctx *c, const char *text, const char *key)
@@ -279,19 +312,26 @@ static int check_top_override(const ctx *c, const char *text, const char *key)
     return fail_ovr(c, text, "%s: unknown key (allowed: %s)", key, list);
 }
 
-static int check_override_key(const ctx *c, const char *text, const char *sec, const char *key)
+/* Every name but the last must be a mapping of the schema (SECTIONS), the last a key of it. */
+static int check_override_path(const ctx *c, const char *text, const ovr_path *p)
 {
-    char list[256];
-    if (sec[0] == '\0') return check_top_override(c, text, key);
-    const char *const *keys = keys_of_section(sec);
-    if (!keys && strcmp(sec, "geometry") == 0) return fail_ovr(c, text, "geometry cannot be overridden");
-    if (!keys) {
-        join_list(K_TOP, list, sizeof list);
-        return fail_ovr(c, text, "%s: unknown section (allowed: %s)", sec, list);
+    char list[256], name[300], parent[300];
+    if (p->n == 1) return check_top_override(c, text, p->seg[0]);
+    if (strcmp(p->seg[0], "geometry") == 0) return fail_ovr(c, text, "geometry cannot be overridden");
+    for (int i = 0; i < p->n; i++) {
+        path_prefix(p, i, parent, sizeof parent);
+        path_prefix(p, i + 1, name, sizeof name);
+        const char *const *keys = i ? keys_of_section(parent) : K_TOP;
+        int known = in_list(keys, p->seg[i]) >= 0, section = keys_of_section(name) != NULL;
+        join_list(keys, list, sizeof list);
+        if (i == 0 && !section && !known)
+            return fail_ovr(c, text, "%s: unknown section (allowed: %s)", name, list);
+        if (!known) return fail_ovr(c, text, "%s: unknown key (allowed: %s)", name, list);
+        if (i < p->n - 1 && !section) return fail_ovr(c, text, "%s is a value, not a section", name);
+        if (i == p->n - 1 && section)
+            return fail_ovr(c, text, "%s is a section: give %s.<key>=value", name, name);
     }
-    if (in_list(keys, key) >= 0) return 0;
-    join_list(keys, list, sizeof list);
-    return fail_ovr(c, text, "%s.%s: unknown key (allowed: %s)", sec, key, list);
+    return 0;
 }
 
 static int add_scalar(const ctx *c, const char *text)
@@ -329,19 +369,20 @@ static int add_value(const ctx *c, const char *val)
     return add_scalar(c, val);
 }
 
-/* Index of the mapping for section sec, created empty when absent; 0 on error. */
-static int section_index(const ctx *c, const char *text, const char *sec)
+/* Index of the mapping under key of mapping map (name: its dotted path, for messages), created
+ * empty when absent; 0 on error. */
+static int child_map(const ctx *c, const char *text, int map, const char *key, const char *name)
 {
-    yaml_node_pair_t *p = find_pair(c, node_at(c, 1), sec);
+    yaml_node_pair_t *p = find_pair(c, node_at(c, map), key);
     if (p && node_at(c, p->value)->type == YAML_MAPPING_NODE) return p->value;
     if (p) {
-        fail_ovr(c, text, "%s in the scene file is not a mapping", sec);
+        fail_ovr(c, text, "%s in the scene file is not a mapping", name);
         return 0;
     }
-    int k = add_scalar(c, sec);
+    int k = add_scalar(c, key);
     int m = k ? yaml_document_add_mapping(c->doc, NULL, YAML_BLOCK_MAPPING_STYLE) : 0;
     if (m) node_at(c, m)->start_mark.line = OVR_LINE;
-    if (m && yaml_document_append_mapping_pair(c->doc, 1, k, m)) return m;
+    if (m && yaml_document_append_mapping_pair(c->doc, map, k, m)) return m;
     fail_ovr(c, text, "out of memory");
     return 0;
 }
@@ -361,15 +402,20 @@ static int set_pair(const ctx *c, const char *text, int map, const char *key, in
 
 static int apply_override(const ctx *c, const char *text)
 {
-    char sec[64], key[64], val[512];
-    if (!text || split_override(text, sec, key, val))
+    char val[512], name[300];
+    ovr_path p;
+    if (!text || split_override(text, &p, val))
         return fail_ovr(c, text ? text : "(null)", "expected section.key=value (e.g. numerics.dp=0.02)");
-    if (check_override_key(c, text, sec, key)) return -1;
-    int map = sec[0] ? section_index(c, text, sec) : 1; /* node 1 is the root mapping */
+    if (check_override_path(c, text, &p)) return -1;
+    int map = 1; /* node 1 is the root mapping */
+    for (int i = 0; i < p.n - 1 && map; i++) {
+        path_prefix(&p, i + 1, name, sizeof name);
+        map = child_map(c, text, map, p.seg[i], name);
+    }
     if (!map) return -1;
     int value = add_value(c, val);
     if (!value) return fail_ovr(c, text, "cannot store the value (not valid UTF-8?)");
-    return set_pair(c, text, map, key, value);
+    return set_pair(c, text, map, p.seg[p.n - 1], value);
 }
 
 static int apply_overrides(const ctx *c, const char *const *ov, int n)
@@ -498,16 +544,17 @@ static int check_range(const ctx *c, int line, const char *key, double v, rng r)
     return 0;
 }
 
-/* A list node of exactly c->dim entries. */
-static int check_list(const ctx *c, const yaml_node_t *n, const char *key, const char *what)
+/* A list node of exactly count entries. */
+static int check_list(const ctx *c, const yaml_node_t *n, const char *key, const char *what,
+                      int count)
 {
     char buf[80];
     if (n->type != YAML_SEQUENCE_NODE)
-        return fail(c, line_of(n), key, "must be a list of %d %s (got %s)", c->dim, what,
+        return fail(c, line_of(n), key, "must be a list of %d %s (got %s)", count, what,
                     describe(n, buf, sizeof buf));
     long len = (long)(n->data.sequence.items.top - n->data.sequence.items.start);
-    if (len != c->dim)
-        return fail(c, line_of(n), key, "must be a list of %d %s (got %ld %s)", c->dim, what, len,
+    if (len != count)
+        return fail(c, line_of(n), key, "must be a list of %d %s (got %ld %s)", count, what, len,
                     len == 1 ? "entry" : "entries");
     return 0;
 }
@@ -563,19 +610,26 @@ static int enum_field(const ctx *c, const sect *s, const char *key, const char *
     return fail(c, f.line, f.key, "must be one of: %s (got %s)", list, describe(f.node, buf, sizeof buf));
 }
 
-static int vec_field(const ctx *c, const sect *s, const char *key, int required, double out[3])
+/* A list of exactly count (<= 3) numbers; out is zeroed first. */
+static int list_field(const ctx *c, const sect *s, const char *key, int required, int count,
+                      double out[3])
 {
     field f;
     char ikey[112];
     out[0] = out[1] = out[2] = 0.0;
     if (field_get(c, s, key, required, &f)) return -1;
     if (!f.node) return 0;
-    if (check_list(c, f.node, f.key, "numbers")) return -1;
-    for (int i = 0; i < c->dim; i++) {
+    if (check_list(c, f.node, f.key, "numbers", count)) return -1;
+    for (int i = 0; i < count; i++) {
         const yaml_node_t *it = item_at(c, f.node, i, f.key, ikey, sizeof ikey);
         if (parse_num(c, it, ikey, &out[i])) return -1;
     }
     return 0;
+}
+
+static int vec_field(const ctx *c, const sect *s, const char *key, int required, double out[3])
+{
+    return list_field(c, s, key, required, c->dim, out);
 }
 
 static int bvec_field(const ctx *c, const sect *s, const char *key, int out[3])
@@ -585,7 +639,7 @@ static int bvec_field(const ctx *c, const sect *s, const char *key, int out[3])
     out[0] = out[1] = out[2] = 0;
     if (field_get(c, s, key, 0, &f)) return -1;
     if (!f.node) return 0;
-    if (check_list(c, f.node, f.key, "booleans")) return -1;
+    if (check_list(c, f.node, f.key, "booleans", c->dim)) return -1;
     for (int i = 0; i < c->dim; i++) {
         const yaml_node_t *it = item_at(c, f.node, i, f.key, ikey, sizeof ikey);
         if (parse_bool(c, it, ikey, &out[i])) return -1;
@@ -642,13 +696,43 @@ static int read_domain(const ctx *c, const sect *root, sl_scene *s, sect *d)
     return 0;
 }
 
+/* fluid.rheology: Herschel-Bulkley-Papanastasiou; r->on = 0 when the mapping is absent */
+static int read_rheology(const ctx *c, const sect *fl, sl_rheology *r)
+{
+    sect h;
+    char key[96];
+    if (open_section(c, fl, "rheology", K_RHEOLOGY, 0, &h)) return -1;
+    if (!h.map) return 0;
+    r->on = 1;
+    if (find_pair(c, fl->map, "viscosity"))
+        return fail(c, line_of_key(c, fl, "viscosity"), "fluid.viscosity", "give either "
+                    "fluid.viscosity (Newtonian) or fluid.rheology, not both");
+    if (num_field(c, &h, "consistency", 1, 0.0, GT(0.0), &r->k) ||
+        num_field(c, &h, "flow_index", 0, 1.0, range(0.1, 0, 3.0, 0), &r->n) ||
+        num_field(c, &h, "yield_stress", 0, 0.0, GE(0.0), &r->tau_y) ||
+        num_field(c, &h, "papanastasiou", 0, 0.0, GE(0.0), &r->m) ||
+        num_field(c, &h, "max_viscosity", 1, 0.0, GT(0.0), &r->mu_max))
+        return -1;
+    join_key(key, sizeof key, h.name, "papanastasiou");
+    if (r->tau_y > 0.0 && !(r->m > 0.0))
+        return fail(c, line_of_key(c, &h, "papanastasiou"), key, "must be > 0 when yield_stress "
+                    "> 0 (the regularisation keeps the viscosity finite) (got %g)", r->m);
+    join_key(key, sizeof key, h.name, "max_viscosity");
+    if (r->n == 1.0 && r->mu_max < r->k)
+        return fail(c, line_of_key(c, &h, "max_viscosity"), key, "must be >= consistency = %g "
+                    "when flow_index is 1 (the cap would replace the viscosity) (got %g)",
+                    r->k, r->mu_max);
+    return 0;
+}
+
 static int read_fluid(const ctx *c, const sect *root, sl_scene *s)
 {
     sect f;
     return open_section(c, root, "fluid", K_FLUID, 1, &f) ||
            num_field(c, &f, "density", 1, 0.0, GT(0.0), &s->rho0) ||
            num_field(c, &f, "viscosity", 0, 1.0e-6, GE(0.0), &s->nu) ||
-           num_field(c, &f, "sound_speed", 1, 0.0, GT(0.0), &s->c0) ? -1 : 0;
+           num_field(c, &f, "sound_speed", 1, 0.0, GT(0.0), &s->c0) ||
+           read_rheology(c, &f, &s->rheology) ? -1 : 0;
 }
 
 static int read_forces(const ctx *c, const sect *root, sl_scene *s)
@@ -669,12 +753,29 @@ static int read_h_over_dp(const ctx *c, const sect *n, sl_scene *s)
     return check_range(c, line, "numerics.h_over_dp", s->h_over_dp, range(1.0, 0, 3.0, 0));
 }
 
+/* numerics.viscosity: artificial by default, laminar (and only laminar) with fluid.rheology */
+static int read_visc_model(const ctx *c, const sect *n, sl_scene *s)
+{
+    if (enum_field(c, n, "viscosity", N_VISC, V_VISC, &s->visc)) return -1;
+    if (!s->rheology.on) return 0;
+    if (!find_pair(c, n->map, "viscosity")) {
+        s->visc = SL_VISC_LAMINAR;
+        return 0;
+    }
+    if (s->visc == SL_VISC_LAMINAR) return 0;
+    return fail(c, line_of_key(c, n, "viscosity"), "numerics.viscosity", "must be laminar with "
+                "fluid.rheology (the artificial viscosity ignores the rheology) (got artificial)");
+}
+
 static int read_numerics_space(const ctx *c, const sect *n, sl_scene *s)
 {
-    return num_field(c, n, "dp", 1, 0.0, GT(0.0), &s->dp) || read_h_over_dp(c, n, s) ||
-           enum_field(c, n, "kernel", N_KERNEL, V_KERNEL, &s->kernel) ||
-           enum_field(c, n, "viscosity", N_VISC, V_VISC, &s->visc) ||
-           num_field(c, n, "alpha", 0, 0.01, GE(0.0), &s->alpha) ||
+    int walls;
+    if (num_field(c, n, "dp", 1, 0.0, GT(0.0), &s->dp) || read_h_over_dp(c, n, s) ||
+        enum_field(c, n, "kernel", N_KERNEL, V_KERNEL, &s->kernel) || read_visc_model(c, n, s) ||
+        enum_field(c, n, "walls", N_WALLS, V_WALLS, &walls))
+        return -1;
+    s->walls = (sl_wall_model)walls;
+    return num_field(c, n, "alpha", 0, 0.01, GE(0.0), &s->alpha) ||
            num_field(c, n, "density_diffusion", 0, 0.1, range(0.0, 0, 1.0, 0), &s->delta) ? -1 : 0;
 }
 
@@ -721,6 +822,21 @@ static int read_backend(const ctx *c, const sect *root, sl_scene *s)
         int_field(c, &b, "device", -1, GE(0.0), &s->device))
         return -1;
     s->backend = (sl_backend_kind)type;
+    return 0;
+}
+
+static int read_analysis(const ctx *c, const sect *root, sl_scene *s, sect *a)
+{
+    int ref;
+    if (open_section(c, root, "analysis", K_ANALYSIS, 0, a) ||
+        enum_field(c, a, "reference", N_REF, V_REF, &ref) ||
+        num_field(c, a, "average_from", 0, 0.75 * s->t_end, GE(0.0), &s->average_from) ||
+        int_field(c, a, "bins", 40, range(2.0, 0, 1000.0, 0), &s->bins))
+        return -1;
+    s->reference = (sl_reference_kind)ref;
+    if (!(s->average_from < s->t_end))
+        return fail(c, line_of_key(c, a, "average_from"), "analysis.average_from",
+                    "must be < run.end_time = %g (got %g)", s->t_end, s->average_from);
     return 0;
 }
 
@@ -772,6 +888,35 @@ static int read_channel(const ctx *c, const sect *ps, const sl_scene *s, sl_piec
     return 0;
 }
 
+static int read_pipe(const ctx *c, const sect *ps, const sl_scene *s, sl_piece *p)
+{
+    double yz[3], d;
+    char key[96];
+    p->kind = SL_PIECE_PIPE;
+    if (c->dim != 3) return fail(c, ps->line, ps->name, "pipe is 3D only (dimensions is %d)", c->dim);
+    if (list_field(c, ps, "centre", 1, 2, yz) ||
+        num_field(c, ps, "diameter", 1, 0.0, GT(0.0), &d) ||
+        int_field(c, ps, "layers", 3, range(1.0, 0, 8.0, 0), &p->layers) ||
+        bool_field(c, ps, "fill", 1, &p->fill))
+        return -1;
+    join_key(key, sizeof key, ps->name, "diameter");
+    if (d < 4.0 * s->dp)
+        return fail(c, line_of_key(c, ps, "diameter"), key, "must be >= 4 numerics.dp = %g (a few "
+                    "particles across) (got %g)", 4.0 * s->dp, d);
+    double outer = 0.5 * d + p->layers * s->dp;
+    p->centre[0] = 0.0;
+    p->centre[1] = yz[0];
+    p->centre[2] = yz[1];
+    p->radius = 0.5 * d;
+    p->lo[0] = s->domain_lo[0];
+    p->hi[0] = s->domain_hi[0];
+    for (int a = 1; a < 3; a++) {
+        p->lo[a] = p->centre[a] - outer;
+        p->hi[a] = p->centre[a] + outer;
+    }
+    return 0;
+}
+
 static int read_piece(const ctx *c, const yaml_node_t *item, int i, const sl_scene *s, sl_piece *p)
 {
     sect parent, ps;
@@ -780,18 +925,22 @@ static int read_piece(const ctx *c, const yaml_node_t *item, int i, const sl_sce
     snprintf(parent.name, sizeof parent.name, "geometry[%d]", i);
     memset(p, 0, sizeof *p);
     p->line = parent.line;
+    char list[160];
+    join_list(K_PIECES, list, sizeof list);
     if (item->type != YAML_MAPPING_NODE ||
         item->data.mapping.pairs.top - item->data.mapping.pairs.start != 1)
         return fail(c, parent.line, parent.name, "must be a mapping with exactly one key naming the "
-                    "piece (box, fluid_block, channel)");
+                    "piece (%s)", list);
     if (check_keys(c, item, parent.name, K_PIECES)) return -1;
     const char *kind = text_of(node_at(c, item->data.mapping.pairs.start->key));
     int k = in_list(K_PIECES, kind);
-    const char *const *allowed = k == 0 ? K_BOX : k == 1 ? K_BLOCK : K_CHANNEL;
-    if (open_section(c, &parent, kind, allowed, 1, &ps)) return -1;
-    if (k == 0) return read_box(c, &ps, p);
-    if (k == 1) return read_fluid_block(c, &ps, p);
-    return read_channel(c, &ps, s, p);
+    if (open_section(c, &parent, kind, K_PIECE_KEYS[k], 1, &ps)) return -1;
+    switch (k) {
+    case SL_PIECE_BOX: return read_box(c, &ps, p);
+    case SL_PIECE_FLUID_BLOCK: return read_fluid_block(c, &ps, p);
+    case SL_PIECE_CHANNEL: return read_channel(c, &ps, s, p);
+    default: return read_pipe(c, &ps, s, p);
+    }
 }
 
 static int read_geometry(const ctx *c, const sect *root, sl_scene *s)
@@ -813,8 +962,7 @@ static int read_geometry(const ctx *c, const sect *root, sl_scene *s)
 /* ---- checks that need arithmetic ---- */
 static const char *piece_name(const sl_piece *p, int i, char *buf, size_t len)
 {
-    static const char *const kinds[] = {"box", "fluid_block", "channel"};
-    snprintf(buf, len, "geometry[%d].%s", i, kinds[p->kind]);
+    snprintf(buf, len, "geometry[%d].%s", i, K_PIECES[p->kind]);
     return buf;
 }
 
@@ -883,13 +1031,83 @@ static int check_channel(const ctx *c, const sl_scene *s, const sl_piece *p, con
     return 0;
 }
 
-/* the fluid a piece fills: a fluid block, or the gap of a filled channel */
+static int check_pipe(const ctx *c, const sl_scene *s, const sl_piece *p, const char *name)
+{
+    if (!s->periodic[0] || s->periodic[1] || s->periodic[2])
+        return fail(c, p->line, name, "a pipe needs domain.periodic [true, false, false] (it spans "
+                    "the domain along x; its wall closes y and z)");
+    for (int a = 1; a < 3; a++)
+        if (!inside(s, a, p->lo[a], p->hi[a]))
+            return fail(c, p->line, name, "wall with %d layers (dp %g) spans %c in [%g, %g], outside "
+                        "the domain [%g, %g]", p->layers, s->dp, AXES[a], p->lo[a], p->hi[a],
+                        s->domain_lo[a], s->domain_hi[a]);
+    return 0;
+}
+
+/* the box holding the fluid a piece fills: a fluid block, the gap of a filled channel, the
+ * bounding box of the inside of a filled pipe */
 static int fluid_extent(const sl_piece *p, double lo[3], double hi[3])
 {
-    if (p->kind == SL_PIECE_BOX || (p->kind == SL_PIECE_CHANNEL && !p->fill)) return 0;
+    if (p->kind == SL_PIECE_BOX || (p->kind != SL_PIECE_FLUID_BLOCK && !p->fill)) return 0;
     memcpy(lo, p->lo, 3 * sizeof(double));
     memcpy(hi, p->hi, 3 * sizeof(double));
+    if (p->kind == SL_PIECE_PIPE)
+        for (int a = 1; a < 3; a++) {
+            lo[a] = p->centre[a] - p->radius;
+            hi[a] = p->centre[a] + p->radius;
+        }
     return 1;
+}
+
+/* nearest and farthest distance in the (y, z) plane from point (y, z) to the box [lo, hi] */
+static void yz_distances(const double lo[3], const double hi[3], double y, double z,
+                         double *dmin, double *dmax)
+{
+    double near2 = 0.0, far2 = 0.0, pt[3] = {0.0, y, z};
+    for (int a = 1; a < 3; a++) {
+        double below = lo[a] - pt[a], above = pt[a] - hi[a];
+        double gap = below > 0.0 ? below : above > 0.0 ? above : 0.0;
+        double far = fabs(pt[a] - lo[a]) > fabs(pt[a] - hi[a]) ? pt[a] - lo[a] : pt[a] - hi[a];
+        near2 += gap * gap;
+        far2 += far * far;
+    }
+    *dmin = sqrt(near2);
+    *dmax = sqrt(far2);
+}
+
+/* distance in the (y, z) plane between the axes of two pipes */
+static double axis_distance(const sl_piece *p, const sl_piece *q)
+{
+    return hypot(p->centre[1] - q->centre[1], p->centre[2] - q->centre[2]);
+}
+
+/* Does the fluid of piece p share space with the fluid of pipe q (the disc of radius R)?
+ * Exact for circles: another pipe's disc, or a block's box (which spans part of x). */
+static int fluid_hits_pipe_fluid(const sl_piece *p, const sl_piece *q, double slack)
+{
+    double lo[3], hi[3], dmin, dmax;
+    if (p->kind == SL_PIECE_PIPE) return axis_distance(p, q) < p->radius + q->radius - slack;
+    fluid_extent(p, lo, hi);
+    if (hi[0] - lo[0] <= slack || q->hi[0] - lo[0] <= slack || hi[0] - q->lo[0] <= slack) return 0;
+    yz_distances(lo, hi, q->centre[1], q->centre[2], &dmin, &dmax);
+    return dmin < q->radius - slack;
+}
+
+/* Does the fluid of piece p reach into the wall ring of pipe q (radius R to R + layers dp)?
+ * Exact for circles, as above. */
+static int fluid_hits_pipe_wall(const sl_scene *s, const sl_piece *p, const sl_piece *q, double slack)
+{
+    double lo[3], hi[3], dmin, dmax, r_in = q->radius, r_out = q->radius + q->layers * s->dp;
+    if (p->kind == SL_PIECE_PIPE) {
+        double d = axis_distance(p, q);
+        dmin = d - p->radius;
+        dmax = d + p->radius;
+    } else {
+        fluid_extent(p, lo, hi);
+        if (hi[0] - lo[0] <= slack || q->hi[0] - lo[0] <= slack || hi[0] - q->lo[0] <= slack) return 0;
+        yz_distances(lo, hi, q->centre[1], q->centre[2], &dmin, &dmax);
+    }
+    return dmin < r_out - slack && dmax > r_in + slack;
 }
 
 /* do [lo, hi] and [qlo, qhi] share a positive volume (beyond a rounding slack)? */
@@ -903,11 +1121,12 @@ static int boxes_overlap(const double lo[3], const double hi[3], const double ql
     return 1;
 }
 
-/* does the fluid [lo, hi] reach into the boundary particles of piece q? */
-static int fluid_hits_walls(const sl_scene *s, const double lo[3], const double hi[3],
-                            const sl_piece *q, double slack)
+/* does the fluid of piece p (its box [lo, hi]) reach into the boundary particles of piece q? */
+static int fluid_hits_walls(const sl_scene *s, const sl_piece *p, const double lo[3],
+                            const double hi[3], const sl_piece *q, double slack)
 {
     double w = q->layers * s->dp, elo[3] = {0, 0, 0}, ehi[3] = {0, 0, 0};
+    if (q->kind == SL_PIECE_PIPE) return fluid_hits_pipe_wall(s, p, q, slack);
     if (q->kind == SL_PIECE_BOX) {
         for (int a = 0; a < s->dim; a++) {
             elo[a] = q->lo[a] - w;
@@ -924,21 +1143,32 @@ static int fluid_hits_walls(const sl_scene *s, const double lo[3], const double 
     return boxes_overlap(lo, hi, blo, bhi, 2, slack) || boxes_overlap(lo, hi, tlo, thi, 2, slack);
 }
 
+/* does the fluid of piece p (its box [lo, hi]) share space with the fluid of piece q? */
+static int fluids_overlap(const sl_scene *s, const sl_piece *p, const double lo[3],
+                          const double hi[3], const sl_piece *q, double slack)
+{
+    double qlo[3], qhi[3];
+    if (!fluid_extent(q, qlo, qhi)) return 0;
+    if (q->kind == SL_PIECE_PIPE) return fluid_hits_pipe_fluid(p, q, slack);
+    if (p->kind == SL_PIECE_PIPE) return fluid_hits_pipe_fluid(q, p, slack);
+    return boxes_overlap(lo, hi, qlo, qhi, s->dim, slack);
+}
+
 /* fluid must not overlap walls or other fluid: coincident particles double the mass */
 static int check_overlaps(const ctx *c, const sl_scene *s)
 {
     char name[64], other[64];
     double slack = 1e-9 * s->dp;
     for (int i = 0; i < s->n_pieces; i++) {
-        double lo[3], hi[3], qlo[3], qhi[3];
+        double lo[3], hi[3];
         if (!fluid_extent(&s->pieces[i], lo, hi)) continue;
         piece_name(&s->pieces[i], i, name, sizeof name);
         for (int j = 0; j < s->n_pieces; j++) {
             if (j == i) continue;
             const sl_piece *q = &s->pieces[j];
             piece_name(q, j, other, sizeof other);
-            int clash = fluid_hits_walls(s, lo, hi, q, slack) ||
-                        (j > i && fluid_extent(q, qlo, qhi) && boxes_overlap(lo, hi, qlo, qhi, s->dim, slack));
+            int clash = fluid_hits_walls(s, &s->pieces[i], lo, hi, q, slack) ||
+                        (j > i && fluids_overlap(s, &s->pieces[i], lo, hi, q, slack));
             if (clash)
                 return fail(c, s->pieces[i].line, name, "its fluid overlaps %s (pieces must not "
                             "share space: particles would coincide)", other);
@@ -955,7 +1185,8 @@ static int check_pieces(const ctx *c, const sl_scene *s)
         piece_name(p, i, name, sizeof name);
         int rc = p->kind == SL_PIECE_BOX ? check_box(c, s, p, name)
                : p->kind == SL_PIECE_FLUID_BLOCK ? check_block(c, s, p, name)
-               : check_channel(c, s, p, name);
+               : p->kind == SL_PIECE_CHANNEL ? check_channel(c, s, p, name)
+               : check_pipe(c, s, p, name);
         if (rc) return -1;
     }
     return check_overlaps(c, s);
@@ -965,6 +1196,10 @@ static int check_pieces(const ctx *c, const sl_scene *s)
 static double piece_volume(const sl_scene *s, const sl_piece *p)
 {
     double wall = p->layers * s->dp, inner = 1.0, outer = 1.0;
+    if (p->kind == SL_PIECE_PIPE) {
+        double r = p->radius, ro = p->radius + wall, disc = p->fill ? r * r : 0.0;
+        return PI * (ro * ro - r * r + disc) * (p->hi[0] - p->lo[0]);
+    }
     if (p->kind == SL_PIECE_CHANNEL)
         return (p->hi[0] - p->lo[0]) * (2.0 * wall + (p->fill ? p->hi[1] - p->lo[1] : 0.0));
     for (int a = 0; a < s->dim; a++) {
@@ -987,10 +1222,63 @@ static int check_count(const ctx *c, const sect *n, const sl_scene *s)
     return fail(c, line, "numerics.dp", "scene would have ~%.3g particles (limit 2e9)", count);
 }
 
+/* analysis.reference: the scene must be the flow the analytic profile describes */
+static int check_reference(const ctx *c, const sect *a, const sl_scene *s)
+{
+    const sl_rheology *r = &s->rheology;
+    const char *name = N_REF[s->reference];
+    int line = line_of_key(c, a, "reference"), ducts = 0;
+    if (s->reference == SL_REF_NONE) return 0;
+    for (int i = 0; i < s->n_pieces; i++)
+        ducts += s->pieces[i].kind == SL_PIECE_CHANNEL || s->pieces[i].kind == SL_PIECE_PIPE;
+    if (ducts != 1)
+        return fail(c, line, "analysis.reference", "%s needs exactly one channel or pipe piece in "
+                    "geometry (found %d)", name, ducts);
+    if (s->body_force[0] == 0.0 || s->body_force[1] != 0.0 || s->body_force[2] != 0.0)
+        return fail(c, line, "analysis.reference", "%s needs forces.body_force along x only (non-zero "
+                    "x, zero y and z; got [%g, %g, %g])", name, s->body_force[0], s->body_force[1],
+                    s->body_force[2]);
+    switch (s->reference) {
+    case SL_REF_NEWTONIAN:
+        if (r->on && (r->n != 1.0 || r->tau_y != 0.0))
+            return fail(c, line, "analysis.reference", "newtonian needs a Newtonian fluid: no "
+                        "fluid.rheology, or one with flow_index 1 and yield_stress 0 (got flow_index "
+                        "%g, yield_stress %g)", r->n, r->tau_y);
+        return 0;
+    case SL_REF_POWER_LAW:
+        if (!r->on)
+            return fail(c, line, "analysis.reference", "power_law needs fluid.rheology (with "
+                        "yield_stress 0)");
+        if (r->tau_y != 0.0)
+            return fail(c, line, "analysis.reference", "power_law needs fluid.rheology.yield_stress "
+                        "0 (got %g)", r->tau_y);
+        return 0;
+    case SL_REF_BINGHAM:
+        if (!r->on)
+            return fail(c, line, "analysis.reference", "bingham needs fluid.rheology (with "
+                        "flow_index 1 and yield_stress > 0)");
+        if (r->n != 1.0)
+            return fail(c, line, "analysis.reference", "bingham needs fluid.rheology.flow_index 1 "
+                        "(got %g)", r->n);
+        if (!(r->tau_y > 0.0))
+            return fail(c, line, "analysis.reference", "bingham needs fluid.rheology.yield_stress "
+                        "> 0 (got %g)", r->tau_y);
+        return 0;
+    default: /* SL_REF_HERSCHEL_BULKLEY */
+        if (!r->on)
+            return fail(c, line, "analysis.reference", "herschel_bulkley needs fluid.rheology (with "
+                        "yield_stress > 0)");
+        if (!(r->tau_y > 0.0))
+            return fail(c, line, "analysis.reference", "herschel_bulkley needs "
+                        "fluid.rheology.yield_stress > 0 (got %g)", r->tau_y);
+        return 0;
+    }
+}
+
 /* ---- the whole scene ---- */
 static int read_scene(ctx *c, sl_scene *s)
 {
-    sect root, dom, num;
+    sect root, dom, num, ana;
     root.map = yaml_document_get_root_node(c->doc);
     root.line = line_of(root.map);
     root.name[0] = '\0';
@@ -998,8 +1286,9 @@ static int read_scene(ctx *c, sl_scene *s)
            read_dimensions(c, &root, s) || read_domain(c, &root, s, &dom) ||
            read_fluid(c, &root, s) || read_forces(c, &root, s) ||
            read_numerics(c, &root, s, &num) || read_run(c, &root, s) ||
-           read_backend(c, &root, s) || read_geometry(c, &root, s) ||
-           check_axes(c, &dom, s) || check_pieces(c, s) || check_count(c, &num, s) ? -1 : 0;
+           read_backend(c, &root, s) || read_analysis(c, &root, s, &ana) ||
+           read_geometry(c, &root, s) || check_axes(c, &dom, s) || check_pieces(c, s) ||
+           check_reference(c, &ana, s) || check_count(c, &num, s) ? -1 : 0;
 }
 
 int sl_scene_load(const char *path, const char *const *overrides, int n_overrides,

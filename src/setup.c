@@ -1,6 +1,8 @@
-/* setup.c: geometry generators (box tanks, fluid blocks, 2D channels) on a lattice of spacing dp,
- * and the derived model constants. Particles sit at lo + (i + 1/2) dp, so that a wall's inner
- * face lies half a spacing from its first layer (the DBC interface of thesis 3.4.1). */
+/* setup.c: geometry generators (box tanks, fluid blocks, 2D channels, 3D pipes) on a lattice of
+ * spacing dp, and the derived model constants. Particles sit at lo + (i + 1/2) dp, so that a
+ * wall's inner face lies half a spacing from its first layer (the DBC interface of thesis 3.4.1).
+ * Every wall particle also gets its mDBC ghost offset: twice the vector to the nearest point of
+ * the interface (flat faces along the normal, box corners through the corner, the pipe radially). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -48,13 +50,25 @@ static void derive_model(const sl_scene *sc, sl_model *m)
                 m->gravity[2] * m->gravity[2];
     m->hydrostatic = m->use_delta && g2 > 0.0;
     m->rho_tol = sc->rho_tol;
+    m->walls = sc->walls == SL_WALL_MDBC ? SL_WALLS_MDBC : SL_WALLS_DBC;
+    m->mdbc_det_min = 1.0e-3;
+    if (sc->rheology.on) {
+        m->rheology = 1;
+        m->hbp_k = sc->rheology.k;
+        m->hbp_n = sc->rheology.n;
+        m->hbp_tau_y = sc->rheology.tau_y;
+        m->hbp_m = sc->rheology.m;
+        m->hbp_mu_max = sc->rheology.mu_max;
+        m->nu0 = 0.0;
+    }
     m->cfl = sc->cfl;
     m->viscous_dt_coef = sc->viscous_dt_coef;
 }
 
 double sl_setup_viscous_dt(const sl_model *m)
 {
-    if (m->visc != SL_VISC_LAMINAR || m->nu0 <= 0.0) return INFINITY;
+    /* with a rheology the limit is per particle, from its own viscosity (kernels/fluid.h) */
+    if (m->visc != SL_VISC_LAMINAR || m->rheology || m->nu0 <= 0.0) return INFINITY;
     return m->viscous_dt_coef * m->h * m->h / m->nu0;
 }
 
@@ -92,6 +106,21 @@ static int axis_coords(coord_list *c, double lo, double hi, double dp, int layer
     return 0;
 }
 
+/* ghost offset of the last particle pushed, a wall of box p: to its mirror image through the
+ * nearest point of the inner box (a face, an edge or a corner) */
+static void box_ghost(sl_particles *pt, const sl_piece *p, int dim)
+{
+    size_t i = pt->n - 1;
+    double r[3] = {pt->x[i], pt->y[i], pt->z[i]}, o[3] = {0, 0, 0};
+    for (int a = 0; a < dim; a++) {
+        double c = r[a] < p->lo[a] ? p->lo[a] : r[a] > p->hi[a] ? p->hi[a] : r[a];
+        o[a] = 2.0 * (c - r[a]);
+    }
+    pt->gox[i] = o[0];
+    pt->goy[i] = o[1];
+    pt->goz[i] = o[2];
+}
+
 /* The wall shell is split into slabs without overlap: a point belongs to the slab of the first
  * axis along which it lies outside the interior. Slab (a, side): the layers of that side along
  * a, interior points along earlier axes, interior and both layer sets along later axes. */
@@ -115,23 +144,70 @@ static int add_box(sl_particles *pt, const sl_piece *p, double dp, int dim)
                     for (int i = 0; i < c[0].n; i++) {
                         double r[3] = {c[0].v[i], c[1].v[j], dim == 3 ? c[2].v[k] : 0.0};
                         if (sl_particles_push(pt, r, 0.0, SL_KIND_BOUNDARY) != 0) return -1;
+                        box_ghost(pt, p, dim);
                     }
         }
     return 0;
+}
+
+/* ghost offsets of particles first..n-1 of a plane wall whose interface is y = face */
+static void plane_ghosts(sl_particles *pt, size_t first, double face)
+{
+    for (size_t i = first; i < pt->n; i++) pt->goy[i] = 2.0 * (face - pt->y[i]);
 }
 
 static int add_channel(sl_particles *pt, const sl_piece *p, double dp)
 {
     double lo[3] = {p->lo[0], p->lo[1] - p->layers * dp, 0};
     double hi[3] = {p->hi[0], p->lo[1], 0};
+    size_t first = pt->n;
     if (fill_lattice(pt, lo, hi, dp, 2, SL_KIND_BOUNDARY) != 0) return -1;
+    plane_ghosts(pt, first, p->lo[1]);
     lo[1] = p->hi[1];
     hi[1] = p->hi[1] + p->layers * dp;
+    first = pt->n;
     if (fill_lattice(pt, lo, hi, dp, 2, SL_KIND_BOUNDARY) != 0) return -1;
+    plane_ghosts(pt, first, p->hi[1]);
     if (!p->fill) return 0;
     lo[1] = p->lo[1];
     hi[1] = p->hi[1];
     return fill_lattice(pt, lo, hi, dp, 2, SL_KIND_FLUID);
+}
+
+/* A pipe along x through (centre[1], centre[2]): in every lattice slice x = lo + (i + 1/2) dp,
+ * `layers` rings of wall particles at radii R + (k + 1/2) dp with round(2 pi r / dp) particles
+ * each (odd rings turned by half a spacing), so that the interface lies at R exactly; fluid on the
+ * square lattice of the cross-section centred on the axis, where r < R - dp/4 (the lattice
+ * points of the disc, less those that would sit within a quarter spacing of the interface). */
+static int add_pipe(sl_particles *pt, const sl_piece *p, double dp)
+{
+    const double R = p->radius, cy = p->centre[1], cz = p->centre[2];
+    long nx = lattice_count(p->hi[0] - p->lo[0], dp);
+    long half = (long)ceil(R / dp);
+    for (long i = 0; i < nx; i++) {
+        double x = p->lo[0] + (i + 0.5) * dp;
+        for (int k = 0; k < p->layers; k++) {
+            double rk = R + (k + 0.5) * dp;
+            long nk = lround(2.0 * M_PI * rk / dp);
+            for (long j = 0; j < nk; j++) {
+                double th = 2.0 * M_PI * (j + 0.5 * (k & 1)) / nk;
+                double r[3] = {x, cy + rk * cos(th), cz + rk * sin(th)};
+                if (sl_particles_push(pt, r, 0.0, SL_KIND_BOUNDARY) != 0) return -1;
+                size_t b = pt->n - 1;
+                pt->goy[b] = -2.0 * (rk - R) * cos(th);
+                pt->goz[b] = -2.0 * (rk - R) * sin(th);
+            }
+        }
+        if (!p->fill) continue;
+        for (long a = -half; a < half; a++)
+            for (long c = -half; c < half; c++) {
+                double dy = (a + 0.5) * dp, dz = (c + 0.5) * dp;
+                if (sqrt(dy * dy + dz * dz) >= R - 0.25 * dp) continue;
+                double r[3] = {x, cy + dy, cz + dz};
+                if (sl_particles_push(pt, r, 0.0, SL_KIND_FLUID) != 0) return -1;
+            }
+    }
+    return 0;
 }
 
 /* a region filled with fluid and the particles it generated */
@@ -221,12 +297,18 @@ int sl_setup_build(const sl_scene *sc, sl_model *m, sl_particles *pt, char *err,
         if (p->kind == SL_PIECE_BOX) rc = add_box(pt, p, sc->dp, sc->dim);
         else if (p->kind == SL_PIECE_FLUID_BLOCK)
             rc = fill_lattice(pt, p->lo, p->hi, sc->dp, sc->dim, SL_KIND_FLUID);
+        else if (p->kind == SL_PIECE_PIPE) rc = add_pipe(pt, p, sc->dp);
         else rc = add_channel(pt, p, sc->dp);
         if (rc != 0) goto oom;
-        if (p->kind == SL_PIECE_FLUID_BLOCK || (p->kind == SL_PIECE_CHANNEL && p->fill)) {
+        if (p->kind == SL_PIECE_FLUID_BLOCK || (p->kind != SL_PIECE_BOX && p->fill)) {
             fluid_region *r = &reg[nreg++];
             memcpy(r->lo, p->lo, sizeof(r->lo));
             memcpy(r->hi, p->hi, sizeof(r->hi));
+            if (p->kind == SL_PIECE_PIPE)
+                for (int a = 1; a < 3; a++) {
+                    r->lo[a] = p->centre[a] - p->radius;
+                    r->hi[a] = p->centre[a] + p->radius;
+                }
             r->first = first;
             r->last = pt->n;
         }

@@ -46,11 +46,15 @@ void sl_sim_destroy(sl_sim *s)
     sl_particles_free(&s->host);
 }
 
-/* sort, pressure, interactions: the rates at the current state */
+/* sort, wall state (mDBC), pressure, viscosity (rheology), interactions: the rates at the
+ * current state. A stage whose module the scene does not use is not called. */
 static int rates(sl_backend *b, char *err, size_t errlen)
 {
+    const sl_model *m = &b->model;
     if (b->ops->sort(b, err, errlen) != 0) return -1;
+    if (m->walls == SL_WALLS_MDBC && b->ops->walls(b, err, errlen) != 0) return -1;
     if (b->ops->eos(b, err, errlen) != 0) return -1;
+    if (m->rheology && b->ops->rheology(b, err, errlen) != 0) return -1;
     return b->ops->forces(b, err, errlen);
 }
 
@@ -188,6 +192,21 @@ static int open_run_folder(run_ctx *c, const sl_scene *sc, const sl_run_options 
     if (sl_output_prepare_dir(dir, o->force, err, errlen) != 0) return -1;
     snprintf(path, sizeof(path), "%s/scene.yaml", dir);
     if (sl_output_copy_file(sc->path, path, err, errlen) != 0) return -1;
+    /* the overrides, one per line: scene.yaml plus these is the scene that ran */
+    size_t used = 0, cap = 64;
+    for (int k = 0; k < o->n_overrides; k++) cap += strlen(o->overrides[k]) + 1;
+    char *text = malloc(cap);
+    if (!text) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    text[0] = 0;
+    for (int k = 0; k < o->n_overrides; k++)
+        used += (size_t)snprintf(text + used, cap - used, "%s\n", o->overrides[k]);
+    snprintf(path, sizeof(path), "%s/overrides.txt", dir);
+    int rc = sl_output_write_text(path, text, err, errlen);
+    free(text);
+    if (rc != 0) return -1;
     snprintf(path, sizeof(path), "%s/log.txt", dir);
     c->log = fopen(path, "w");
     if (!c->log) {

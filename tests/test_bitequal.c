@@ -65,7 +65,10 @@ static void assert_same_bytes(pair *p, const char *after)
         if (memcmp(a, b, n * rs) != 0) {
             size_t i = 0;
             while (memcmp(a + i * rs, b + i * rs, rs) == 0) i++;
-            fail_msg("after %s: field %s differs first at index %zu", after, sl_field_name((sl_field)f), i);
+            double va = rs == 8 ? ((double *)a)[i] : ((float *)a)[i];
+            double vb = rs == 8 ? ((double *)b)[i] : ((float *)b)[i];
+            fail_msg("after %s: field %s differs first at index %zu (C %.17g, OpenCL %.17g)", after,
+                     sl_field_name((sl_field)f), i, va, vb);
         }
     }
     for (int u = 0; u < SL_U_COUNT; u++) {
@@ -80,20 +83,66 @@ static void assert_same_bytes(pair *p, const char *after)
 #define BOTH(call) for (int k_ = 0; k_ < 2; k_++) { sl_backend *b_ = p.b[k_]; \
     assert_int_equal(b_->ops->call, 0); }
 
-static void check_flavour(const char *name, int dim, const int periodic[3], int kernel, int visc,
-                          int float64)
+enum { MOD_NONE = 0, MOD_HBP = 1, MOD_MDBC = 2 };
+
+/* a shear-thinning yield-stress fluid whose viscosity spans the cap and the power law at the
+ * random velocity gradients of the test (about 1/dp) */
+static void add_modules(sl_model *m, int modules)
+{
+    if (modules & MOD_HBP) {
+        m->rheology = 1;
+        m->visc = SL_VISC_LAMINAR;
+        m->hbp_k = 0.2;
+        m->hbp_n = 0.6;
+        m->hbp_tau_y = 3.0;
+        m->hbp_m = 0.05;
+        m->hbp_mu_max = 2.0;
+    }
+    if (modules & MOD_MDBC) {
+        m->walls = SL_WALLS_MDBC;
+        m->mdbc_det_min = 1e-3;
+    }
+}
+
+static void rates_both(pair *pp, int modules)
+{
+    pair p = *pp;
+    char err[512];
+    BOTH(sort(b_, err, sizeof(err)));
+    if (modules & MOD_MDBC) BOTH(walls(b_, err, sizeof(err)));
+    BOTH(eos(b_, err, sizeof(err)));
+    if (modules & MOD_HBP) BOTH(rheology(b_, err, sizeof(err)));
+    BOTH(forces(b_, err, sizeof(err)));
+}
+
+static void check_flavour_with(const char *name, int dim, const int periodic[3], int kernel,
+                               int visc, int float64, int modules)
 {
     if (!have_cl) skip();
     double dp = dim == 2 ? 1.0 / 40 : 1.0 / 12;
     size_t n = dim == 2 ? 1500 : 1800;
     sl_model m = tu_model(dim, periodic, 1.0, dp, n, kernel, visc, float64);
+    add_modules(&m, modules);
     pair p;
     char err[512];
     make_pair(&p, &m, 42 + (uint64_t)dim);
+    if (modules & MOD_MDBC) {
+        /* ghost offsets up to 3 dp in each direction (a valid ghost lies within a few layers) */
+        const sl_field g[3] = {SL_F_GOX, SL_F_GOY, SL_F_GOZ};
+        for (int a = 0; a < dim; a++) fill_random_field(&p, g[a], 6 * dp, 0.0, 77 + (uint64_t)a);
+    }
     BOTH(sort(b_, err, sizeof(err)));
     assert_same_bytes(&p, "sort");
+    if (modules & MOD_MDBC) {
+        BOTH(walls(b_, err, sizeof(err)));
+        assert_same_bytes(&p, "walls (mDBC)");
+    }
     BOTH(eos(b_, err, sizeof(err)));
     assert_same_bytes(&p, "eos");
+    if (modules & MOD_HBP) {
+        BOTH(rheology(b_, err, sizeof(err)));
+        assert_same_bytes(&p, "rheology (strain rate, HBP viscosity)");
+    }
     BOTH(forces(b_, err, sizeof(err)));
     assert_same_bytes(&p, "forces");
     double dt[2];
@@ -101,8 +150,7 @@ static void check_flavour(const char *name, int dim, const int periodic[3], int 
     assert_true(dt[0] == dt[1] && dt[0] > 0);
     BOTH(sym_predict(b_, 1e-3, err, sizeof(err)));
     assert_same_bytes(&p, "sym_predict");
-    BOTH(sort(b_, err, sizeof(err)));
-    BOTH(forces(b_, err, sizeof(err)));
+    rates_both(&p, modules);
     BOTH(sym_correct(b_, 1e-3, err, sizeof(err)));
     assert_same_bytes(&p, "sym_correct");
     BOTH(verlet(b_, 1e-3, 0, err, sizeof(err)));
@@ -127,12 +175,24 @@ static void check_flavour(const char *name, int dim, const int periodic[3], int 
     free_pair(&p);
 }
 
+static void check_flavour(const char *name, int dim, const int periodic[3], int kernel, int visc,
+                          int float64)
+{
+    check_flavour_with(name, dim, periodic, kernel, visc, float64, MOD_NONE);
+}
+
 static void test_2d_wendland_artificial_f32(void **s) { check_flavour("2D Wendland artificial float32", 2, (int[3]){0, 0, 0}, 0, 0, 0); }
 static void test_2d_cubic_laminar_periodic_f32(void **s) { check_flavour("2D cubic laminar periodic-x float32", 2, (int[3]){1, 0, 0}, 1, 1, 0); }
 static void test_3d_cubic_laminar_periodic_f32(void **s) { check_flavour("3D cubic laminar periodic-xz float32", 3, (int[3]){1, 0, 1}, 1, 1, 0); }
 static void test_3d_wendland_artificial_f32(void **s) { check_flavour("3D Wendland artificial float32", 3, (int[3]){0, 0, 0}, 0, 0, 0); }
 static void test_2d_wendland_laminar_f64(void **s) { check_flavour("2D Wendland laminar periodic-xy float64", 2, (int[3]){1, 1, 0}, 0, 1, 1); }
 static void test_3d_wendland_artificial_f64(void **s) { check_flavour("3D Wendland artificial float64", 3, (int[3]){0, 0, 0}, 0, 0, 1); }
+
+static void test_2d_hbp_f32(void **s) { check_flavour_with("2D Wendland HBP periodic-x float32", 2, (int[3]){1, 0, 0}, 0, 1, 0, MOD_HBP); }
+static void test_2d_mdbc_laminar_f32(void **s) { check_flavour_with("2D Wendland laminar mDBC float32", 2, (int[3]){0, 0, 0}, 0, 1, 0, MOD_MDBC); }
+static void test_2d_hbp_mdbc_f64(void **s) { check_flavour_with("2D cubic HBP mDBC periodic-x float64", 2, (int[3]){1, 0, 0}, 1, 1, 1, MOD_HBP | MOD_MDBC); }
+static void test_3d_hbp_mdbc_f32(void **s) { check_flavour_with("3D Wendland HBP mDBC periodic-x float32", 3, (int[3]){1, 0, 0}, 0, 1, 0, MOD_HBP | MOD_MDBC); }
+static void test_3d_mdbc_artificial_f64(void **s) { check_flavour_with("3D Wendland artificial mDBC float64", 3, (int[3]){0, 0, 0}, 0, 0, 1, MOD_MDBC); }
 
 /* ---- whole runs ---- */
 
@@ -201,6 +261,11 @@ int main(void)
         cmocka_unit_test(test_3d_wendland_artificial_f32),
         cmocka_unit_test(test_2d_wendland_laminar_f64),
         cmocka_unit_test(test_3d_wendland_artificial_f64),
+        cmocka_unit_test(test_2d_hbp_f32),
+        cmocka_unit_test(test_2d_mdbc_laminar_f32),
+        cmocka_unit_test(test_2d_hbp_mdbc_f64),
+        cmocka_unit_test(test_3d_hbp_mdbc_f32),
+        cmocka_unit_test(test_3d_mdbc_artificial_f64),
         cmocka_unit_test(test_run_dam_break_2d),
         cmocka_unit_test(test_run_poiseuille_2d),
         cmocka_unit_test(test_run_hydrostatic_2d),

@@ -132,6 +132,107 @@ static void test_defaults(void **state)
     }
     assert_int_equal(s.pieces[0].layers, 3);
     assert_int_equal(s.pieces[0].open_top, 0);
+    /* the newer keys: Newtonian fluid, DBC walls, no analysis */
+    assert_int_equal(s.rheology.on, 0);
+    assert_int_equal(s.walls, SL_WALL_DBC);
+    assert_int_equal(s.reference, SL_REF_NONE);
+    assert_true(s.average_from == 0.75 * s.t_end);
+    assert_int_equal(s.bins, 40);
+}
+
+/* ---- rheology, mDBC, pipe, analysis ---- */
+static void test_pipe_hb_3d(void **state)
+{
+    sl_scene s;
+    load_ok("tests/scenes/good_pipe_3d.yaml", NULL, 0, &s);
+    const sl_rheology *r = &s.rheology;
+    assert_int_equal(r->on, 1);
+    assert_true(r->k == 0.5 && r->n == 0.6 && r->tau_y == 2.0 && r->m == 1000.0 && r->mu_max == 100.0);
+    assert_int_equal(s.visc, SL_VISC_LAMINAR); /* the default with fluid.rheology */
+    assert_int_equal(s.walls, SL_WALL_MDBC);
+    assert_int_equal(s.reference, SL_REF_HERSCHEL_BULKLEY);
+    assert_true(s.average_from == 1.5);
+    assert_int_equal(s.bins, 25);
+    assert_int_equal(s.n_pieces, 1);
+    const sl_piece *p = &s.pieces[0];
+    assert_int_equal(p->kind, SL_PIECE_PIPE);
+    assert_true(p->centre[0] == 0.0 && p->centre[1] == 0.0 && p->centre[2] == 0.0);
+    assert_true(p->radius == 0.005 && p->layers == 3 && p->fill == 1);
+    assert_true(p->lo[0] == s.domain_lo[0] && p->hi[0] == s.domain_hi[0]);
+    for (int a = 1; a < 3; a++) /* wall square: centre +- (R + layers dp) = +- 0.0065 */
+        assert_true(fabs(p->lo[a] + 0.0065) < 1e-15 && fabs(p->hi[a] - 0.0065) < 1e-15);
+    /* an off-axis centre lands in centre[1], centre[2]; defaults of layers and fill */
+    load_ok("tests/scenes/good_pipe_block.yaml", NULL, 0, &s);
+    p = &s.pieces[0];
+    assert_true(p->fill == 0 && p->layers == 3);
+    assert_true(p->centre[0] == 0.0 && p->centre[1] == 0.001 && p->centre[2] == -0.0005);
+    assert_true(fabs(p->lo[1] + 0.0055) < 1e-15 && fabs(p->hi[1] - 0.0075) < 1e-15);
+    assert_true(fabs(p->lo[2] + 0.007) < 1e-15 && fabs(p->hi[2] - 0.006) < 1e-15);
+    assert_int_equal(s.rheology.on, 0);
+    assert_int_equal(s.visc, SL_VISC_ARTIFICIAL);
+}
+
+static void test_channel_bingham_2d(void **state)
+{
+    sl_scene s;
+    load_ok("tests/scenes/good_channel_bingham_2d.yaml", NULL, 0, &s);
+    const sl_rheology *r = &s.rheology;
+    assert_int_equal(r->on, 1);
+    /* flow_index defaults to 1 (Bingham) */
+    assert_true(r->k == 0.1 && r->n == 1.0 && r->tau_y == 1.0 && r->m == 1000.0 && r->mu_max == 50.0);
+    assert_int_equal(s.walls, SL_WALL_MDBC);
+    assert_int_equal(s.reference, SL_REF_BINGHAM);
+    assert_true(s.average_from == 0.75 * 2.0);
+    assert_int_equal(s.bins, 40);
+    assert_int_equal(s.pieces[0].kind, SL_PIECE_CHANNEL);
+}
+
+/* overrides reach nested keys (three-level paths), creating absent mappings */
+static void test_override_nested(void **state)
+{
+    sl_scene s;
+    const char *pipe = "tests/scenes/good_pipe_3d.yaml";
+    load_ok(pipe, (const char *[]){"fluid.rheology.flow_index=0.8", "numerics.walls=dbc",
+                                   "analysis.bins=10", "analysis.average_from=0.5"}, 4, &s);
+    assert_true(s.rheology.n == 0.8 && s.rheology.k == 0.5 && s.rheology.tau_y == 2.0);
+    assert_int_equal(s.walls, SL_WALL_DBC);
+    assert_true(s.bins == 10 && s.average_from == 0.5);
+    /* fluid.rheology and analysis absent from the file: created by the override */
+    load_ok("tests/scenes/minimal.yaml", (const char *[]){"fluid.rheology.consistency=0.2",
+            "fluid.rheology.max_viscosity=3", " fluid . rheology . flow_index = 1.5 ",
+            "analysis.bins=7"}, 4, &s);
+    assert_int_equal(s.rheology.on, 1);
+    assert_true(s.rheology.k == 0.2 && s.rheology.mu_max == 3.0 && s.rheology.n == 1.5);
+    assert_int_equal(s.visc, SL_VISC_LAMINAR);
+    assert_int_equal(s.bins, 7);
+    /* validated like file values, at line 0 */
+    expect_error(pipe, (const char *[]){"fluid.rheology.flow_index=9"}, 1,
+                 (const char *[]){"good_pipe_3d.yaml:0: fluid.rheology.flow_index: ", "<= 3", NULL});
+    expect_error("tests/scenes/minimal.yaml", (const char *[]){"fluid.rheology.consistency=1"}, 1,
+                 (const char *[]){"minimal.yaml:0: fluid.rheology.max_viscosity: ", "missing", NULL});
+    expect_error("tests/scenes/minimal.yaml", (const char *[]){"analysis.bins=1"}, 1,
+                 (const char *[]){"minimal.yaml:0: analysis.bins: ", ">= 2", NULL});
+    /* a cross-check fed by an override is reported at the key it names */
+    expect_error("tests/scenes/good_channel_bingham_2d.yaml",
+                 (const char *[]){"fluid.rheology.flow_index=0.6"}, 1,
+                 (const char *[]){"good_channel_bingham_2d.yaml:20: analysis.reference: ",
+                                  "flow_index 1 (got 0.6)", NULL});
+    /* path errors */
+    expect_error(pipe, (const char *[]){"fluid.rheology.bogus=1"}, 1,
+                 (const char *[]){"override 'fluid.rheology.bogus=1': ", "fluid.rheology.bogus: unknown key",
+                                  "consistency, flow_index", NULL});
+    expect_error(pipe, (const char *[]){"fluid.rheology=1"}, 1,
+                 (const char *[]){"override 'fluid.rheology=1': ", "is a section", NULL});
+    expect_error(pipe, (const char *[]){"fluid.density.x=1"}, 1,
+                 (const char *[]){"override 'fluid.density.x=1': ", "fluid.density is a value", NULL});
+    expect_error(pipe, (const char *[]){"fluid.rheo.k=1"}, 1,
+                 (const char *[]){"override 'fluid.rheo.k=1': ", "fluid.rheo: unknown key", "rheology", NULL});
+    expect_error(pipe, (const char *[]){"fluid..k=1"}, 1, (const char *[]){"override 'fluid..k=1': ", NULL});
+    expect_error(pipe, (const char *[]){"a.b.c.d.e=1"}, 1, (const char *[]){"override 'a.b.c.d.e=1': ", NULL});
+    expect_error(pipe, (const char *[]){"analysis=1"}, 1,
+                 (const char *[]){"override 'analysis=1': ", "analysis is a section", NULL});
+    expect_error(pipe, (const char *[]){"bogus=1"}, 1,
+                 (const char *[]){"override 'bogus=1': ", "analysis, geometry", NULL});
 }
 
 /* ---- overrides ---- */
@@ -231,6 +332,26 @@ static const bad_case BAD[] = {
     {"bad_periodic_multiple", ":6: domain.periodic: ", "integer multiple of numerics.dp"},
     {"bad_channel_not_periodic", ":15: geometry[0].channel: ", "domain.periodic[0]"},
     {"bad_channel_3d", ":15: geometry[0].channel: ", "2D only"},
+    {"bad_rheology_no_consistency", ":10: fluid.rheology.consistency: ", "missing (required)"},
+    {"bad_rheology_flow_index", ":12: fluid.rheology.flow_index: ", "must be <= 3 (got 5)"},
+    {"bad_rheology_papanastasiou", ":13: fluid.rheology.papanastasiou: ", "> 0 when yield_stress > 0"},
+    {"bad_rheology_max_viscosity", ":12: fluid.rheology.max_viscosity: ", ">= consistency = 0.1"},
+    {"bad_rheology_viscosity", ":10: fluid.viscosity: ", "either fluid.viscosity (Newtonian) or fluid.rheology"},
+    {"bad_rheology_artificial", ":17: numerics.viscosity: ", "must be laminar with fluid.rheology"},
+    {"bad_rheology_unknown_key", ":12: fluid.rheology.yeld_stress: ",
+     "unknown key (allowed: consistency, flow_index, yield_stress, papanastasiou, max_viscosity)"},
+    {"bad_walls", ":14: numerics.walls: ", "must be one of: dbc, mdbc (got 'mbdc')"},
+    {"bad_pipe_2d", ":15: geometry[0].pipe: ", "3D only"},
+    {"bad_pipe_not_periodic", ":15: geometry[0].pipe: ", "domain.periodic [true, false, false]"},
+    {"bad_pipe_outside", ":15: geometry[0].pipe: ", "spans z in [-0.0055, 0.0075], outside the domain"},
+    {"bad_pipe_diameter", ":15: geometry[0].pipe.diameter: ", "must be >= 4 numerics.dp"},
+    {"bad_pipe_centre", ":15: geometry[0].pipe.centre: ", "list of 2 numbers (got 3 entries)"},
+    {"bad_pipe_overlap", ":16: geometry[1].fluid_block: ", "overlaps geometry[0].pipe"},
+    {"bad_pipe_fluid_overlap", ":15: geometry[0].pipe: ", "overlaps geometry[1].fluid_block"},
+    {"bad_reference_bingham", ":23: analysis.reference: ", "bingham needs fluid.rheology.flow_index 1 (got 0.6)"},
+    {"bad_reference_no_duct", ":9: analysis.reference: ", "exactly one channel or pipe piece"},
+    {"bad_reference_body_force", ":17: analysis.reference: ", "forces.body_force along x only"},
+    {"bad_average_from", ":19: analysis.average_from: ", "must be < run.end_time = 1 (got 1)"},
 };
 
 static void test_bad_scenes(void **state)
@@ -267,6 +388,8 @@ int main(void)
         cmocka_unit_test(test_poiseuille_2d),   cmocka_unit_test(test_hydrostatic_2d),
         cmocka_unit_test(test_defaults),        cmocka_unit_test(test_override_dp),
         cmocka_unit_test(test_override_kinds),  cmocka_unit_test(test_override_errors),
+        cmocka_unit_test(test_pipe_hb_3d),      cmocka_unit_test(test_channel_bingham_2d),
+        cmocka_unit_test(test_override_nested),
         cmocka_unit_test(test_bad_scenes),      cmocka_unit_test(test_missing_file),
         cmocka_unit_test(test_small_err_buffer),
     };

@@ -7,6 +7,8 @@
 #include "sluice/backend.h"
 #include "cells.h"
 #include "fluid.h"
+#include "mdbc.h"
+#include "rheology.h"
 #include "integrate.h"
 #include "reduce.h"
 
@@ -62,6 +64,15 @@ size_t SL_CNAME(sl_params_fill)(const sl_model *m, void *blob)
     P.alpha = (REAL)m->alpha;
     P.delta = (REAL)m->delta;
     P.rho_tol = (REAL)m->rho_tol;
+    P.hbp_k = (REAL)m->hbp_k;
+    P.hbp_n = (REAL)m->hbp_n;
+    P.hbp_tau_y = (REAL)m->hbp_tau_y;
+    P.hbp_m = (REAL)m->hbp_m;
+    P.hbp_mu_max = (REAL)m->hbp_mu_max;
+    P.visc_dt_over_cfl = (REAL)(m->viscous_dt_coef / m->cfl);
+    P.mdbc_det_min = (REAL)m->mdbc_det_min;
+    P.rheology = m->rheology;
+    P.walls = m->walls;
     P.dim = m->dim;
     P.kernel_kind = m->kernel;
     P.visc = m->visc;
@@ -100,9 +111,10 @@ static int c_upload(sl_backend *b, const sl_particles *pt, char *err, size_t err
 {
     cstate *s = S(b);
     if (pt->n != s->n) return fail(err, errlen, "upload: particle count differs from the model");
-    const double *src[7] = {pt->x, pt->y, pt->z, pt->vx, pt->vy, pt->vz, pt->rho};
-    for (int f = SL_F_X; f <= SL_F_RHO; f++) {
-        if (!s->f[f]) continue;
+    const double *src[SL_F_SORTED_COUNT] = {pt->x, pt->y, pt->z, pt->vx, pt->vy, pt->vz, pt->rho,
+                                            NULL, NULL, NULL, NULL, pt->gox, pt->goy, pt->goz};
+    for (int f = 0; f < SL_F_SORTED_COUNT; f++) {
+        if (!s->f[f] || !src[f]) continue;
         for (size_t i = 0; i < s->n; i++) s->f[f][i] = (REAL)src[f][i];
     }
     for (size_t i = 0; i < s->n; i++) {
@@ -116,9 +128,11 @@ static int c_download(sl_backend *b, sl_particles *pt, char *err, size_t errlen)
 {
     cstate *s = S(b);
     if (sl_particles_resize(pt, s->n) != 0) return fail(err, errlen, "download: out of memory");
-    double *dst[8] = {pt->x, pt->y, pt->z, pt->vx, pt->vy, pt->vz, pt->rho, pt->p};
-    const sl_field from[8] = {SL_F_X, SL_F_Y, SL_F_Z, SL_F_VX, SL_F_VY, SL_F_VZ, SL_F_RHO, SL_F_P};
-    for (int k = 0; k < 8; k++)
+    double *dst[11] = {pt->x, pt->y, pt->z, pt->vx, pt->vy, pt->vz, pt->rho, pt->p,
+                       pt->gox, pt->goy, pt->goz};
+    const sl_field from[11] = {SL_F_X, SL_F_Y, SL_F_Z, SL_F_VX, SL_F_VY, SL_F_VZ, SL_F_RHO, SL_F_P,
+                               SL_F_GOX, SL_F_GOY, SL_F_GOZ};
+    for (int k = 0; k < 11; k++)
         for (size_t i = 0; i < s->n; i++) dst[k][i] = s->f[from[k]] ? (double)s->f[from[k]][i] : 0.0;
     for (size_t i = 0; i < s->n; i++) {
         pt->id[i] = s->u[SL_U_ID][i];
@@ -220,6 +234,32 @@ static int c_eos(sl_backend *b, char *err, size_t errlen)
     return 0;
 }
 
+static int c_walls(sl_backend *b, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    const sl_params *P = &s->P;
+    REAL **f = s->f;
+    if (P->walls != SL_WALLS_MDBC) return 0;
+    SL_LOOP_HEAVY(s->n, k_mdbc(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
+                               f[SL_F_VZ], f[SL_F_RHO], s->u[SL_U_KIND], f[SL_F_GOX], f[SL_F_GOY],
+                               f[SL_F_GOZ], s->cbeg, s->cend, f[SL_F_WVX], f[SL_F_WVY],
+                               f[SL_F_WVZ]));
+    return 0;
+}
+
+static int c_rheology(sl_backend *b, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    const sl_params *P = &s->P;
+    REAL **f = s->f;
+    if (!P->rheology) return 0;
+    SL_LOOP_HEAVY(s->n, k_strain_rate(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
+                                      f[SL_F_VZ], f[SL_F_WVX], f[SL_F_WVY], f[SL_F_WVZ],
+                                      f[SL_F_RHO], s->u[SL_U_KIND], s->cbeg, s->cend, f[SL_F_MU],
+                                      f[SL_F_GDOT]));
+    return 0;
+}
+
 static int c_forces(sl_backend *b, char *err, size_t errlen)
 {
     cstate *s = S(b);
@@ -227,8 +267,8 @@ static int c_forces(sl_backend *b, char *err, size_t errlen)
     REAL **f = s->f;
     SL_LOOP_HEAVY(s->n, k_fluid_forces(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
                                  f[SL_F_VZ], f[SL_F_RHO], f[SL_F_P], s->u[SL_U_KIND], s->cbeg,
-                                 s->cend, f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO],
-                                 f[SL_F_DTP]));
+                                 s->cend, f[SL_F_MU], f[SL_F_WVX], f[SL_F_WVY], f[SL_F_WVZ],
+                                 f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_DTP]));
     return 0;
 }
 
@@ -352,7 +392,7 @@ static void c_destroy(sl_backend *b)
 
 static const sl_backend_ops c_ops = {
     c_upload, c_download, c_read_field, c_write_field, c_read_ufield,
-    c_sort, c_eos, c_forces, c_min_dtp, c_sym_predict, c_sym_correct, c_verlet, c_health,
+    c_sort, c_walls, c_eos, c_rheology, c_forces, c_min_dtp, c_sym_predict, c_sym_correct, c_verlet, c_health,
     c_backup, c_restore, c_count_neighbours, c_finish, c_destroy,
 };
 

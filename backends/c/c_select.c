@@ -67,21 +67,30 @@ void sl_model_defines(const sl_model *m, char *buf, size_t len)
     snprintf(buf, len,
              "-DSL_CFG_dim=%d -DSL_CFG_kernel_kind=%d -DSL_CFG_visc=%d -DSL_CFG_use_delta=%d "
              "-DSL_CFG_hydrostatic=%d -DSL_CFG_periodic_x=%d -DSL_CFG_periodic_y=%d "
-             "-DSL_CFG_periodic_z=%d%s",
+             "-DSL_CFG_periodic_z=%d -DSL_CFG_rheology=%d -DSL_CFG_walls=%d%s",
              m->dim, m->kernel, m->visc, m->use_delta, m->hydrostatic, m->periodic[0],
-             m->periodic[1], m->periodic[2], m->float64 ? " -DSL_DOUBLE" : "");
+             m->periodic[1], m->periodic[2], m->rheology, m->walls,
+             m->float64 ? " -DSL_DOUBLE" : "");
 }
 
 int sl_field_present(const sl_model *m, sl_field f)
 {
-    if (m->dim == 2 && (f == SL_F_Z || f == SL_F_VZ || f == SL_F_VZ0 || f == SL_F_AZ)) return 0;
+    if (m->dim == 2 && (f == SL_F_Z || f == SL_F_VZ || f == SL_F_VZ0 || f == SL_F_AZ ||
+                        f == SL_F_GOZ || f == SL_F_WVZ))
+        return 0;
+    if (f == SL_F_MU || f == SL_F_GDOT) return m->rheology;
+    if (f == SL_F_GOX || f == SL_F_GOY || f == SL_F_GOZ || f == SL_F_WVX || f == SL_F_WVY ||
+        f == SL_F_WVZ)
+        return m->walls == SL_WALLS_MDBC;
     return 1;
 }
 
 const char *sl_field_name(sl_field f)
 {
     static const char *names[SL_F_COUNT] = {"x", "y", "z", "vx", "vy", "vz", "rho", "vx0", "vy0",
-                                            "vz0", "rho0", "p", "ax", "ay", "az", "drho", "dtp"};
+                                            "vz0", "rho0", "gox", "goy", "goz", "p", "ax", "ay",
+                                            "az", "drho", "dtp", "mu", "gdot", "wvx", "wvy",
+                                            "wvz"};
     return (unsigned)f < SL_F_COUNT ? names[f] : "?";
 }
 

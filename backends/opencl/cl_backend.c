@@ -18,12 +18,12 @@ typedef struct { const char *name; const char *text; } sl_kernel_file;
 extern const sl_kernel_file sl_kernel_files[];
 
 enum { K_CELL_KEYS, K_BITONIC, K_GATHER_REAL, K_GATHER_U32, K_CELL_CLEAR, K_CELL_BOUNDS,
-       K_COUNT_NB, K_EOS, K_FORCES, K_PREDICT, K_CORRECT, K_VERLET, K_MIN_CHUNK, K_HEALTH,
+       K_COUNT_NB, K_EOS, K_MDBC, K_STRAIN_RATE, K_FORCES, K_PREDICT, K_CORRECT, K_VERLET, K_MIN_CHUNK, K_HEALTH,
        K_COUNT };
 static const struct { const char *name; int program; } kernel_table[K_COUNT] = {
     {"cell_keys", 0}, {"bitonic_pass", 0}, {"gather_real", 0}, {"gather_u32", 0},
     {"cell_clear", 0}, {"cell_bounds", 0}, {"count_neighbours", 0}, {"eos", 1},
-    {"fluid_forces", 1}, {"sym_predict", 2}, {"sym_correct", 2}, {"verlet", 2},
+    {"mdbc", 1}, {"strain_rate", 1}, {"fluid_forces", 1}, {"sym_predict", 2}, {"sym_correct", 2}, {"verlet", 2},
     {"min_chunk", 3}, {"health_chunk", 3},
 };
 static const char *program_files[4] = {"cells.cl", "fluid.cl", "integrate.cl", "reduce.cl"};
@@ -265,10 +265,11 @@ static int cl_upload(sl_backend *b, const sl_particles *pt, char *err, size_t er
         snprintf(err, errlen, "OpenCL backend: upload: out of host memory");
         return -1;
     }
-    const double *src[7] = {pt->x, pt->y, pt->z, pt->vx, pt->vy, pt->vz, pt->rho};
+    const double *src[SL_F_SORTED_COUNT] = {pt->x, pt->y, pt->z, pt->vx, pt->vy, pt->vz, pt->rho,
+                                            NULL, NULL, NULL, NULL, pt->gox, pt->goy, pt->goz};
     int rc = 0;
-    for (int f = SL_F_X; f <= SL_F_RHO && rc == 0; f++) {
-        if (!s->f[f]) continue;
+    for (int f = 0; f < SL_F_SORTED_COUNT && rc == 0; f++) {
+        if (!s->f[f] || !src[f]) continue;
         to_real(tmp, src[f], s->n, s->rs);
         rc = write_buf(s, s->f[f], s->n * s->rs, tmp, sl_field_name((sl_field)f), err, errlen);
     }
@@ -291,9 +292,11 @@ static int cl_download(sl_backend *b, sl_particles *pt, char *err, size_t errlen
     uint32_t *kind = malloc(s->n * 4 + 4);
     int rc = (!tmp || !kind) ? -1 : 0;
     if (rc) snprintf(err, errlen, "OpenCL backend: download: out of host memory");
-    double *dst[8] = {pt->x, pt->y, pt->z, pt->vx, pt->vy, pt->vz, pt->rho, pt->p};
-    const sl_field from[8] = {SL_F_X, SL_F_Y, SL_F_Z, SL_F_VX, SL_F_VY, SL_F_VZ, SL_F_RHO, SL_F_P};
-    for (int k = 0; k < 8 && rc == 0; k++) {
+    double *dst[11] = {pt->x, pt->y, pt->z, pt->vx, pt->vy, pt->vz, pt->rho, pt->p,
+                       pt->gox, pt->goy, pt->goz};
+    const sl_field from[11] = {SL_F_X, SL_F_Y, SL_F_Z, SL_F_VX, SL_F_VY, SL_F_VZ, SL_F_RHO, SL_F_P,
+                               SL_F_GOX, SL_F_GOY, SL_F_GOZ};
+    for (int k = 0; k < 11 && rc == 0; k++) {
         if (!s->f[from[k]]) {
             memset(dst[k], 0, s->n * sizeof(double));
             continue;
@@ -376,6 +379,35 @@ static int cl_eos(sl_backend *b, char *err, size_t errlen)
     return launch(s, K_EOS, n, a, 4, err, errlen);
 }
 
+/* absent fields (NULL) are passed as NULL buffers, which OpenCL allows; the kernels do not
+ * touch them (their module is compiled out) */
+static int cl_walls(sl_backend *b, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    if (b->model.walls != SL_WALLS_MDBC) return 0;
+    cl_uint n = (cl_uint)s->n;
+    cl_mem *f = s->f;
+    karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
+                AMEM(f[SL_F_VX]), AMEM(f[SL_F_VY]), AMEM(f[SL_F_VZ]), AMEM(f[SL_F_RHO]),
+                AMEM(s->u[SL_U_KIND]), AMEM(f[SL_F_GOX]), AMEM(f[SL_F_GOY]), AMEM(f[SL_F_GOZ]),
+                AMEM(s->cbeg), AMEM(s->cend), AMEM(f[SL_F_WVX]), AMEM(f[SL_F_WVY]),
+                AMEM(f[SL_F_WVZ])};
+    return launch(s, K_MDBC, n, a, 18, err, errlen);
+}
+
+static int cl_rheology(sl_backend *b, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    if (!b->model.rheology) return 0;
+    cl_uint n = (cl_uint)s->n;
+    cl_mem *f = s->f;
+    karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
+                AMEM(f[SL_F_VX]), AMEM(f[SL_F_VY]), AMEM(f[SL_F_VZ]), AMEM(f[SL_F_WVX]),
+                AMEM(f[SL_F_WVY]), AMEM(f[SL_F_WVZ]), AMEM(f[SL_F_RHO]), AMEM(s->u[SL_U_KIND]),
+                AMEM(s->cbeg), AMEM(s->cend), AMEM(f[SL_F_MU]), AMEM(f[SL_F_GDOT])};
+    return launch(s, K_STRAIN_RATE, n, a, 17, err, errlen);
+}
+
 static int cl_forces(sl_backend *b, char *err, size_t errlen)
 {
     clstate *s = S(b);
@@ -384,9 +416,10 @@ static int cl_forces(sl_backend *b, char *err, size_t errlen)
     karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
                 AMEM(f[SL_F_VX]), AMEM(f[SL_F_VY]), AMEM(f[SL_F_VZ]), AMEM(f[SL_F_RHO]),
                 AMEM(f[SL_F_P]), AMEM(s->u[SL_U_KIND]), AMEM(s->cbeg), AMEM(s->cend),
+                AMEM(f[SL_F_MU]), AMEM(f[SL_F_WVX]), AMEM(f[SL_F_WVY]), AMEM(f[SL_F_WVZ]),
                 AMEM(f[SL_F_AX]), AMEM(f[SL_F_AY]), AMEM(f[SL_F_AZ]), AMEM(f[SL_F_DRHO]),
                 AMEM(f[SL_F_DTP])};
-    return launch(s, K_FORCES, n, a, 18, err, errlen);
+    return launch(s, K_FORCES, n, a, 22, err, errlen);
 }
 
 static int cl_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
@@ -539,7 +572,7 @@ static void cl_destroy(sl_backend *b)
 
 static const sl_backend_ops cl_ops = {
     cl_upload, cl_download, cl_read_field, cl_write_field, cl_read_ufield,
-    cl_sort, cl_eos, cl_forces, cl_min_dtp, cl_sym_predict, cl_sym_correct, cl_verlet, cl_health,
+    cl_sort, cl_walls, cl_eos, cl_rheology, cl_forces, cl_min_dtp, cl_sym_predict, cl_sym_correct, cl_verlet, cl_health,
     cl_backup, cl_restore, cl_count_neighbours, cl_finish, cl_destroy,
 };
 
@@ -651,8 +684,15 @@ static int alloc_buffers(clstate *s, const sl_model *m, char *err, size_t errlen
     size_t rs = s->rs;
 #define MK(dst, bytes, what) do { dst = clCreateBuffer(s->ctx, CL_MEM_READ_WRITE, sl_nonzero(bytes), NULL, &e); \
     if (e != CL_SUCCESS) return clfail(err, errlen, e, "clCreateBuffer", what); } while (0)
+    /* every field starts at zero, as the C backend's calloc: a stage that writes only some
+     * particles (mDBC walls, the viscosity of fluid) leaves the rest equal on both */
+    const cl_uint zero[2] = {0, 0};
     for (int f = 0; f < SL_F_COUNT; f++)
-        if (sl_field_present(m, (sl_field)f)) MK(s->f[f], s->n * rs, sl_field_name((sl_field)f));
+        if (sl_field_present(m, (sl_field)f)) {
+            MK(s->f[f], s->n * rs, sl_field_name((sl_field)f));
+            e = clEnqueueFillBuffer(s->q, s->f[f], zero, rs, 0, sl_nonzero(s->n * rs) / rs * rs, 0, NULL, NULL);
+            if (e != CL_SUCCESS) return clfail(err, errlen, e, "clEnqueueFillBuffer", sl_field_name((sl_field)f));
+        }
     for (int f = 0; f < SL_F_SORTED_COUNT; f++)
         if (s->f[f]) MK(s->backup[f], s->n * rs, "state backup");
     for (int f = 0; f < SL_U_COUNT; f++) {

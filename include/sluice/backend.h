@@ -13,10 +13,13 @@
 typedef enum {
     SL_F_X, SL_F_Y, SL_F_Z, SL_F_VX, SL_F_VY, SL_F_VZ, SL_F_RHO,     /* state */
     SL_F_VX0, SL_F_VY0, SL_F_VZ0, SL_F_RHO0,                         /* saved / previous step */
+    SL_F_GOX, SL_F_GOY, SL_F_GOZ,                                    /* mDBC ghost offset (walls) */
     SL_F_P, SL_F_AX, SL_F_AY, SL_F_AZ, SL_F_DRHO, SL_F_DTP,          /* derived each stage */
+    SL_F_MU, SL_F_GDOT,                                              /* rheology: mu_eff, shear rate */
+    SL_F_WVX, SL_F_WVY, SL_F_WVZ,                                    /* mDBC: wall no-slip velocity */
     SL_F_COUNT
 } sl_field;
-#define SL_F_SORTED_COUNT 11   /* fields SL_F_X .. SL_F_RHO0 move with their particle on a sort */
+#define SL_F_SORTED_COUNT 14   /* fields SL_F_X .. SL_F_GOZ move with their particle on a sort */
 
 typedef enum { SL_U_ID, SL_U_KIND, SL_U_COUNT } sl_ufield;
 
@@ -39,7 +42,9 @@ typedef struct sl_backend_ops {
     int  (*read_ufield)(sl_backend *b, sl_ufield f, uint32_t *dst, char *err, size_t errlen);
     /* stages */
     int  (*sort)(sl_backend *b, char *err, size_t errlen);       /* keys, sort, reorder, cells */
+    int  (*walls)(sl_backend *b, char *err, size_t errlen);      /* mDBC: wall rho and velocity */
     int  (*eos)(sl_backend *b, char *err, size_t errlen);        /* p from rho */
+    int  (*rheology)(sl_backend *b, char *err, size_t errlen);   /* shear rate, mu_eff */
     int  (*forces)(sl_backend *b, char *err, size_t errlen);     /* ax.., drho, dtp */
     int  (*min_dtp)(sl_backend *b, double *dt, char *err, size_t errlen);
     int  (*sym_predict)(sl_backend *b, double dt, char *err, size_t errlen);

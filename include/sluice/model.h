@@ -7,6 +7,7 @@
 
 typedef struct sl_model {
     int dim, kernel, visc, use_delta, hydrostatic, float64;
+    int rheology, walls;      /* HBP viscosity on; SL_WALLS_DBC | SL_WALLS_MDBC */
     int periodic[3];
     int ncell[3];
     size_t n;                 /* particles */
@@ -15,6 +16,8 @@ typedef struct sl_model {
     double rho0, c0, tait_b, mass, nu0, alpha, delta;
     double gravity[3], body_force[3];
     double rho_tol;
+    double hbp_k, hbp_n, hbp_tau_y, hbp_m, hbp_mu_max; /* rheology (scene.h sl_rheology) */
+    double mdbc_det_min;      /* mDBC: smallest |det A| for first-order extrapolation */
     double cfl, viscous_dt_coef;   /* time step: dt = min(cfl * min_a dt_a, C h^2 / nu) */
 } sl_model;
 

@@ -13,6 +13,7 @@ typedef struct sl_particles {
     double *vx, *vy, *vz;   /* velocity [m/s] */
     double *rho;            /* density [kg/m^3] */
     double *p;              /* pressure [Pa] */
+    double *gox, *goy, *goz;/* walls: offset to the mDBC ghost node [m] (0 for fluid) */
     int32_t *kind;          /* SL_KIND_FLUID, SL_KIND_BOUNDARY */
     uint32_t *id;           /* persistent id 0..n-1 */
 } sl_particles;

@@ -9,9 +9,17 @@
 #define SL_MAX_PIECES 32
 #define SL_MAX_OVERRIDES 32
 
-typedef enum { SL_PIECE_BOX = 0, SL_PIECE_FLUID_BLOCK = 1, SL_PIECE_CHANNEL = 2 } sl_piece_kind;
+typedef enum {
+    SL_PIECE_BOX = 0, SL_PIECE_FLUID_BLOCK = 1, SL_PIECE_CHANNEL = 2, SL_PIECE_PIPE = 3
+} sl_piece_kind;
 typedef enum { SL_INTEG_SYMPLECTIC = 0, SL_INTEG_VERLET = 1 } sl_integrator;
 typedef enum { SL_BACKEND_DEFAULT = 0, SL_BACKEND_C = 1, SL_BACKEND_OPENCL = 2 } sl_backend_kind;
+typedef enum { SL_WALL_DBC = 0, SL_WALL_MDBC = 1 } sl_wall_model;
+/* analytic steady profile an analysis compares against (analysis.reference) */
+typedef enum {
+    SL_REF_NONE = 0, SL_REF_NEWTONIAN = 1, SL_REF_POWER_LAW = 2, SL_REF_BINGHAM = 3,
+    SL_REF_HERSCHEL_BULKLEY = 4
+} sl_reference_kind;
 
 typedef struct sl_piece {
     sl_piece_kind kind;
@@ -20,8 +28,22 @@ typedef struct sl_piece {
     double hi[3];       /* upper corner [m]; channel: hi[1] = wall y_max */
     int layers;         /* box, channel: boundary particle layers (>= 1) */
     int open_top;       /* box: no wall on the max side of the last axis */
-    int fill;           /* channel: fill the gap between the walls with fluid */
+    int fill;           /* channel, pipe: fill the inside with fluid */
+    double centre[3];   /* pipe: a point of its axis; the axis is along x, so centre[1], centre[2] [m] */
+    double radius;      /* pipe: inner radius (diameter / 2) [m] */
 } sl_piece;
+
+/* Herschel-Bulkley-Papanastasiou fluid (thesis 3.2, docs/physics.md):
+ *   mu_eff = k gdot^(n-1) + tau_y (1 - exp(-m gdot)) / gdot, capped at mu_max,
+ * with gdot = sqrt(2 D:D) the shear rate (simple shear u = gdot y gives gdot). */
+typedef struct sl_rheology {
+    int on;             /* `fluid.rheology` present */
+    double k;           /* `consistency` [Pa s^n] */
+    double n;           /* `flow_index` [-] */
+    double tau_y;       /* `yield_stress` [Pa] */
+    double m;           /* `papanastasiou` [s] */
+    double mu_max;      /* `max_viscosity` [Pa s] */
+} sl_rheology;
 
 typedef struct sl_scene {
     char path[1024];            /* file it came from */
@@ -34,6 +56,7 @@ typedef struct sl_scene {
     double rho0;                /* `fluid.density` [kg/m^3] */
     double nu;                  /* `fluid.viscosity` kinematic [m^2/s] */
     double c0;                  /* `fluid.sound_speed` [m/s] */
+    sl_rheology rheology;       /* `fluid.rheology` (non-Newtonian; on = 0: Newtonian nu) */
 
     double gravity[3];          /* `forces.gravity` [m/s^2] */
     double body_force[3];       /* `forces.body_force` [m/s^2] */
@@ -49,6 +72,7 @@ typedef struct sl_scene {
     sl_integrator integrator;   /* `numerics.integrator` */
     int verlet_steps;           /* `numerics.verlet_steps` */
     int float64;                /* `numerics.precision`: float32 (0) | float64 (1) */
+    sl_wall_model walls;        /* `numerics.walls`: dbc | mdbc */
 
     double t_end;               /* `run.end_time` [s] */
     double output_interval;     /* `run.output_interval` [s] */
@@ -56,6 +80,10 @@ typedef struct sl_scene {
 
     sl_backend_kind backend;    /* `backend.type` */
     int platform, device;       /* `backend.platform`, `backend.device` (-1: first available) */
+
+    sl_reference_kind reference;/* `analysis.reference`: analytic steady profile */
+    double average_from;        /* `analysis.average_from` [s]: start of the averaging window */
+    int bins;                   /* `analysis.bins`: radial bins of the profile */
 
     int n_pieces;
     sl_piece pieces[SL_MAX_PIECES]; /* `geometry` list, in file order */

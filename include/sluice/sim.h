@@ -40,6 +40,8 @@ typedef struct sl_run_options {
     long max_steps;           /* > 0: stop after this many steps */
     int quiet;                /* no progress lines */
     const char *argv_line;    /* command line, recorded in the log */
+    const char *const *overrides; /* the scene overrides, recorded in RUN/overrides.txt */
+    int n_overrides;
     sl_backend_request backend;
 } sl_run_options;
 

@@ -1,0 +1,16 @@
+# Malformed scene for tests/test_scene.c: an empty pipe holding a fluid block whose corners (distance 0.0064 > R) reach into the wall ring
+dimensions: 3
+domain:
+  min: [0.0, -0.007, -0.007]
+  max: [0.004, 0.007, 0.007]
+  periodic: [true, false, false]
+fluid:
+  density: 1000.0
+  sound_speed: 1.0
+numerics:
+  dp: 0.0005
+run:
+  end_time: 1.0
+geometry:
+  - pipe: {centre: [0.0, 0.0], diameter: 0.01, fill: false}
+  - fluid_block: {min: [0.0, -0.0045, -0.0045], max: [0.004, 0.0045, 0.0045]}
