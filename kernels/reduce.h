@@ -44,10 +44,14 @@ static INLINE void k_health_chunk(uint i, CONST sl_params *P, uint n, uint chunk
                 dmax = sl_max(dmax, d);
                 if (d > P->rho_tol) w = SL_HEALTH_DENSITY;
             }
-            if ((!CFG(periodic_x) && (px < P->lo[0] || px > P->lo[0] + P->len[0])) ||
-                (!CFG(periodic_y) && (py < P->lo[1] || py > P->lo[1] + P->len[1])) ||
-                (three && !CFG(periodic_z) && (pz < P->lo[2] || pz > P->lo[2] + P->len[2])))
-                w = SL_HEALTH_DOMAIN;
+            /* one test per axis (constant switches inside || and && make OpenCL C warn) */
+            if (!CFG(periodic_x))
+                if (px < P->lo[0] || px > P->lo[0] + P->len[0]) w = SL_HEALTH_DOMAIN;
+            if (!CFG(periodic_y))
+                if (py < P->lo[1] || py > P->lo[1] + P->len[1]) w = SL_HEALTH_DOMAIN;
+            if (three)
+                if (!CFG(periodic_z))
+                    if (pz < P->lo[2] || pz > P->lo[2] + P->len[2]) w = SL_HEALTH_DOMAIN;
         }
         if (w != SL_HEALTH_OK && bad < 0) {
             bad = (sl_i32)j;

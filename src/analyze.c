@@ -521,14 +521,21 @@ static void write_summary(sbuf *o, const char *run, const sl_scene *sc, const sl
               num(v[2], res->q_hbp), num(v[3], res->q_sim / res->q_ref));
     sb_printf(o, "mean velocity U = Q/area [m/s]: simulated %s, reference %s, regularised %s\n",
               num(v[0], res->u_mean_sim), num(v[1], res->u_mean_ref), num(v[2], res->u_mean_hbp));
-    sb_printf(o, "wall shear stress [Pa]: force balance %s = %s, near-wall velocity gradient %s "
-              "(%s %s, %s %s)\n", pipe ? "G R/2" : "G h", num(v[0], res->tau_w), num(v[1], res->tau_w_sim),
-              pipe ? (semi ? "upper" : "all") : "lower wall", num(v[2], res->tau_w_sim_side[0]),
-              pipe ? (semi ? "lower" : "all") : "upper wall", num(v[3], res->tau_w_sim_side[1]));
-    sb_printf(o, "%s [m]: simulated %s, reference %s (%s %s, %s %s)\n", plug, num(v[0], res->plug_sim),
-              num(v[1], res->plug_ref), pipe ? (semi ? "upper" : "all") : "lower half",
-              num(v[2], res->plug_sim_side[0]), pipe ? (semi ? "lower" : "all") : "upper half",
-              num(v[3], res->plug_sim_side[1]));
+    /* per wall (channel) or per side (semi-annuli); a plain pipe has one value */
+    const char *n0 = pipe ? "upper" : "lower wall", *n1 = pipe ? "lower" : "upper wall";
+    char sides[160] = "";
+    if (!pipe || semi)
+        snprintf(sides, sizeof(sides), " (%s %s, %s %s)", n0, num(v[2], res->tau_w_sim_side[0]), n1,
+                 num(v[3], res->tau_w_sim_side[1]));
+    sb_printf(o, "wall shear stress [Pa]: force balance %s = %s, near-wall velocity gradient %s%s\n",
+              pipe ? "G R/2" : "G h", num(v[0], res->tau_w), num(v[1], res->tau_w_sim), sides);
+    n0 = pipe ? "upper" : "lower half";
+    n1 = pipe ? "lower" : "upper half";
+    if (!pipe || semi)
+        snprintf(sides, sizeof(sides), " (%s %s, %s %s)", n0, num(v[2], res->plug_sim_side[0]), n1,
+                 num(v[3], res->plug_sim_side[1]));
+    sb_printf(o, "%s [m]: simulated %s, reference %s%s\n", plug, num(v[0], res->plug_sim),
+              num(v[1], res->plug_ref), sides);
     sb_printf(o, "Reynolds number %s: simulated %s, reference %s\n",
               pipe ? "Re = rho U D / mu_eff = 8 rho U^2 / tau_w" : "Re = rho U (2h) / mu_eff = 6 rho U^2 / tau_w",
               num(v[0], res->re_sim), num(v[1], res->re_ref));
@@ -705,9 +712,16 @@ int sl_analyze_profile_scene(const char *run, const sl_scene *sc, const sl_profi
     write_csv(&c, res, op.semi);
     write_summary(&s, run, sc, &op, res, op.semi);
     if (skipped) sb_printf(&s, "skipped %zu fluid samples with a non-finite position or velocity\n", skipped);
+    if (res->empty_bins)
+        sb_printf(&s, "WARNING: %d of %d bins have no fluid samples (bins narrower than the particle "
+                  "spacing?); they are left out of the errors and count as 0 in Q_sim; use fewer bins\n",
+                  res->empty_bins, res->n_bins);
     if (c.oom || s.oom) rc = fail(err, errlen, 1, "%s: out of memory", run);
     if (rc == 0 && sl_output_write_text(csv, c.s, err, errlen) != 0) rc = 1;
     if (rc == 0 && sl_output_write_text(sum_path, s.s, err, errlen) != 0) rc = 1;
+    if (rc == 0 && res->empty_bins && op.quiet)
+        fprintf(stderr, "sluice analyze profile: %s: warning: %d of %d bins have no fluid samples\n", run,
+                res->empty_bins, res->n_bins);
     if (rc == 0 && !op.quiet) {
         fputs(s.s, stdout);
         printf("wrote %s, %s\n", csv, sum_path);

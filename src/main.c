@@ -149,11 +149,12 @@ static void print_modules(const sl_sim *s)
     char defs[512];
     sl_model_defines(m, defs, sizeof(defs));
     printf("modules: %s kernel, Tait EOS, continuity%s%s, %s viscosity, %s integrator, %s, "
-           "DBC walls%s%s%s\n", kernel_name(m->kernel),
+           "%s walls%s%s%s\n", kernel_name(m->kernel),
            m->use_delta ? " + delta-SPH" : "", m->hydrostatic ? " (hydrostatic correction)" : "",
-           m->visc == SL_VISC_LAMINAR ? "laminar" : "artificial",
+           m->rheology ? "HBP non-Newtonian laminar" : m->visc == SL_VISC_LAMINAR ? "laminar" : "artificial",
            s->scene.integrator == SL_INTEG_VERLET ? "Verlet" : "symplectic",
-           m->float64 ? "float64" : "float32", m->periodic[0] ? ", periodic x" : "",
+           m->float64 ? "float64" : "float32", m->walls == SL_WALLS_MDBC ? "mDBC" : "DBC",
+           m->periodic[0] ? ", periodic x" : "",
            m->periodic[1] ? ", periodic y" : "", m->periodic[2] ? ", periodic z" : "");
     printf("OpenCL build flags: %s\n", defs);
 }
@@ -199,7 +200,9 @@ static int cmd_check(cli *c)
     print_modules(&s);
     if (rc == SL_STEP_OK)
         printf("first dt: %.6g s (CFL %.3g%s), %.0f steps to end_time %.6g s at that dt\n", s.dt,
-               sc.cfl, isfinite(s.dt_visc) ? ", viscous limit applies" : "", sc.t_end / s.dt, sc.t_end);
+               sc.cfl, isfinite(s.dt_visc) ? ", viscous limit applies"
+               : s.model.rheology ? ", per-particle viscous limit C h^2 rho / mu_eff" : "",
+               sc.t_end / s.dt, sc.t_end);
     else
         printf("first step failed: %s\n", err);
     sl_sim_destroy(&s);
@@ -223,6 +226,8 @@ static int cmd_run(cli *c, int argc, char **argv)
     if (load_scene(c, &sc) != 0) return 2;
     join_args(line, sizeof(line), argc, argv);
     c->run.argv_line = line;
+    c->run.overrides = c->overrides;
+    c->run.n_overrides = c->n_overrides;
     int rc = sl_run(&sc, &c->run, &sum, err, sizeof(err));
     if (rc != 0) fprintf(stderr, "sluice run: %s\n", err);
     return rc;

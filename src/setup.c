@@ -177,8 +177,9 @@ static int add_channel(sl_particles *pt, const sl_piece *p, double dp)
 /* A pipe along x through (centre[1], centre[2]): in every lattice slice x = lo + (i + 1/2) dp,
  * `layers` rings of wall particles at radii R + (k + 1/2) dp with round(2 pi r / dp) particles
  * each (odd rings turned by half a spacing), so that the interface lies at R exactly; fluid on the
- * square lattice of the cross-section centred on the axis, where r < R - dp/4 (the lattice
- * points of the disc, less those that would sit within a quarter spacing of the interface). */
+ * square lattice of the cross-section centred on the axis, where r < R: the lattice cells whose
+ * centres lie in the disc, whose area matches pi R^2 to O(dp/R)^(3/2) (a stricter cut, r < R - dp/4,
+ * left 4.5% of the area empty at 20 particles across). */
 static int add_pipe(sl_particles *pt, const sl_piece *p, double dp)
 {
     const double R = p->radius, cy = p->centre[1], cz = p->centre[2];
@@ -202,7 +203,7 @@ static int add_pipe(sl_particles *pt, const sl_piece *p, double dp)
         for (long a = -half; a < half; a++)
             for (long c = -half; c < half; c++) {
                 double dy = (a + 0.5) * dp, dz = (c + 0.5) * dp;
-                if (sqrt(dy * dy + dz * dz) >= R - 0.25 * dp) continue;
+                if (sqrt(dy * dy + dz * dz) >= R) continue;
                 double r[3] = {x, cy + dy, cz + dz};
                 if (sl_particles_push(pt, r, 0.0, SL_KIND_FLUID) != 0) return -1;
             }

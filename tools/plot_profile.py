@@ -69,18 +69,25 @@ def main():
     ref = [number(r["u_ref_m_s"]) for r in rows]
     hbp = [number(r["u_hbp_m_s"]) for r in rows]
 
+    # the reference lines end at the wall(s), where every model has u = 0 (no slip)
+    walls = [-1.0, 1.0] if geom in ("channel", "pipe-semi") else [1.0]
+
+    def with_walls(v):
+        pts = sorted(list(zip(x, v)) + [(w, 0.0) for w in walls])
+        return [p[0] for p in pts], [p[1] for p in pts]
+
     fig, ax = plt.subplots(figsize=(6.4, 4.8), dpi=120)
     if any(math.isfinite(v) for v in ref):
-        ax.plot(x, ref, "-", color="k", lw=1.4, label="closed form (bin mean)")
+        ax.plot(*with_walls(ref), "-", color="k", lw=1.4, label="closed form (bin means, u = 0 at the wall)")
     if any(math.isfinite(v) for v in hbp) and any(
             not (math.isclose(h, r, rel_tol=1e-9, abs_tol=0.0) or (math.isnan(h) and math.isnan(r)))
             for h, r in zip(hbp, ref)):
-        ax.plot(x, hbp, "--", color="tab:red", lw=1.2, label="regularised HBP (exact, bin mean)")
+        ax.plot(*with_walls(hbp), "--", color="tab:red", lw=1.2, label="regularised HBP, exact (bin means)")
     if semi:
         up = [(xi, s) for xi, s, r in zip(x, sim, rows) if r.get("side") == "upper"]
         lo = [(xi, s) for xi, s, r in zip(x, sim, rows) if r.get("side") == "lower"]
         ax.plot([p[0] for p in up], [p[1] for p in up], "o", ms=4, color="tab:blue",
-                label="SPH, upper half (z > z_c)")
+                label="SPH, upper half (z >= z_c)")
         ax.plot([p[0] for p in lo], [p[1] for p in lo], "s", ms=4, color="tab:green",
                 label="SPH, lower half (z < z_c)")
     else:

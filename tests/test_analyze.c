@@ -1,0 +1,861 @@
+/* test_analyze.c: the analytic steady profiles (src/analytic.c) against the tables of
+ * validation.md 1c, the regularised exact profile, and `sluice analyze profile`
+ * (src/analyze.c) on synthetic run folders whose fluid carries an analytic velocity field. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <dirent.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "sluice/analytic.h"
+#include "sluice/analyze.h"
+#include "sluice/output.h"
+#include "sluice/particles.h"
+#include "sluice/scene.h"
+
+#define ERRLEN 4096
+
+/* ---------------------------------------------------------------- helpers */
+
+/* |v - table| within half a unit of the table's last digit */
+static void assert_digits(double v, double table, int decimals, const char *what)
+{
+    double tol = 0.5 * pow(10.0, -decimals) * (1.0 + 1e-9);
+    if (!(fabs(v - table) <= tol)) {
+        printf("# %s: got %.8f, table %.*f\n", what, v, decimals, table);
+        fail();
+    }
+}
+
+static sl_flow_ref unit_ref(sl_flow_geometry g, sl_reference_kind kind, double n, double tau_y)
+{
+    /* R = h = 1, tau_w = 1 (pipe: G = 2; channel: G = 1), k = 1 */
+    sl_flow_ref f;
+    memset(&f, 0, sizeof(f));
+    f.geometry = g;
+    f.kind = kind;
+    f.half_width = 1.0;
+    f.G = g == SL_FLOW_PIPE ? 2.0 : 1.0;
+    f.rho0 = 1000.0;
+    f.k = 1.0;
+    f.n = n;
+    f.tau_y = tau_y;
+    f.m = 0.0;
+    f.mu_max = INFINITY;
+    return f;
+}
+
+static char *make_tmpdir(void)
+{
+    char *t = strdup("/tmp/sluice_test_analyze_XXXXXX");
+    assert_non_null(t);
+    assert_non_null(mkdtemp(t));
+    return t;
+}
+
+static void rm_rf(const char *path)
+{
+    struct stat st;
+    if (lstat(path, &st) != 0) return;
+    if (S_ISDIR(st.st_mode)) {
+        DIR *d = opendir(path);
+        struct dirent *e;
+        while (d && (e = readdir(d)) != NULL) {
+            if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
+            char sub[8192];
+            snprintf(sub, sizeof sub, "%s/%s", path, e->d_name);
+            rm_rf(sub);
+        }
+        if (d) closedir(d);
+        rmdir(path);
+    } else {
+        unlink(path);
+    }
+}
+
+static void spit(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "wb");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    long len = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *s = malloc((size_t)len + 1);
+    assert_non_null(s);
+    assert_int_equal(fread(s, 1, (size_t)len, f), (size_t)len);
+    s[len] = '\0';
+    fclose(f);
+    return s;
+}
+
+static int file_exists(const char *dir, const char *name)
+{
+    char p[8192];
+    struct stat st;
+    snprintf(p, sizeof p, "%s/%s", dir, name);
+    return stat(p, &st) == 0;
+}
+
+/* a scene filled in C (the loader is tested in test_scene.c) */
+static void channel_scene(sl_scene *s, double y_min, double y_max)
+{
+    memset(s, 0, sizeof(*s));
+    snprintf(s->path, sizeof s->path, "channel.yaml");
+    snprintf(s->name, sizeof s->name, "channel");
+    s->dim = 2;
+    s->rho0 = 1000.0;
+    s->nu = 1e-3;
+    s->body_force[0] = 1.0;
+    s->t_end = 1.0;
+    s->reference = SL_REF_NEWTONIAN;
+    s->average_from = 0.4;
+    s->bins = 40;
+    s->n_pieces = 1;
+    s->pieces[0].kind = SL_PIECE_CHANNEL;
+    s->pieces[0].lo[1] = y_min;
+    s->pieces[0].hi[1] = y_max;
+    s->pieces[0].layers = 3;
+    s->pieces[0].fill = 1;
+}
+
+static void pipe_scene(sl_scene *s, double yc, double zc, double R)
+{
+    channel_scene(s, 0.0, 1.0);
+    snprintf(s->path, sizeof s->path, "pipe.yaml");
+    snprintf(s->name, sizeof s->name, "pipe");
+    s->dim = 3;
+    s->pieces[0].kind = SL_PIECE_PIPE;
+    s->pieces[0].centre[1] = yc;
+    s->pieces[0].centre[2] = zc;
+    s->pieces[0].radius = R;
+}
+
+static void set_rheology(sl_scene *s, double k, double n, double tau_y, double m, double mu_max)
+{
+    s->rheology.on = 1;
+    s->rheology.k = k;
+    s->rheology.n = n;
+    s->rheology.tau_y = tau_y;
+    s->rheology.m = m;
+    s->rheology.mu_max = mu_max;
+    s->nu = 0.0;
+}
+
+typedef double (*vel_fn)(const sl_flow_ref *f, double s);
+
+/* Writes a run folder: snapshots at the given times; at t < 0.25 the fluid is at rest (it must
+ * fall outside the window), later it carries u(s). Fluid on a dp lattice inside the channel or
+ * pipe, plus boundary particles outside with a velocity that would spoil the profile. */
+static void write_run(const char *dir, const sl_flow_ref *f, vel_fn u, double dp, int float64,
+                      const double *times, int n_times)
+{
+    char err[ERRLEN];
+    sl_output o;
+    sl_particles pt;
+    int pipe = f->geometry == SL_FLOW_PIPE, dim = pipe ? 3 : 2;
+    double h = f->half_width, yc = f->centre[1], zc = f->centre[2];
+    int nh = (int)ceil(h / dp) + 3;
+    assert_int_equal(sl_output_prepare_dir(dir, 0, err, sizeof err), 0);
+    assert_int_equal(sl_output_open(&o, dir, dim, float64, err, sizeof err), 0);
+    assert_int_equal(sl_particles_init(&pt, dim, 1024), 0);
+    double *speed = NULL;
+    size_t ns = 0;
+    if (!pipe) { /* one value per lattice row, the rows are shared by the columns */
+        speed = malloc(sizeof(double) * (size_t)(2 * nh));
+        assert_non_null(speed);
+        for (int j = -nh; j < nh; j++) speed[j + nh] = u(f, (j + 0.5) * dp);
+    }
+    int ncols = pipe ? 1 : 4;
+    for (int c = 0; c < ncols; c++)
+        for (int j = -nh; j < nh; j++)
+            for (int l = pipe ? -nh : 0; l < (pipe ? nh : 1); l++) {
+                double dy = (j + 0.5) * dp, dz = pipe ? (l + 0.5) * dp : 0.0;
+                double s = pipe ? hypot(dy, dz) : fabs(dy);
+                int fluid = s < h;
+                if (s > h + 3 * dp) continue;
+                double r[3] = { c * dp, yc + dy, pipe ? zc + dz : 0.0 };
+                assert_int_equal(sl_particles_push(&pt, r, f->rho0, fluid ? 0 : 1), 0);
+                pt.vx[pt.n - 1] = fluid ? (pipe ? u(f, s) : speed[j + nh]) : 1e3;
+                ns++;
+            }
+    double *vx = malloc(sizeof(double) * pt.n);
+    assert_non_null(vx);
+    memcpy(vx, pt.vx, sizeof(double) * pt.n);
+    for (int i = 0; i < n_times; i++) {
+        for (size_t p = 0; p < pt.n; p++) pt.vx[p] = times[i] < 0.25 ? 0.0 : vx[p];
+        assert_int_equal(sl_output_write_snapshot(&o, &pt, times[i], 100 * i, NULL, 1, err, sizeof err), 0);
+    }
+    sl_output_close(&o);
+    sl_particles_free(&pt);
+    free(vx);
+    free(speed);
+}
+
+static sl_profile_options quiet_options(void)
+{
+    sl_profile_options o = { NAN, NAN, 0, 0, 0, 1, 1 };
+    return o;
+}
+
+static double width_of_bin_at(const sl_profile_result *r, double s, sl_profile_side side)
+{
+    for (int i = 0; i < r->n_bins; i++)
+        if (r->bins[i].side == side && s >= r->bins[i].lo && s <= r->bins[i].hi)
+            return r->bins[i].hi - r->bins[i].lo;
+    return NAN;
+}
+
+static void print_result(const char *what, const sl_profile_result *r)
+{
+    printf("# %s: L2 ref %.3e hbp %.3e, Linf ref %.3e hbp %.3e, Q sim/ref %.6f sim/hbp %.6f, "
+           "tau_w %.5g sim %.5g, plug sim %.5g ref %.5g, Re %.4g\n", what, r->l2_ref, r->l2_hbp,
+           r->linf_ref, r->linf_hbp, r->q_sim / r->q_ref, r->q_sim / r->q_hbp, r->tau_w,
+           r->tau_w_sim, r->plug_sim, r->plug_ref, r->re_sim);
+}
+
+/* ---------------------------------------------------------------- closed forms */
+
+static void test_power_law_tables(void **state)
+{
+    (void)state;
+    /* pipe, u/U_mean (validation.md 1c) */
+    static const double n[5] = { 0.3, 0.5, 0.7, 1.0, 1.5 };
+    static const double r[8] = { 0.0, 0.2, 0.4, 0.6, 0.7, 0.8, 0.9, 0.95 };
+    static const double t[8][5] = {
+        { 1.4615, 1.6667, 1.8235, 2.0000, 2.2000 }, { 1.4602, 1.6533, 1.7869, 1.9200, 2.0495 },
+        { 1.4340, 1.5600, 1.6265, 1.6800, 1.7223 }, { 1.3018, 1.3067, 1.2961, 1.2800, 1.2610 },
+        { 1.1500, 1.0950, 1.0567, 1.0200, 0.9859 }, { 0.9058, 0.8133, 0.7629, 0.7200, 0.6833 },
+        { 0.5357, 0.4517, 0.4117, 0.3800, 0.3543 }, { 0.2913, 0.2377, 0.2136, 0.1950, 0.1803 } };
+    for (int j = 0; j < 5; j++) {
+        sl_flow_ref f = unit_ref(SL_FLOW_PIPE, SL_REF_POWER_LAW, n[j], 0.0);
+        double U = sl_flow_ref_mean_velocity(&f);
+        for (int i = 0; i < 8; i++) assert_digits(sl_flow_ref_velocity(&f, r[i]) / U, t[i][j], 4, "power-law pipe");
+        assert_true(fabs(sl_flow_ref_velocity(&f, 0.0) / U - (3 * n[j] + 1) / (n[j] + 1)) < 1e-12);
+        /* the same, n = 1, is the Newtonian parabola */
+        if (n[j] == 1.0) {
+            sl_flow_ref g = unit_ref(SL_FLOW_PIPE, SL_REF_NEWTONIAN, 1.0, 0.0);
+            for (int i = 0; i < 8; i++)
+                assert_true(fabs(sl_flow_ref_velocity(&g, r[i]) - 2.0 * (1 - r[i] * r[i]) / 4.0) < 1e-14);
+            assert_true(fabs(sl_flow_ref_flow_rate(&g) - M_PI * 2.0 / 8.0) < 1e-14);
+        }
+    }
+    /* channel, u/U_mean at y/h = 0, 0.2, 0.4, 0.6, 0.8, 0.9 */
+    static const double y[6] = { 0.0, 0.2, 0.4, 0.6, 0.8, 0.9 };
+    static const double c05[6] = { 1.3333, 1.3227, 1.2480, 1.0453, 0.6507, 0.3613 };
+    static const double c15[6] = { 1.6000, 1.4906, 1.2526, 0.9171, 0.4969, 0.2577 };
+    for (int j = 0; j < 2; j++) {
+        sl_flow_ref f = unit_ref(SL_FLOW_CHANNEL, SL_REF_POWER_LAW, j ? 1.5 : 0.5, 0.0);
+        double U = sl_flow_ref_mean_velocity(&f);
+        for (int i = 0; i < 6; i++)
+            assert_digits(sl_flow_ref_velocity(&f, y[i]) / U, j ? c15[i] : c05[i], 4, "power-law channel");
+        assert_true(fabs(sl_flow_ref_velocity(&f, 0.0) / U - (2 * f.n + 1) / (f.n + 1)) < 1e-12);
+        /* symmetric, and zero at and beyond the wall */
+        assert_true(sl_flow_ref_velocity(&f, -0.3) == sl_flow_ref_velocity(&f, 0.3));
+        assert_true(sl_flow_ref_velocity(&f, 1.0) == 0.0 && sl_flow_ref_velocity(&f, 1.2) == 0.0);
+    }
+}
+
+static void test_bingham_tables(void **state)
+{
+    (void)state;
+    /* u / (tau_w R / mu_p), pipe and channel alike */
+    static const double phi[5] = { 0.0, 0.1, 0.2, 0.3, 0.5 };
+    static const double r[5] = { 0.0, 0.4, 0.6, 0.8, 0.9 };
+    static const double t[5][5] = {
+        { 0.5000, 0.4050, 0.3200, 0.2450, 0.1250 }, { 0.4200, 0.3600, 0.3000, 0.2400, 0.1250 },
+        { 0.3200, 0.2800, 0.2400, 0.2000, 0.1200 }, { 0.1800, 0.1600, 0.1400, 0.1200, 0.0800 },
+        { 0.0950, 0.0850, 0.0750, 0.0650, 0.0450 } };
+    static const double qp[5] = { 1.0, 0.8667, 0.7339, 0.6027, 0.3542 };
+    static const double qc[5] = { 1.0, 0.8505, 0.7040, 0.5635, 0.3125 };
+    for (int g = 0; g < 2; g++) {
+        sl_flow_geometry geo = g ? SL_FLOW_CHANNEL : SL_FLOW_PIPE;
+        sl_flow_ref N = unit_ref(geo, SL_REF_NEWTONIAN, 1.0, 0.0);
+        double qn = sl_flow_ref_flow_rate(&N);
+        for (int j = 0; j < 5; j++) {
+            sl_flow_ref f = unit_ref(geo, SL_REF_BINGHAM, 1.0, phi[j]);
+            assert_true(fabs(sl_flow_ref_wall_stress(&f) - 1.0) < 1e-15);
+            assert_true(fabs(sl_flow_ref_plug(&f) - phi[j]) < 1e-15); /* r0/R = y0/h = phi */
+            for (int i = 0; i < 5; i++) assert_digits(sl_flow_ref_velocity(&f, r[i]), t[i][j], 4, "Bingham");
+            assert_digits(sl_flow_ref_flow_rate(&f) / qn, g ? qc[j] : qp[j], 4, "Bingham flow rate");
+            /* Buckingham-Reiner and its channel analogue, exactly */
+            double p = phi[j], exact = g ? 1 - 1.5 * p + 0.5 * p * p * p : 1 - 4 * p / 3 + p * p * p * p / 3;
+            assert_true(fabs(sl_flow_ref_flow_rate(&f) / qn - exact) < 1e-13);
+            /* the closed-form flow rate against the integral of the closed-form profile */
+            double q_int = sl_flow_ref_bin_mean(&f, g ? -1.0 : 0.0, 1.0, 0) * (g ? 2.0 : M_PI);
+            assert_true(fabs(q_int / sl_flow_ref_flow_rate(&f) - 1.0) < 1e-9);
+        }
+    }
+    /* a plug wider than the duct: no flow */
+    sl_flow_ref f = unit_ref(SL_FLOW_PIPE, SL_REF_BINGHAM, 1.0, 1.5);
+    assert_true(sl_flow_ref_velocity(&f, 0.0) == 0.0 && sl_flow_ref_flow_rate(&f) == 0.0);
+    assert_true(sl_flow_ref_plug(&f) == 1.0);
+}
+
+static void test_herschel_bulkley_table(void **state)
+{
+    (void)state;
+    /* pipe, u / [(tau_w/K)^(1/n) R] at: plug, r/R = 0.5, 0.7, 0.9 */
+    static const double n[4] = { 0.5, 0.5, 0.8, 1.0 }, phi[4] = { 0.2, 0.4, 0.3, 0.3 };
+    static const double r[4] = { 0.0, 0.5, 0.7, 0.9 };
+    static const double t[4][4] = { { 0.17067, 0.07200, 0.19920, 0.24500 },
+                                    { 0.16167, 0.07167, 0.18731, 0.22500 },
+                                    { 0.12900, 0.06300, 0.14265, 0.16500 },
+                                    { 0.05633, 0.03033, 0.05838, 0.06500 } };
+    for (int j = 0; j < 4; j++) {
+        sl_flow_ref f = unit_ref(SL_FLOW_PIPE, SL_REF_HERSCHEL_BULKLEY, n[j], phi[j]);
+        for (int i = 0; i < 4; i++) assert_digits(sl_flow_ref_velocity(&f, r[i]), t[i][j], 5, "HB pipe");
+        /* the plug is flat */
+        assert_true(sl_flow_ref_velocity(&f, 0.5 * phi[j]) == sl_flow_ref_velocity(&f, 0.0));
+        /* the closed-form flow rate against the integral of the profile */
+        double q_int = sl_flow_ref_bin_mean(&f, 0.0, 1.0, 0) * M_PI;
+        assert_true(fabs(q_int / sl_flow_ref_flow_rate(&f) - 1.0) < 1e-9);
+        assert_true(fabs(sl_flow_ref_mean_velocity(&f) * M_PI - sl_flow_ref_flow_rate(&f)) < 1e-15);
+    }
+    /* HB with n = 1 is Bingham, with tau_y = 0 the power law */
+    sl_flow_ref a = unit_ref(SL_FLOW_CHANNEL, SL_REF_HERSCHEL_BULKLEY, 1.0, 0.3);
+    sl_flow_ref b = unit_ref(SL_FLOW_CHANNEL, SL_REF_BINGHAM, 1.0, 0.3);
+    sl_flow_ref c = unit_ref(SL_FLOW_CHANNEL, SL_REF_HERSCHEL_BULKLEY, 0.6, 0.0);
+    sl_flow_ref d = unit_ref(SL_FLOW_CHANNEL, SL_REF_POWER_LAW, 0.6, 0.0);
+    for (double s = 0.0; s <= 1.0; s += 0.05) {
+        assert_true(fabs(sl_flow_ref_velocity(&a, s) - sl_flow_ref_velocity(&b, s)) < 1e-15);
+        assert_true(fabs(sl_flow_ref_velocity(&c, s) - sl_flow_ref_velocity(&d, s)) < 1e-15);
+    }
+    /* no reference: NAN; the flow runs backwards for G < 0 */
+    sl_flow_ref none = unit_ref(SL_FLOW_PIPE, SL_REF_NONE, 1.0, 0.0);
+    assert_true(isnan(sl_flow_ref_velocity(&none, 0.1)) && isnan(sl_flow_ref_flow_rate(&none)));
+    sl_flow_ref back = unit_ref(SL_FLOW_PIPE, SL_REF_HERSCHEL_BULKLEY, 0.5, 0.2);
+    back.G = -back.G;
+    assert_true(fabs(sl_flow_ref_velocity(&back, 0.5) + 0.16167) < 1e-5);
+    assert_true(sl_flow_ref_plug(&back) > 0.0 && sl_flow_ref_wall_stress(&back) < 0.0);
+}
+
+/* ---------------------------------------------------------------- regularised model */
+
+static void test_hbp_stress(void **state)
+{
+    (void)state;
+    sl_flow_ref f = unit_ref(SL_FLOW_PIPE, SL_REF_HERSCHEL_BULKLEY, 0.5, 3.0);
+    f.k = 2.0;
+    f.m = 10.0;
+    f.mu_max = 50.0;
+    /* mu_eff at gdot -> 0 is finite: tau / gdot -> min(cap, ...) */
+    assert_true(sl_hbp_stress(&f, 0.0) == 0.0);
+    assert_true(fabs(sl_hbp_stress(&f, 1e-9) / 1e-9 - 50.0) < 1e-9);
+    /* above the cap's reach: the HBP formula */
+    double g = 4.0, want = 2.0 * sqrt(g) + 3.0 * (1.0 - exp(-10.0 * g));
+    assert_true(fabs(sl_hbp_stress(&f, g) - want) < 1e-13);
+    assert_true(sl_hbp_stress(&f, -g) == -sl_hbp_stress(&f, g));
+    /* monotone, and the inverse inverts it */
+    double prev = 0.0;
+    for (double x = 1e-6; x < 1e4; x *= 1.3) {
+        double t = sl_hbp_stress(&f, x);
+        assert_true(t >= prev);
+        prev = t;
+        assert_true(fabs(sl_hbp_shear_rate(&f, t) / x - 1.0) < 1e-12);
+    }
+    assert_true(sl_hbp_shear_rate(&f, 0.0) == 0.0);
+    /* without regularisation and cap the fluid holds tau_y at rest */
+    f.m = 0.0;
+    f.mu_max = INFINITY;
+    assert_true(sl_hbp_shear_rate(&f, 2.9) == 0.0);
+    assert_true(fabs(sl_hbp_shear_rate(&f, 5.0) - 1.0) < 1e-12); /* (5 - 3)/2 = 1 */
+    /* Newtonian */
+    sl_flow_ref N = unit_ref(SL_FLOW_CHANNEL, SL_REF_NEWTONIAN, 1.0, 0.0);
+    N.k = 0.7;
+    assert_true(fabs(sl_hbp_stress(&N, 3.0) - 2.1) < 1e-15);
+}
+
+static void test_hbp_limits(void **state)
+{
+    (void)state;
+    /* tau_y = 0, n = 1: exactly the Newtonian parabola, both geometries */
+    for (int g = 0; g < 2; g++) {
+        sl_flow_ref f = unit_ref(g ? SL_FLOW_CHANNEL : SL_FLOW_PIPE, SL_REF_NEWTONIAN, 1.0, 0.0);
+        f.half_width = 0.01;
+        f.G = 1000.0 * 2e-2;
+        f.k = 1e-3;
+        f.m = 50.0; /* irrelevant without a yield stress */
+        double umax = sl_flow_ref_velocity(&f, 0.0);
+        for (double s = 0.0; s <= 0.01; s += 0.0005)
+            assert_true(fabs(sl_flow_hbp_velocity(&f, s) - sl_flow_ref_velocity(&f, s)) < 1e-11 * umax);
+        assert_true(fabs(sl_flow_hbp_flow_rate(&f) / sl_flow_ref_flow_rate(&f) - 1.0) < 1e-10);
+        /* a power law as well */
+        f.kind = SL_REF_POWER_LAW;
+        f.n = 0.4;
+        f.k = 0.5;
+        umax = sl_flow_ref_velocity(&f, 0.0);
+        for (double s = 0.0; s <= 0.01; s += 0.0005)
+            assert_true(fabs(sl_flow_hbp_velocity(&f, s) - sl_flow_ref_velocity(&f, s)) < 1e-9 * umax);
+        assert_true(fabs(sl_flow_hbp_flow_rate(&f) / sl_flow_ref_flow_rate(&f) - 1.0) < 1e-9);
+    }
+    /* HB: the regularised profile tends to the closed form as m grows */
+    for (int g = 0; g < 2; g++) {
+        sl_flow_ref f = unit_ref(g ? SL_FLOW_CHANNEL : SL_FLOW_PIPE, SL_REF_HERSCHEL_BULKLEY, 0.5, 3.0);
+        f.half_width = 0.02;
+        f.G = g ? 500.0 : 1000.0; /* tau_w = 10 Pa */
+        double umax = sl_flow_ref_velocity(&f, 0.0), last = INFINITY;
+        static const double m[4] = { 1e1, 1e2, 1e3, 1e4 };
+        for (int k = 0; k < 4; k++) {
+            f.m = m[k];
+            double worst = 0.0;
+            for (double s = 0.0; s <= 0.02 + 1e-12; s += 0.0005)
+                worst = fmax(worst, fabs(sl_flow_hbp_velocity(&f, s) - sl_flow_ref_velocity(&f, s)));
+            printf("# HB %s, m = %g s: max |u_hbp - u_HB| / u_max = %.3e\n", g ? "channel" : "pipe", m[k],
+                   worst / umax);
+            assert_true(worst < last);
+            last = worst;
+        }
+        assert_true(last < 0.005 * umax);
+        assert_true(fabs(sl_flow_hbp_flow_rate(&f) / sl_flow_ref_flow_rate(&f) - 1.0) < 0.005);
+        /* a cap well above the viscosities that occur changes nothing; a low one slows the flow */
+        f.mu_max = 1e6;
+        double u1 = sl_flow_hbp_velocity(&f, 0.0);
+        f.mu_max = INFINITY;
+        assert_true(fabs(u1 / sl_flow_hbp_velocity(&f, 0.0) - 1.0) < 1e-6);
+        /* a cap below mu_eff at every shear rate that occurs: Newtonian flow with mu = mu_max
+         * (the cap lowers the stress, so the flow is faster) */
+        f.mu_max = 0.05;
+        sl_flow_ref N = f;
+        N.kind = SL_REF_NEWTONIAN;
+        N.k = 0.05;
+        for (double s = 0.0; s <= 0.02; s += 0.001)
+            assert_true(fabs(sl_flow_hbp_velocity(&f, s) - sl_flow_ref_velocity(&N, s)) <
+                        1e-9 * sl_flow_ref_velocity(&N, 0.0));
+        assert_true(sl_flow_hbp_velocity(&f, 0.0) > 2.0 * u1);
+        /* a capped Bingham-like fluid where the cap dominates: Newtonian with mu_max */
+        f.tau_y = 0.0;
+        f.n = 1.0;
+        f.k = 0.5;
+        f.mu_max = 0.5;
+        f.m = 0.0;
+        f.kind = SL_REF_NEWTONIAN;
+        assert_true(fabs(sl_flow_hbp_velocity(&f, 0.01) / sl_flow_ref_velocity(&f, 0.01) - 1.0) < 1e-10);
+    }
+}
+
+static void test_from_scene(void **state)
+{
+    (void)state;
+    sl_scene s;
+    sl_flow_ref f;
+    char err[ERRLEN];
+    channel_scene(&s, 0.1, 0.5);
+    assert_int_equal(sl_flow_ref_from_scene(&s, &f, err, sizeof err), 0);
+    assert_int_equal(f.geometry, SL_FLOW_CHANNEL);
+    assert_int_equal(f.kind, SL_REF_NEWTONIAN);
+    assert_true(fabs(f.half_width - 0.2) < 1e-15 && fabs(f.centre[1] - 0.3) < 1e-15);
+    assert_true(f.G == 1000.0 && f.k == 1.0 && f.n == 1.0 && f.tau_y == 0.0 && isinf(f.mu_max));
+    pipe_scene(&s, 0.2, -0.1, 0.05);
+    set_rheology(&s, 0.3, 0.6, 2.0, 100.0, 1e3);
+    s.reference = SL_REF_HERSCHEL_BULKLEY;
+    s.body_force[0] = 0.5;
+    assert_int_equal(sl_flow_ref_from_scene(&s, &f, err, sizeof err), 0);
+    assert_int_equal(f.geometry, SL_FLOW_PIPE);
+    assert_true(f.half_width == 0.05 && f.centre[1] == 0.2 && f.centre[2] == -0.1);
+    assert_true(f.G == 500.0 && f.k == 0.3 && f.n == 0.6 && f.tau_y == 2.0 && f.m == 100.0 && f.mu_max == 1e3);
+    assert_true(fabs(sl_flow_ref_plug(&f) - 2.0 * 2.0 / 500.0) < 1e-15);
+    /* exactly one duct */
+    s.n_pieces = 2;
+    s.pieces[1] = s.pieces[0];
+    assert_int_not_equal(sl_flow_ref_from_scene(&s, &f, err, sizeof err), 0);
+    assert_non_null(strstr(err, "exactly one channel or pipe"));
+    s.pieces[1].kind = SL_PIECE_FLUID_BLOCK; /* other pieces are fine */
+    assert_int_equal(sl_flow_ref_from_scene(&s, &f, err, sizeof err), 0);
+    s.n_pieces = 1;
+    s.pieces[0].kind = SL_PIECE_BOX;
+    assert_int_not_equal(sl_flow_ref_from_scene(&s, &f, err, sizeof err), 0);
+    /* a reference needs a driven flow */
+    pipe_scene(&s, 0.0, 0.0, 0.05);
+    s.body_force[0] = 0.0;
+    assert_int_not_equal(sl_flow_ref_from_scene(&s, &f, err, sizeof err), 0);
+    assert_non_null(strstr(err, "body_force"));
+    s.reference = SL_REF_NONE;
+    assert_int_equal(sl_flow_ref_from_scene(&s, &f, err, sizeof err), 0);
+}
+
+/* ---------------------------------------------------------------- the analysis */
+
+static void test_profile_channel_hbp(void **state)
+{
+    (void)state;
+    char *tmp = make_tmpdir(), run[1024], err[ERRLEN];
+    snprintf(run, sizeof run, "%s/run", tmp);
+    sl_scene s;
+    sl_flow_ref f;
+    channel_scene(&s, -0.005, 0.035); /* h = 0.02, y_c = 0.015 */
+    s.body_force[0] = 0.5;            /* G = 500 Pa/m, tau_w = 10 Pa */
+    set_rheology(&s, 1.0, 0.5, 3.0, 100.0, 1e4);
+    s.reference = SL_REF_HERSCHEL_BULKLEY;
+    assert_int_equal(sl_flow_ref_from_scene(&s, &f, err, sizeof err), 0);
+    static const double times[4] = { 0.0, 0.2, 0.5, 1.0 };
+    write_run(run, &f, sl_flow_hbp_velocity, 0.04 / 400, 1, times, 4);
+
+    sl_profile_result r;
+    sl_profile_options o = quiet_options();
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 0);
+    print_result("HBP channel", &r);
+    assert_int_equal(r.n_snapshots, 2); /* t = 0.5 and 1 (average_from 0.4) */
+    assert_true(r.t_first == 0.5 && r.t_last == 1.0);
+    assert_int_equal(r.n_bins, 40);
+    assert_int_equal(r.empty_bins, 0);
+    assert_int_equal(r.samples, 2 * 4 * 400);
+    assert_true(r.l2_hbp < 1e-3 && r.linf_hbp < 2e-3);
+    assert_true(r.l2_ref < 0.02); /* the regularisation itself, m = 100 s */
+    assert_true(fabs(r.q_sim / r.q_hbp - 1.0) < 0.01);
+    assert_true(fabs(r.plug_sim - r.plug_ref) < 2.0 * 0.02 / 40);
+    assert_true(fabs(r.plug_sim_side[0] - r.plug_sim_side[1]) < 1e-9);
+    assert_true(fabs(r.tau_w - 10.0) < 1e-12);
+    assert_true(fabs(r.tau_w_sim / r.tau_w - 1.0) < 0.05);
+    assert_true(fabs(r.re_sim - 6.0 * 1000.0 * r.u_mean_sim * r.u_mean_sim / 10.0) < 1e-9 * r.re_sim);
+    /* the bins: symmetric, edges across the full width */
+    assert_true(fabs(r.bins[0].lo + 0.02) < 1e-15 && fabs(r.bins[39].hi - 0.02) < 1e-15);
+    assert_true(fabs(r.bins[0].u_ref - r.bins[39].u_ref) < 1e-12 * r.bins[20].u_ref);
+    /* the CSV */
+    char path[4096];
+    snprintf(path, sizeof path, "%s/profile.csv", run);
+    char *csv = slurp(path);
+    assert_non_null(csv);
+    assert_true(!strncmp(csv, "position_m,position_over_halfwidth,u_sim_m_s,u_ref_m_s,u_hbp_m_s,samples\n", 73));
+    int lines = 0;
+    for (char *p = csv; *p; p++) lines += *p == '\n';
+    assert_int_equal(lines, 41);
+    double y, yh, us, ur, uh;
+    unsigned long ns;
+    assert_int_equal(sscanf(strchr(csv, '\n') + 1, "%lf,%lf,%lf,%lf,%lf,%lu", &y, &yh, &us, &ur, &uh, &ns), 6);
+    assert_true(fabs(y - (0.015 - 0.02 + 0.0005 / 1.0)) < 1e-12 && fabs(yh + 0.975) < 1e-12);
+    assert_int_equal(ns, 2 * 4 * 10);
+    free(csv);
+    snprintf(path, sizeof path, "%s/profile_summary.txt", run);
+    char *sum = slurp(path);
+    assert_non_null(sum);
+    assert_non_null(strstr(sum, "L2_rel   vs regularised:"));
+    assert_non_null(strstr(sum, "plug half-width y0"));
+    free(sum);
+    assert_false(file_exists(run, "profile.png"));
+    sl_profile_result_free(&r);
+
+    /* the window and the bins from the options */
+    o.from = 0.0;
+    o.to = 0.6;
+    o.bins = 20;
+    o.force = 1;
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 0);
+    assert_int_equal(r.n_snapshots, 3);
+    assert_int_equal(r.n_bins, 20);
+    assert_true(fabs(r.q_sim / r.q_hbp - 1.0 / 3.0) < 0.01); /* two of three snapshots at rest */
+    sl_profile_result_free(&r);
+    rm_rf(tmp);
+    free(tmp);
+}
+
+static void test_profile_pipe(void **state)
+{
+    (void)state;
+    char *tmp = make_tmpdir(), run[1024], err[ERRLEN];
+    snprintf(run, sizeof run, "%s/run", tmp);
+    sl_scene s;
+    sl_flow_ref f;
+    pipe_scene(&s, 0.03, 0.02, 0.01);
+    s.body_force[0] = 1.0; /* G = 1000 Pa/m, tau_w = 5 Pa */
+    set_rheology(&s, 0.5, 0.7, 1.5, 1e3, 1e5);
+    s.reference = SL_REF_HERSCHEL_BULKLEY;
+    assert_int_equal(sl_flow_ref_from_scene(&s, &f, err, sizeof err), 0);
+    static const double times[3] = { 0.5, 0.75, 1.0 };
+    write_run(run, &f, sl_flow_ref_velocity, 0.01 / 160, 0, times, 3); /* float32 snapshots */
+
+    sl_profile_result r;
+    sl_profile_options o = quiet_options();
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 0);
+    print_result("HB pipe", &r);
+    assert_int_equal(r.n_snapshots, 3);
+    assert_int_equal(r.empty_bins, 0);
+    assert_true(r.l2_ref < 1e-3);
+    assert_true(r.l2_hbp < 1e-3); /* m = 1000 s: close to the ideal model */
+    assert_true(fabs(r.q_sim / r.q_ref - 1.0) < 0.01);
+    assert_true(fabs(r.plug_ref - 2.0 * 1.5 / 1000.0) < 1e-15);
+    assert_true(fabs(r.plug_sim - r.plug_ref) < 0.01 / 40);
+    assert_true(fabs(r.tau_w_sim / r.tau_w - 1.0) < 0.05);
+    assert_true(fabs(r.re_sim - 8.0 * 1000.0 * r.u_mean_sim * r.u_mean_sim / 5.0) < 1e-9 * r.re_sim);
+    /* annuli: width R/40, the flow rate of the bin means is the closed form */
+    double q = 0.0;
+    for (int i = 0; i < r.n_bins; i++) {
+        assert_true(fabs(r.bins[i].hi - r.bins[i].lo - 0.01 / 40) < 1e-15);
+        q += r.bins[i].u_ref * r.bins[i].area;
+    }
+    assert_true(fabs(q / r.q_ref - 1.0) < 1e-9);
+    sl_profile_result_free(&r);
+
+    /* equal-area semi-annuli above and below */
+    o.semi = 1;
+    o.force = 1;
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 0);
+    print_result("HB pipe, semi", &r);
+    assert_int_equal(r.n_bins, 40);
+    assert_true(r.bins[0].side == SL_SIDE_UPPER && r.bins[39].side == SL_SIDE_LOWER);
+    assert_true(fabs(r.bins[0].area - r.bins[19].area) < 1e-12 * r.bins[0].area);
+    assert_true(fabs(r.bins[19].hi - 0.01) < 1e-15 && fabs(r.bins[20].lo) < 1e-15);
+    size_t up = 0, lo = 0;
+    for (int i = 0; i < 20; i++) { up += r.bins[i].samples; lo += r.bins[20 + i].samples; }
+    assert_true(up > 0 && up == lo); /* the lattice is symmetric about the axis */
+    assert_true(r.l2_ref < 1e-3);
+    assert_true(fabs(r.q_sim / r.q_ref - 1.0) < 0.01);
+    for (int side = 0; side < 2; side++)
+        assert_true(fabs(r.plug_sim_side[side] - r.plug_ref) <
+                    width_of_bin_at(&r, r.plug_ref, side ? SL_SIDE_LOWER : SL_SIDE_UPPER));
+    assert_true(fabs(r.tau_w_sim / r.tau_w - 1.0) < 0.05);
+    char path[4096];
+    snprintf(path, sizeof path, "%s/profile.csv", run);
+    char *csv = slurp(path);
+    assert_non_null(csv);
+    assert_non_null(strstr(csv, "samples,side\n"));
+    assert_non_null(strstr(csv, ",upper\n") && strstr(csv, ",lower\n"));
+    free(csv);
+    sl_profile_result_free(&r);
+    rm_rf(tmp);
+    free(tmp);
+}
+
+static void test_profile_errors(void **state)
+{
+    (void)state;
+    char *tmp = make_tmpdir(), run[1024], err[ERRLEN], path[4096];
+    sl_scene s;
+    sl_flow_ref f;
+    sl_profile_result r;
+    sl_profile_options o = quiet_options();
+    channel_scene(&s, 0.0, 0.01);
+    assert_int_equal(sl_flow_ref_from_scene(&s, &f, err, sizeof err), 0);
+
+    /* no run folder */
+    snprintf(run, sizeof run, "%s/nope", tmp);
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 2);
+    assert_non_null(strstr(err, run));
+    assert_non_null(strstr(err, "no such run folder"));
+    assert_int_equal(sl_analyze_profile(run, &o, &r, err, sizeof err), 2);
+    /* a folder with no snapshots */
+    snprintf(run, sizeof run, "%s/empty", tmp);
+    assert_int_equal(mkdir(run, 0755), 0);
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 1);
+    assert_non_null(strstr(err, "no snapshots"));
+    assert_int_equal(sl_analyze_profile(run, &o, &r, err, sizeof err), 2); /* no scene.yaml */
+    assert_non_null(strstr(err, "scene.yaml"));
+
+    /* no snapshot in the window */
+    snprintf(run, sizeof run, "%s/run", tmp);
+    static const double times[2] = { 0.5, 1.0 };
+    write_run(run, &f, sl_flow_ref_velocity, 0.01 / 50, 1, times, 2);
+    o.from = 1.5;
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 1);
+    assert_non_null(strstr(err, "no snapshot with 1.5 <= time"));
+    assert_false(file_exists(run, "profile.csv"));
+    o.from = 0.7;
+    o.to = 0.6;
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 2);
+    o.from = o.to = NAN;
+    /* options that do not fit the scene */
+    o.semi = 1;
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 2);
+    assert_non_null(strstr(err, "--semi needs a pipe"));
+    o.semi = 0;
+    o.bins = 1;
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 2);
+    o.bins = 0;
+
+    /* an earlier analysis is never overwritten without force */
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 0);
+    sl_profile_result_free(&r);
+    snprintf(path, sizeof path, "%s/profile.csv", run);
+    spit(path, "earlier\n");
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 2);
+    assert_non_null(strstr(err, path));
+    assert_non_null(strstr(err, "--force"));
+    char *c = slurp(path);
+    assert_string_equal(c, "earlier\n");
+    free(c);
+    o.force = 1;
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 0);
+    sl_profile_result_free(&r);
+    c = slurp(path);
+    assert_true(!strncmp(c, "position_m,", 11));
+    free(c);
+
+    /* a stale snapshot of an earlier, longer run (not in sluice.xdmf) is not used */
+    char stale[4096], src[4096];
+    snprintf(src, sizeof src, "%s/snap_00001.h5", run);
+    snprintf(stale, sizeof stale, "%s/snap_00002.h5", run);
+    assert_int_equal(sl_output_copy_file(src, stale, err, sizeof err), 0);
+    o.from = 0.0;
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 0);
+    assert_int_equal(r.n_snapshots, 2);
+    sl_profile_result_free(&r);
+    /* an unreadable snapshot */
+    snprintf(path, sizeof path, "%s/snap_00001.h5", run);
+    spit(path, "not hdf5");
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 1);
+    assert_non_null(strstr(err, path));
+
+    /* the command line */
+    char *bad1[] = { "analyze", "profile", run, "--bins", "x", NULL };
+    char *bad2[] = { "analyze", "profile", "--frobnicate", run, NULL };
+    char *bad3[] = { "analyze", "profile", NULL };
+    char *bad4[] = { "analyze", "histogram", run, NULL };
+    char *bad5[] = { "analyze", "profile", "--from", NULL };
+    assert_int_equal(sl_analyze_main(5, bad1), 2);
+    assert_int_equal(sl_analyze_main(4, bad2), 2);
+    assert_int_equal(sl_analyze_main(2, bad3), 2);
+    assert_int_equal(sl_analyze_main(3, bad4), 2);
+    assert_int_equal(sl_analyze_main(3, bad5), 2);
+    snprintf(path, sizeof path, "%s/nope", tmp);
+    char *miss[] = { "analyze", "profile", path, NULL };
+    assert_int_equal(sl_analyze_main(3, miss), 2);
+    rm_rf(tmp);
+    free(tmp);
+}
+
+/* RUN/scene.yaml (with the new keys) and RUN/overrides.txt, through the scene loader */
+static void test_profile_scene_file(void **state)
+{
+    (void)state;
+    char *tmp = make_tmpdir(), run[1024], err[ERRLEN], path[4096];
+    snprintf(run, sizeof run, "%s/run", tmp);
+    static const char *scene =
+        "name: hb_pipe\n"
+        "dimensions: 3\n"
+        "domain: {min: [0.0, -0.012, -0.012], max: [0.004, 0.012, 0.012], periodic: [true, false, false]}\n"
+        "fluid:\n"
+        "  density: 1000.0\n"
+        "  sound_speed: 1.0\n"
+        "  rheology: {consistency: 0.5, flow_index: 0.7, yield_stress: 1.5, papanastasiou: 1000.0,\n"
+        "             max_viscosity: 100000.0}\n"
+        "forces: {gravity: [0.0, 0.0, 0.0], body_force: [1.0, 0.0, 0.0]}\n"
+        "numerics: {dp: 0.0005, h_over_dp: 1.3, walls: mdbc}\n"
+        "run: {end_time: 1.0, output_interval: 0.25}\n"
+        "analysis: {reference: herschel_bulkley, average_from: 0.0, bins: 40}\n"
+        "geometry:\n"
+        "  - pipe: {centre: [0.0, 0.0], diameter: 0.02, layers: 3, fill: true}\n";
+    sl_scene s;
+    sl_flow_ref f;
+    pipe_scene(&s, 0.0, 0.0, 0.01);
+    s.body_force[0] = 1.0;
+    set_rheology(&s, 0.5, 0.7, 1.5, 1e3, 1e5);
+    s.reference = SL_REF_HERSCHEL_BULKLEY;
+    assert_int_equal(sl_flow_ref_from_scene(&s, &f, err, sizeof err), 0);
+    static const double times[2] = { 0.5, 1.0 };
+    write_run(run, &f, sl_flow_ref_velocity, 0.01 / 80, 0, times, 2);
+    snprintf(path, sizeof path, "%s/scene.yaml", run);
+    spit(path, scene);
+    snprintf(path, sizeof path, "%s/overrides.txt", run);
+    spit(path, "# overrides of the run\n\nanalysis.bins=20\r\n  analysis.average_from=0.6  \n");
+
+    sl_profile_result r;
+    sl_profile_options o = quiet_options();
+    int rc = sl_analyze_profile(run, &o, &r, err, sizeof err);
+    if (rc != 0) printf("# %s\n", err);
+    assert_int_equal(rc, 0);
+    assert_int_equal(r.ref.kind, SL_REF_HERSCHEL_BULKLEY);
+    assert_int_equal(r.ref.geometry, SL_FLOW_PIPE);
+    assert_int_equal(r.n_bins, 20);      /* from overrides.txt */
+    assert_int_equal(r.n_snapshots, 1);  /* average_from 0.6 from overrides.txt */
+    assert_true(r.l2_ref < 1e-3);
+    sl_profile_result_free(&r);
+
+    /* a broken override is a scene error */
+    spit(path, "analysis.bins\n");
+    o.force = 1;
+    assert_int_equal(sl_analyze_profile(run, &o, &r, err, sizeof err), 2);
+    assert_non_null(strstr(err, "overrides.txt:1"));
+    spit(path, "analysis.bins=1\n");
+    assert_int_equal(sl_analyze_profile(run, &o, &r, err, sizeof err), 2);
+    assert_non_null(strstr(err, "analysis.bins"));
+    rm_rf(tmp);
+    free(tmp);
+}
+
+static int have_matplotlib(void)
+{
+    return access("/usr/bin/python3", X_OK) == 0 &&
+           system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0;
+}
+
+static void test_profile_plot(void **state)
+{
+    (void)state;
+    char *tmp = make_tmpdir(), run[1024], err[ERRLEN];
+    snprintf(run, sizeof run, "%s/run", tmp);
+    sl_scene s;
+    sl_flow_ref f;
+    sl_profile_result r;
+    sl_profile_options o = quiet_options();
+    channel_scene(&s, 0.0, 0.01);
+    assert_int_equal(sl_flow_ref_from_scene(&s, &f, err, sizeof err), 0);
+    static const double times[1] = { 1.0 };
+    write_run(run, &f, sl_flow_ref_velocity, 0.01 / 50, 1, times, 1);
+    o.no_plot = 0;
+
+    /* a plot that fails: the reason is given, the CSV stays, the status is 1 */
+    setenv("SLUICE_PYTHON", "/bin/false", 1);
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 1);
+    unsetenv("SLUICE_PYTHON");
+    assert_non_null(strstr(err, "plot failed"));
+    assert_non_null(strstr(err, "profile.png"));
+    assert_true(file_exists(run, "profile.csv"));
+    assert_false(file_exists(run, "profile.png"));
+    sl_profile_result_free(&r);
+
+    if (!have_matplotlib()) {
+        printf("# /usr/bin/python3 without matplotlib: the PNG is not checked\n");
+    } else {
+        o.force = 1;
+        int rc = sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err);
+        if (rc) printf("# %s\n", err);
+        assert_int_equal(rc, 0);
+        assert_true(file_exists(run, "profile.png"));
+        assert_false(file_exists(run, ".profile.png.tmp"));
+        sl_profile_result_free(&r);
+        /* profile.png alone also blocks a new analysis */
+        char path[4096];
+        snprintf(path, sizeof path, "%s/profile.csv", run);
+        unlink(path);
+        snprintf(path, sizeof path, "%s/profile_summary.txt", run);
+        unlink(path);
+        o.force = 0;
+        assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 2);
+        assert_non_null(strstr(err, "profile.png"));
+    }
+    rm_rf(tmp);
+    free(tmp);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_power_law_tables),
+        cmocka_unit_test(test_bingham_tables),
+        cmocka_unit_test(test_herschel_bulkley_table),
+        cmocka_unit_test(test_hbp_stress),
+        cmocka_unit_test(test_hbp_limits),
+        cmocka_unit_test(test_from_scene),
+        cmocka_unit_test(test_profile_channel_hbp),
+        cmocka_unit_test(test_profile_pipe),
+        cmocka_unit_test(test_profile_errors),
+        cmocka_unit_test(test_profile_scene_file),
+        cmocka_unit_test(test_profile_plot),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
