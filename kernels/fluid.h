@@ -24,7 +24,12 @@
  *      dv_a/dt += sum_b m (mu_a + mu_b) / (rho_a rho_b) (r_ab . grad_a W) / (r^2 + eta^2) v_ab,
  *    which for one viscosity is the Lo & Shao term above; a wall neighbour takes mu_a. The
  *    particle's time step also obeys dt <= C h^2 rho_a / mu_a (the viscous limit of 3.30 with
- *    the local viscosity, C = numerics.viscous_dt_coef). */
+ *    the local viscosity, C = numerics.viscous_dt_coef).
+ *  - numerics.kernel_correction: the laminar sum is divided by its discrete second moment
+ *    -sum_b V_b F_ab r_ab^2 / dim (1 for the continuous kernel, 0.963 for Wendland on a lattice at
+ *    h/dp = 1.3), the scalar renormalisation of the SPH Laplacian (Brookshaw 1985; Fatehi &
+ *    Manzari 2011 give the tensor form). It removes the resolution-independent 3.7 % deficit
+ *    that stalls the convergence of viscous flows at fixed h/dp. */
 #ifndef SL_FLUID_H
 #define SL_FLUID_H
 #include "cells.h"
@@ -79,6 +84,7 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
     const REAL m = P->mass, h = P->h, inv_h = R(1.0) / P->h;
     const REAL diff_coef = R(2.0) * P->delta * h * P->c0;
     REAL accx = R(0.0), accy = R(0.0), accz = R(0.0), dsum = R(0.0), visc_max = R(0.0);
+    REAL lvx = R(0.0), lvy = R(0.0), lvz = R(0.0), moment = R(0.0);   /* laminar term */
     const int cx = sl_cell_coord(xa, P->lo[0], P->inv_cell[0], P->ncell[0]);
     const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
     const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
@@ -122,19 +128,34 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
                 else
                     l = m * R(4.0) * P->nu0 * (f * r2) / ((rhoa + rhob) * (r2 + P->eta2));
                 if (mdbc && !fluid_b) {
-                    accx += l * (vxa - wvx[j]);
-                    accy += l * (vya - wvy[j]);
-                    if (three) accz += l * (vza - wvz[j]);
+                    lvx += l * (vxa - wvx[j]);
+                    lvy += l * (vya - wvy[j]);
+                    if (three) lvz += l * (vza - wvz[j]);
                 } else {
-                    accx += l * dvx;
-                    accy += l * dvy;
-                    accz += l * dvz;
+                    lvx += l * dvx;
+                    lvy += l * dvy;
+                    lvz += l * dvz;
                 }
+                if (CFG(lap_corr)) moment += m / rhob * f * r2 * r2 / (r2 + P->eta2);
             }
         }
     })
 
     REAL dt_cv = h / (P->c0 + visc_max);
+    if (CFG(visc) == SL_VISC_LAMINAR) {
+        if (CFG(lap_corr)) {
+            /* the second moment sum V F r^2 is -dim for an exact Laplacian; near free surfaces
+             * (truncated support) the factor is held at 1.25 */
+            const REAL dimr = three ? R(3.0) : R(2.0);
+            const REAL k = dimr / sl_max(-moment, R(0.8) * dimr);
+            lvx *= k;
+            lvy *= k;
+            lvz *= k;
+        }
+        accx += lvx;
+        accy += lvy;
+        accz += lvz;
+    }
     if (fluid_a) {
         accx += P->gravity[0] + P->body_force[0];
         accy += P->gravity[1] + P->body_force[1];

@@ -16,17 +16,21 @@
  * As with DBC, rho_b never drops below rho0, so walls do not pull fluid (docs/physics.md).
  *
  * No-slip: the wall presents to the viscous term and to the velocity gradient the velocity
- * 2 v_wall - v_g, with v_g the Shepard interpolation of the fluid velocity at g and v_wall = 0
- * for fixed walls. */
+ * 2 v_wall - v_g, with v_g the fluid velocity at g from the same first-order system (columns
+ * for vx, vy, vz beside rho; Shepard where the system is ill-conditioned) and v_wall = 0 for
+ * fixed walls. A Shepard v_g alone is biased towards the interior next to a wall (the ghost's
+ * support is cut by it), which adds wall friction: 2.4 % low flow rate at 20 particles across
+ * the Newtonian channel. */
 #ifndef SL_MDBC_H
 #define SL_MDBC_H
 #include "cells.h"
 #include "integrate.h"
 #include "sph_kernel.h"
 
-/* Solves the n x n system A s = b (n <= 4, row-major a[16]) by Gaussian elimination with
- * partial pivoting, in a fixed order; returns the determinant (0 when singular). */
-static INLINE REAL sl_solve_small(int n, REAL *a, REAL *b)
+/* Solves the n x n system A S = B (n <= 4, row-major a[16]) for nrhs right-hand sides (the
+ * columns of b[16], row-major, b[r * 4 + k]) by Gaussian elimination with partial pivoting in a
+ * fixed order; returns the determinant (0 when singular: then b is left unsolved). */
+static INLINE REAL sl_solve_small(int n, int nrhs, REAL *a, REAL *b)
 {
     REAL det = R(1.0);
     for (int c = 0; c < n; c++) {
@@ -38,21 +42,24 @@ static INLINE REAL sl_solve_small(int n, REAL *a, REAL *b)
             for (int k = 0; k < n; k++) {
                 REAL t = a[c * 4 + k]; a[c * 4 + k] = a[piv * 4 + k]; a[piv * 4 + k] = t;
             }
-            REAL t = b[c]; b[c] = b[piv]; b[piv] = t;
+            for (int k = 0; k < nrhs; k++) {
+                REAL t = b[c * 4 + k]; b[c * 4 + k] = b[piv * 4 + k]; b[piv * 4 + k] = t;
+            }
             det = -det;
         }
         det = det * a[c * 4 + c];
         for (int r = c + 1; r < n; r++) {
             REAL l = a[r * 4 + c] / a[c * 4 + c];
             for (int k = c; k < n; k++) a[r * 4 + k] = a[r * 4 + k] - l * a[c * 4 + k];
-            b[r] = b[r] - l * b[c];
+            for (int k = 0; k < nrhs; k++) b[r * 4 + k] = b[r * 4 + k] - l * b[c * 4 + k];
         }
     }
-    for (int r = n - 1; r >= 0; r--) {
-        REAL s = b[r];
-        for (int k = r + 1; k < n; k++) s = s - a[r * 4 + k] * b[k];
-        b[r] = s / a[r * 4 + r];
-    }
+    for (int r = n - 1; r >= 0; r--)
+        for (int k = 0; k < nrhs; k++) {
+            REAL s = b[r * 4 + k];
+            for (int c = r + 1; c < n; c++) s = s - a[r * 4 + c] * b[c * 4 + k];
+            b[r * 4 + k] = s / a[r * 4 + r];
+        }
     return det;
 }
 
@@ -73,10 +80,12 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
     if (CFG(periodic_y)) gy = sl_wrap(gy, P->lo[1], P->len[1]);
     if (three && CFG(periodic_z)) gz = sl_wrap(gz, P->lo[2], P->len[2]);
     const REAL m = P->mass, inv_h = R(1.0) / P->h;
-    REAL a[16], b[4];
-    for (int k = 0; k < 16; k++) a[k] = R(0.0);
-    for (int k = 0; k < 4; k++) b[k] = R(0.0);
-    REAL ux = R(0.0), uy = R(0.0), uz = R(0.0);
+    /* columns of b: rho, vx, vy, vz */
+    REAL a[16], b[16];
+    for (int k = 0; k < 16; k++) {
+        a[k] = R(0.0);
+        b[k] = R(0.0);
+    }
     const int cx = sl_cell_coord(gx, P->lo[0], P->inv_cell[0], P->ncell[0]);
     const int cy = sl_cell_coord(gy, P->lo[1], P->inv_cell[1], P->ncell[1]);
     const int cz = three ? sl_cell_coord(gz, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
@@ -93,26 +102,29 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
         const REAL w = vol * sl_kernel_w(P, q), f = vol * sl_kernel_f(P, q);
         const REAL d[3] = {dx, dy, dz};
         REAL row[4] = {w, f * dx, f * dy, f * dz};
+        const REAL val[4] = {rho[j], vx[j], vy[j], three ? vz[j] : R(0.0)};
         for (int r = 0; r < n; r++) {
             a[r * 4] += row[r];
             for (int c = 1; c < n; c++) a[r * 4 + c] -= d[c - 1] * row[r];
-            b[r] += rho[j] * row[r];
+            for (int k = 0; k < 4; k++) b[r * 4 + k] += val[k] * row[r];
         }
-        ux += w * vx[j];
-        uy += w * vy[j];
-        if (three) uz += w * vz[j];
     })
 
     const REAL shepard = a[0];
     REAL rb = P->rho0, vgx = R(0.0), vgy = R(0.0), vgz = R(0.0);
     if (shepard > R(0.0)) {
-        vgx = ux / shepard;
-        vgy = uy / shepard;
-        vgz = uz / shepard;
         rb = b[0] / shepard;
-        REAL det = sl_solve_small(n, a, b);
-        if (sl_fabs(det) >= P->mdbc_det_min)
-            rb = b[0] - (ox * b[1] + oy * b[2] + (three ? oz * b[3] : R(0.0)));
+        vgx = b[1] / shepard;
+        vgy = b[2] / shepard;
+        vgz = b[3] / shepard;
+        REAL det = sl_solve_small(n, 4, a, b);
+        if (sl_fabs(det) >= P->mdbc_det_min) {
+            /* row 0 holds the values at g, rows 1.. their gradients */
+            rb = b[0] - (ox * b[4] + oy * b[8] + (three ? oz * b[12] : R(0.0)));
+            vgx = b[1];
+            vgy = b[2];
+            vgz = b[3];
+        }
     }
     rho[i] = sl_wall_density(P, rb);
     wvx[i] = -vgx;

@@ -14,7 +14,9 @@
  * The velocity gradient is the standard SPH estimate
  *   (grad v)_a = sum_b (m / rho_b) (v_b - v_a) (x) grad_a W_ab
  * over fluid and wall neighbours; with mDBC a wall neighbour presents its no-slip velocity
- * (mdbc.h), with DBC its own (zero). */
+ * (mdbc.h), with DBC its own (zero). With numerics.kernel_correction (the default) it is divided
+ * by the discrete first moment -sum_b V_b F_ab r_ab^2 / dim, which is 1 for the continuous kernel
+ * (a scalar form of the kernel-gradient correction of Bonet & Lok 1999). */
 #ifndef SL_RHEOLOGY_H
 #define SL_RHEOLOGY_H
 #include "cells.h"
@@ -64,7 +66,7 @@ static INLINE void k_strain_rate(uint i, CONST sl_params *P,
     const REAL vxa = vx[i], vya = vy[i], vza = three ? vz[i] : R(0.0);
     const REAL m = P->mass, inv_h = R(1.0) / P->h;
     REAL gxx = R(0.0), gxy = R(0.0), gxz = R(0.0), gyx = R(0.0), gyy = R(0.0), gyz = R(0.0);
-    REAL gzx = R(0.0), gzy = R(0.0), gzz = R(0.0);
+    REAL gzx = R(0.0), gzy = R(0.0), gzz = R(0.0), moment = R(0.0);
     const int cx = sl_cell_coord(xa, P->lo[0], P->inv_cell[0], P->ncell[0]);
     const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
     const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
@@ -80,6 +82,7 @@ static INLINE void k_strain_rate(uint i, CONST sl_params *P,
         const REAL vby = mdbc && wall ? wvy[j] : vy[j];
         const REAL vbz = three ? (mdbc && wall ? wvz[j] : vz[j]) : R(0.0);
         const REAL s = m / rho[j] * sl_kernel_f(P, sl_sqrt(r2) * inv_h);
+        if (CFG(lap_corr)) moment += s * r2;
         const REAL ux = s * (vbx - vxa), uy = s * (vby - vya), uz = s * (vbz - vza);
         gxx += ux * dx; gxy += ux * dy;
         gyx += uy * dx; gyy += uy * dy;
@@ -89,6 +92,15 @@ static INLINE void k_strain_rate(uint i, CONST sl_params *P,
         }
     })
 
+    if (CFG(lap_corr)) {
+        /* sum V F r^2 = -dim for the continuous kernel (0.974 dim on the lattice at h/dp = 1.3):
+         * without this the shear rate is 2.6 % low and a power-law flow 2.6 % slow */
+        const REAL dimr = three ? R(3.0) : R(2.0);
+        const REAL k = dimr / sl_max(-moment, R(0.8) * dimr);
+        gxx *= k; gxy *= k; gxz *= k;
+        gyx *= k; gyy *= k; gyz *= k;
+        gzx *= k; gzy *= k; gzz *= k;
+    }
     const REAL dxy = R(0.5) * (gxy + gyx);
     REAL dd = gxx * gxx + gyy * gyy + R(2.0) * dxy * dxy;
     if (three) {

@@ -33,7 +33,8 @@ static const char *const K_RHEOLOGY[] = {"consistency", "flow_index", "yield_str
 static const char *const K_FORCES[] = {"gravity", "body_force", NULL};
 static const char *const K_NUMERICS[] = {"dp", "h_over_dp", "kernel", "viscosity", "alpha",
                                          "density_diffusion", "cfl", "viscous_dt_coef",
-                                         "integrator", "verlet_steps", "precision", "walls", NULL};
+                                         "integrator", "verlet_steps", "precision", "walls",
+                                         "kernel_correction", NULL};
 static const char *const K_RUN[] = {"end_time", "output_interval", "density_tolerance", NULL};
 static const char *const K_BACKEND[] = {"type", "platform", "device", NULL};
 static const char *const K_ANALYSIS[] = {"reference", "average_from", "bins", NULL};
@@ -772,7 +773,8 @@ static int read_numerics_space(const ctx *c, const sect *n, sl_scene *s)
     int walls;
     if (num_field(c, n, "dp", 1, 0.0, GT(0.0), &s->dp) || read_h_over_dp(c, n, s) ||
         enum_field(c, n, "kernel", N_KERNEL, V_KERNEL, &s->kernel) || read_visc_model(c, n, s) ||
-        enum_field(c, n, "walls", N_WALLS, V_WALLS, &walls))
+        enum_field(c, n, "walls", N_WALLS, V_WALLS, &walls) ||
+        bool_field(c, n, "kernel_correction", 1, &s->kernel_correction))
         return -1;
     s->walls = (sl_wall_model)walls;
     return num_field(c, n, "alpha", 0, 0.01, GE(0.0), &s->alpha) ||

@@ -1,6 +1,7 @@
 /* test_bitequal.c: the C backend and OpenCL (PoCL here) give byte-identical results.
  * Every stage kernel on random valid input, in several model flavours (2D/3D, both kernels,
- * both viscosities, periodic axes, float32/float64); then 200 steps of every shipped scene;
+ * both viscosities, periodic axes, float32/float64, HBP rheology, mDBC walls); then 200 steps
+ * of the shipped scenes (the 3D pipes included);
  * then two runs on the same backend. Skips (with the reason) when no OpenCL device exists. */
 #include <stdarg.h>
 #include <stddef.h>
@@ -232,6 +233,9 @@ static void test_run_dam_break_2d(void **s) { compare_scene("dam_break_2d.yaml",
 static void test_run_dam_break_3d(void **s) { compare_scene("dam_break_3d.yaml", 200); }
 static void test_run_poiseuille_2d(void **s) { compare_scene("poiseuille_2d.yaml", 200); }
 static void test_run_hydrostatic_2d(void **s) { compare_scene("hydrostatic_2d.yaml", 200); }
+static void test_run_channel_hb_2d(void **s) { compare_scene("channel_hb_2d.yaml", 200); }
+static void test_run_pipe_newtonian_3d(void **s) { compare_scene("pipe_newtonian_3d.yaml", 200); }
+static void test_run_pipe_cmc_3d(void **s) { compare_scene("pipe_cmc_3d.yaml", 200); }
 
 static void test_repeat_same_backend(void **state)
 {
@@ -270,6 +274,9 @@ int main(void)
         cmocka_unit_test(test_run_poiseuille_2d),
         cmocka_unit_test(test_run_hydrostatic_2d),
         cmocka_unit_test(test_run_dam_break_3d),
+        cmocka_unit_test(test_run_channel_hb_2d),
+        cmocka_unit_test(test_run_pipe_newtonian_3d),
+        cmocka_unit_test(test_run_pipe_cmc_3d),
         cmocka_unit_test(test_repeat_same_backend),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

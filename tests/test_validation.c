@@ -153,21 +153,35 @@ static double lattice_first_moment(const sl_sim *s)
     return m1;
 }
 
-static void test_hydrostatic_tank(void **state)
+typedef struct hydro_metrics {
+    double l2, slope, moment, vmax, vrms;   /* pressure error, dp/dy / (rho0 g), |u| / sqrt(gH) */
+    double gap;                             /* lowest fluid row above the bed minus dp/2 [dp] */
+    double bed_p;                           /* first wall row: mean p / (rho0 g (H + dp/2)) */
+} hydro_metrics;
+
+static hydro_metrics hydrostatic_run(const char *walls, sl_sim *s)
 {
     sl_scene sc;
-    sl_sim s;
-    load_case("hydrostatic_2d.yaml", NULL, 0, &sc);
-    start(&s, &sc);
+    const char *ov[] = {walls};
+    load_case("hydrostatic_2d.yaml", ov, 1, &sc);
+    start(s, &sc);
     /* water depth from the mass (the fluid block): the weight above a particle does not depend
      * on how much the column compressed */
-    const double g = 9.81, H = 0.5, rho0 = sc.rho0, ug = sqrt(g * H);
-    run_to(&s, sc.t_end);
-    const sl_particles *p = &s.host;
+    const double g = 9.81, H = 0.5, rho0 = sc.rho0, ug = sqrt(g * H), dp = sc.dp;
+    run_to(s, sc.t_end);
+    const sl_particles *p = &s->host;
     double num = 0, den = 0, vmax = 0, v2sum = 0, sy = 0, sp = 0, syy = 0, syp = 0;
-    int nf = 0, nfit = 0;
+    double low = 0, bed = 0;
+    int nf = 0, nfit = 0, nlow = 0, nbed = 0;
     for (size_t i = 0; i < p->n; i++) {
-        if (p->kind[i] != SL_KIND_FLUID) continue;
+        int mid = p->x[i] > 0.2 && p->x[i] < 0.8;
+        if (p->kind[i] != SL_KIND_FLUID) {
+            if (mid && p->y[i] < 0.0 && p->y[i] > -dp) {
+                bed += p->p[i];
+                nbed++;
+            }
+            continue;
+        }
         double pe = rho0 * g * (H - p->y[i]);
         num += (p->p[i] - pe) * (p->p[i] - pe);
         den += pe * pe;
@@ -175,30 +189,56 @@ static void test_hydrostatic_tank(void **state)
         if (v > vmax) vmax = v;
         v2sum += v * v;
         nf++;
-        if (p->x[i] > 0.2 && p->x[i] < 0.8 && p->y[i] < H - 2.0 * s.model.support) {
+        if (mid && p->y[i] < H - 2.0 * s->model.support) {
             sy += p->y[i]; sp += p->p[i]; syy += p->y[i] * p->y[i]; syp += p->y[i] * p->p[i];
             nfit++;
         }
+        if (mid && p->y[i] < dp) {
+            low += p->y[i];
+            nlow++;
+        }
     }
-    double l2 = sqrt(num / den), vrms = sqrt(v2sum / nf);
-    double slope = -(nfit * syp - sy * sp) / (nfit * syy - sy * sy) / (rho0 * g);
-    double m1 = lattice_first_moment(&s);
-    printf("# hydrostatic, t sqrt(g/H) = %.1f (%ld steps): pressure L2_rel = %.4f, dp/dy = %.4f "
+    hydro_metrics m;
+    m.l2 = sqrt(num / den);
+    m.vrms = sqrt(v2sum / nf) / ug;
+    m.vmax = vmax / ug;
+    m.slope = -(nfit * syp - sy * sp) / (nfit * syy - sy * sy) / (rho0 * g);
+    m.moment = lattice_first_moment(s);
+    m.gap = nlow ? (low / nlow - 0.5 * dp) / dp : NAN;
+    m.bed_p = nbed ? bed / nbed / (rho0 * g * (H + 0.5 * dp)) : NAN;
+    printf("# hydrostatic, %s, t sqrt(g/H) = %.1f (%ld steps): pressure L2_rel = %.4f, dp/dy = %.4f "
            "rho0 g (lattice moment %.4f: product %.4f), max|u|/sqrt(gH) = %.2e, "
-           "rms|u|/sqrt(gH) = %.2e\n", s.t * sqrt(g / H), s.step, l2, slope, m1, slope * m1,
-           vmax / ug, vrms / ug);
+           "rms|u|/sqrt(gH) = %.2e, lowest fluid row %.3f dp above dp/2, first wall row p = "
+           "%.4f rho0 g (H + dp/2)\n", walls, s->t * sqrt(g / H), s->step, m.l2, m.slope,
+           m.moment, m.slope * m.moment, m.vmax, m.vrms, m.gap, m.bed_p);
+    return m;
+}
+
+/* the tank with DBC, then with mDBC: with mDBC the pressure holds as well, and the fluid sits on
+ * the wall interface instead of a DBC gap above it (validation.md 5, English et al. 2022) */
+static void test_hydrostatic_tank(void **state)
+{
+    sl_sim s, t;
+    hydro_metrics d = hydrostatic_run("numerics.walls=dbc", &s);
+    hydro_metrics m = hydrostatic_run("numerics.walls=mdbc", &t);
     /* 5 % (validation.md 5: DBC pressures are the noisy ones; Adami / mDBC walls reach a few %).
      * At h/dp = 1.3 the symmetric pressure gradient is short by the lattice moment m1, so the
      * pressure needed to hold the column up is about 1/m1 = 2.7 % above rho0 g depth; that part
      * does not shrink with dp at fixed h/dp (Quinlan et al. 2006). */
-    assert_true(l2 < 0.05);
-    assert_true(fabs(slope - 1.0) < 0.05);
-    assert_true(slope * m1 > 0.98 && slope * m1 < 1.05);
-    /* DBC level (validation.md 5): mDBC / Adami walls reach 1e-3; DBC keeps a rearranging,
-     * non-growing noise of a few 1e-3 rms with single particles up to a few 1e-2 */
-    assert_true(vrms / ug < 5e-3);
-    assert_true(vmax / ug < 5e-2);
+    for (int k = 0; k < 2; k++) {
+        const hydro_metrics *h = k ? &m : &d;
+        assert_true(h->l2 < 0.05);
+        assert_true(fabs(h->slope - 1.0) < 0.05);
+        assert_true(h->slope * h->moment > 0.98 && h->slope * h->moment < 1.05);
+        /* DBC level (validation.md 5): DBC keeps a rearranging, non-growing noise of a few 1e-3
+         * rms with single particles up to a few 1e-2 */
+        assert_true(h->vrms < 5e-3);
+        assert_true(h->vmax < 5e-2);
+    }
+    assert_true(fabs(m.gap) < fabs(d.gap));
+    assert_true(fabs(m.bed_p - 1.0) < 0.05);
     sl_sim_destroy(&s);
+    sl_sim_destroy(&t);
 }
 
 static void test_dam_break_to_end(void **state)

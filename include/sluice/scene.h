@@ -73,6 +73,7 @@ typedef struct sl_scene {
     int verlet_steps;           /* `numerics.verlet_steps` */
     int float64;                /* `numerics.precision`: float32 (0) | float64 (1) */
     sl_wall_model walls;        /* `numerics.walls`: dbc | mdbc */
+    int kernel_correction;   /* `numerics.kernel_correction`: renormalise the viscous term */
 
     double t_end;               /* `run.end_time` [s] */
     double output_interval;     /* `run.output_interval` [s] */

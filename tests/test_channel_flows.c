@@ -1,0 +1,200 @@
+/* test_channel_flows.c: steady channel flows against their closed forms (validation.md 1c) at
+ * CI resolutions, through the whole chain a user runs: `cases/channel_*_2d.yaml` -> sl_run ->
+ * sl_analyze_profile (the code behind `sluice analyze profile`).
+ *  - Newtonian with mDBC at 20 and 40 particles across (error falls; L_inf < 1 % at 40);
+ *  - mDBC against DBC: the velocity error of the two particle rows next to each wall;
+ *  - power law (n = 0.5), Bingham (phi = 0.3) and Herschel-Bulkley (n = 0.6, phi = 0.3) at 20
+ *    across: L2 and L_inf against the closed form and the regularised exact profile, flow rate,
+ *    and the plug half-width within one particle spacing of tau_y / G;
+ *  - hard cases held stable: the largest yield stress, a Papanastasiou m whose viscosity cap sets
+ *    the time step, HB n = 0.6 (singular viscosity at rest).
+ * Errors are printed; the bounds are the validation.md 1c targets or, where stated, the
+ * measured level with a margin (docs/physics.md gives the numbers). */
+#define _GNU_SOURCE
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <ftw.h>
+#include <stdlib.h>
+#include "test_util.h"
+#include "sluice/analyze.h"
+#include "sluice/sim.h"
+
+static char g_tmp[256];
+
+static int rm_entry(const char *p, const struct stat *st, int flag, struct FTW *f)
+{
+    (void)st; (void)flag; (void)f;
+    return remove(p);
+}
+
+/* runs cases/<name> on the C backend with the overrides into a fresh folder, then the profile
+ * analysis over the scene's averaging window with `bins` bins (0: the scene's) */
+static sl_run_summary run_case(const char *name, const char *const *ov, int nov, int bins,
+                               sl_profile_result *res)
+{
+    char path[1024], dir[512], err[4096];
+    static int serial;
+    snprintf(path, sizeof(path), "%s/cases/%s", SL_TEST_SOURCE_DIR, name);
+    snprintf(dir, sizeof(dir), "%s/run%d", g_tmp, serial++);
+    sl_scene sc;
+    if (sl_scene_load(path, ov, nov, &sc, err, sizeof(err)) != 0) fail_msg("%s", err);
+    sl_run_options o;
+    memset(&o, 0, sizeof(o));
+    o.out_dir = dir;
+    o.quiet = 1;
+    o.overrides = ov;
+    o.n_overrides = nov;
+    o.backend.kind = SL_BACKEND_C;
+    o.backend.platform = o.backend.device = -1;
+    sl_run_summary sum;
+    if (sl_run(&sc, &o, &sum, err, sizeof(err)) != 0) fail_msg("%s: %s", name, err);
+    sl_profile_options po = {NAN, NAN, bins, 0, 0, 1, 1};
+    if (sl_analyze_profile(dir, &po, res, err, sizeof(err)) != 0) fail_msg("%s: %s", name, err);
+    return sum;
+}
+
+static void report(const char *what, const sl_run_summary *sum, const sl_profile_result *r)
+{
+    printf("# %s: %ld steps, %zu particles, max|rho/rho0-1| %.2e; L2 %.4f Linf %.4f (closed "
+           "form), L2 %.4f Linf %.4f (regularised); Q/Q_ref %.4f; plug %.5g m (ref %.5g m)\n",
+           what, sum->steps, sum->n, sum->max_rho_dev, r->l2_ref, r->linf_ref, r->l2_hbp,
+           r->linf_hbp, r->q_sim / r->q_ref, r->plug_sim, r->plug_ref);
+}
+
+static void test_newtonian_converges(void **state)
+{
+    const char *dps[2] = {"numerics.dp=0.002", "numerics.dp=0.001"};
+    const int bins[2] = {20, 40};
+    double l2[2];
+    for (int k = 0; k < 2; k++) {
+        sl_profile_result r;
+        sl_run_summary s = run_case("channel_newtonian_2d.yaml", &dps[k], 1, bins[k], &r);
+        report(k ? "Newtonian, mDBC, 40 across" : "Newtonian, mDBC, 20 across", &s, &r);
+        l2[k] = r.l2_ref;
+        if (k == 1) {
+            assert_true(r.linf_ref < 0.01);                 /* validation.md 1c [P] */
+            assert_true(fabs(r.q_sim / r.q_ref - 1.0) < 0.01);
+        }
+        sl_profile_result_free(&r);
+    }
+    printf("# Newtonian channel: observed order %.2f (20 -> 40 across)\n", log(l2[0] / l2[1]) / log(2.0));
+    assert_true(l2[1] < l2[0]);
+}
+
+/* mean |u_sim - u_ref| / u_max over the two particle rows next to each wall (bins of one dp) */
+static double near_wall_error(const sl_profile_result *r)
+{
+    double umax = 0.0, e = 0.0;
+    for (int i = 0; i < r->n_bins; i++) umax = fmax(umax, r->bins[i].u_ref);
+    const int rows[4] = {0, 1, r->n_bins - 2, r->n_bins - 1};
+    for (int k = 0; k < 4; k++) e += fabs(r->bins[rows[k]].u_sim - r->bins[rows[k]].u_ref);
+    return e / (4.0 * umax);
+}
+
+static void test_mdbc_beats_dbc_near_walls(void **state)
+{
+    const char *ov[2][2] = {{"numerics.dp=0.002", "numerics.walls=dbc"},
+                            {"numerics.dp=0.002", "numerics.walls=mdbc"}};
+    double e[2], l2[2];
+    for (int k = 0; k < 2; k++) {
+        sl_profile_result r;
+        sl_run_summary s = run_case("channel_newtonian_2d.yaml", ov[k], 2, 20, &r);
+        report(k ? "Newtonian, mDBC" : "Newtonian, DBC", &s, &r);
+        e[k] = near_wall_error(&r);
+        l2[k] = r.l2_ref;
+        sl_profile_result_free(&r);
+    }
+    printf("# near-wall velocity error (first two rows, / u_max), 20 across: DBC %.4f, mDBC %.4f; "
+           "L2: DBC %.4f, mDBC %.4f\n", e[0], e[1], l2[0], l2[1]);
+    assert_true(e[1] < e[0]);
+    assert_true(l2[1] < l2[0]);
+}
+
+/* one non-Newtonian case at 20 particles across (dp = 2 mm) */
+static void check_rheology_case(const char *scene, const char *what, double l2_max, double q_tol)
+{
+    const char *ov[] = {"numerics.dp=0.002"};
+    sl_profile_result r;
+    sl_run_summary s = run_case(scene, ov, 1, 20, &r);
+    report(what, &s, &r);
+    assert_true(r.l2_ref < l2_max && r.linf_ref < 1.5 * l2_max);
+    assert_true(r.l2_hbp < l2_max && r.linf_hbp < 1.5 * l2_max);
+    assert_true(fabs(r.q_sim / r.q_hbp - 1.0) < q_tol);
+    assert_true(fabs(r.plug_sim - r.plug_ref) <= 0.002);   /* one particle spacing */
+    assert_true(s.max_rho_dev < 0.01);
+    sl_profile_result_free(&r);
+}
+
+/* validation.md 1c [P]: power law and Bingham within 3 % L2 and 2 % flux at a resolution where
+ * the wall rows carry most of the error; Herschel-Bulkley the same */
+static void test_power_law(void **state) { check_rheology_case("channel_powerlaw_2d.yaml", "power law n = 0.5", 0.03, 0.03); }
+static void test_bingham(void **state) { check_rheology_case("channel_bingham_2d.yaml", "Bingham phi = 0.3", 0.03, 0.03); }
+static void test_herschel_bulkley(void **state) { check_rheology_case("channel_hb_2d.yaml", "Herschel-Bulkley n = 0.6, phi = 0.3", 0.03, 0.03); }
+
+/* Hard cases: a short run (a few thousand steps) must stay healthy with |rho/rho0 - 1| < 1 %. */
+static void run_hard(const char *scene, const char *const *ov, int nov, const char *what,
+                     double expect_dt)
+{
+    char path[1024], err[4096];
+    snprintf(path, sizeof(path), "%s/cases/%s", SL_TEST_SOURCE_DIR, scene);
+    sl_scene sc;
+    if (sl_scene_load(path, ov, nov, &sc, err, sizeof(err)) != 0) fail_msg("%s", err);
+    sl_sim s;
+    sl_backend_request req = {SL_BACKEND_C, -1, -1};
+    if (sl_sim_create(&s, &sc, &req, err, sizeof(err)) != 0) fail_msg("%s", err);
+    double dt0 = 0.0;
+    for (long k = 0; k < 3000; k++) {
+        int rc = sl_sim_step(&s, 0.0, err, sizeof(err));
+        if (rc != SL_STEP_OK) fail_msg("%s, step %ld: %s", what, k, err);
+        if (k == 0) dt0 = s.dt;
+    }
+    printf("# hard case %s: 3000 steps to t = %.4g s, first dt %.4g s, max|rho/rho0-1| %.2e\n",
+           what, s.t, dt0, s.max_rho_dev);
+    assert_true(s.max_rho_dev < 0.01);
+    if (expect_dt > 0) assert_true(fabs(dt0 / expect_dt - 1.0) < 1e-5);
+    sl_sim_destroy(&s);
+}
+
+static void test_hard_cases(void **state)
+{
+    /* the largest yield stress with flow: phi = tau_y / tau_w = 0.9, plug over 90 % of the gap */
+    const char *big[] = {"numerics.dp=0.002", "fluid.rheology.yield_stress=0.9"};
+    run_hard("channel_bingham_2d.yaml", big, 2, "Bingham phi = 0.9", 0.0);
+    /* m = 1e4 s: tau_y m = 3000 Pa s, so the cap 10 Pa s binds at rest and sets dt = 0.125 h^2
+     * rho / mu_max (h = 2.6 mm) */
+    const char *stiff[] = {"numerics.dp=0.002", "fluid.rheology.papanastasiou=1e4"};
+    run_hard("channel_hb_2d.yaml", stiff, 2, "HB m = 1e4 s (cap sets dt)",
+             0.125 * 0.0026 * 0.0026 * 1000.0 / 10.0);
+    /* HB n = 0.6 with no regularisation of its power-law part: k gdot^(n-1) -> inf at rest,
+     * held by the cap; the fluid starts at rest, where every particle sits at the cap */
+    const char *sing[] = {"numerics.dp=0.002", "fluid.rheology.yield_stress=0.6"};
+    run_hard("channel_hb_2d.yaml", sing, 2, "HB n = 0.6, phi = 0.6", 0.0);
+}
+
+static int setup(void **state)
+{
+    snprintf(g_tmp, sizeof(g_tmp), "/tmp/sluice_test_channels_XXXXXX");
+    return mkdtemp(g_tmp) ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    if (g_tmp[0]) nftw(g_tmp, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+    return 0;
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_newtonian_converges),
+        cmocka_unit_test(test_mdbc_beats_dbc_near_walls),
+        cmocka_unit_test(test_power_law),
+        cmocka_unit_test(test_bingham),
+        cmocka_unit_test(test_herschel_bulkley),
+        cmocka_unit_test(test_hard_cases),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
