@@ -33,12 +33,12 @@ numerics:
   cfl: 0.2
 
 run:
-  end_time: 2.0             # s
+  end_time: 1.2             # s (steady from 0.8 s: the mean velocity changes < 0.1 % after it)
   output_interval: 0.1      # s
 
 analysis:
   reference: herschel_bulkley
-  average_from: 1.6         # s
+  average_from: 0.8         # s
 
 geometry:
   - channel: {y_min: 0.0, y_max: 0.04, layers: 3, fill: true}

@@ -33,12 +33,12 @@ numerics:
   cfl: 0.2
 
 run:
-  end_time: 1.5             # s, steady (u_max changes < 0.1% over the last 0.3 s)
+  end_time: 2.0             # s (the mean velocity changes < 0.1 % after 1.5 s)
   output_interval: 0.05     # s
 
 analysis:
   reference: power_law
-  average_from: 1.2         # s
+  average_from: 1.6         # s
 
 geometry:
   - channel: {y_min: 0.0, y_max: 0.04, layers: 3, fill: true}

@@ -235,8 +235,15 @@ static void test_hydrostatic_tank(void **state)
         assert_true(h->vrms < 5e-3);
         assert_true(h->vmax < 5e-2);
     }
-    assert_true(fabs(m.gap) < fabs(d.gap));
+    /* no gap: the lowest fluid row sits half a spacing above the bed (the wall interface) with
+     * both, because the walls start at the hydrostatic density (setup.c) so DBC does not push
+     * the fluid off; mDBC then holds the wall pressure closer to hydrostatic and halves the
+     * spurious currents (measured: wall row 1.031 vs 1.044 rho0 g (H + dp/2), max|u| 6.9e-3 vs
+     * 1.3e-2 sqrt(gH)) */
+    assert_true(fabs(m.gap) < 0.1 && fabs(d.gap) < 0.1);
     assert_true(fabs(m.bed_p - 1.0) < 0.05);
+    assert_true(fabs(m.bed_p - 1.0) < fabs(d.bed_p - 1.0));
+    assert_true(m.vmax < d.vmax);
     sl_sim_destroy(&s);
     sl_sim_destroy(&t);
 }

@@ -1,0 +1,50 @@
+#!/usr/bin/python3
+"""Error against wall time and against particle-steps for bench/channel_convergence.csv,
+one line per (case, backend), the Pareto front (no run both faster and more accurate) circled."""
+import csv
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+
+def pareto(points):
+    """indices of the points not dominated in (cost, error)"""
+    keep = []
+    for i, (c, e) in enumerate(points):
+        if not any((c2 <= c and e2 <= e) and (c2, e2) != (c, e) for c2, e2 in points):
+            keep.append(i)
+    return keep
+
+
+def main(src, dst):
+    rows = list(csv.DictReader(open(src)))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
+    groups = sorted({(r["case"], r["backend"]) for r in rows})
+    for ax, xkey, xlabel in ((axes[0], "wall_s", "wall time [s]"),
+                             (axes[1], None, "particle-steps")):
+        allpts = []
+        for case, backend in groups:
+            rs = [r for r in rows if r["case"] == case and r["backend"] == backend]
+            x = [float(r["wall_s"]) if xkey else float(r["particles"]) * float(r["steps"]) for r in rs]
+            y = [float(r["l2_hbp"]) for r in rs]
+            ax.loglog(x, y, "o-", label=f"{case}, {backend}")
+            for xi, yi, r in zip(x, y, rs):
+                ax.annotate(r["across"], (xi, yi), textcoords="offset points", xytext=(4, 4), fontsize=7)
+            allpts += list(zip(x, y))
+        for i in pareto(allpts):
+            ax.plot(*allpts[i], "o", ms=12, mfc="none", mec="k")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("L2 relative error of the steady profile")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=8)
+    axes[0].set_title("error against wall time (circled: Pareto front)")
+    axes[1].set_title("error against work (labels: particles across)")
+    fig.tight_layout()
+    fig.savefig(dst, dpi=120)
+    print(f"wrote {dst}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])
