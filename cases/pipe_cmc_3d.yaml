@@ -8,7 +8,7 @@
 # (reference below); `sluice analyze profile` also prints the error against the exact
 # regularised profile. The viscosity cap 10 Pa s bounds the unyielded core (tau_y m = 64 Pa s)
 # and sets the time step (0.125 h^2 rho / 10 = 8.5e-5 s at dp = 2 mm).
-# c0 = 1.5 m/s. dp = 2 mm: 20 particles across, 18k particles, about 18000 steps.
+# c0 = 1.5 m/s. dp = 2 mm: 20 particles across, 18.7k particles, 14200 steps.
 name: pipe_cmc_3d
 dimensions: 3
 
@@ -37,12 +37,12 @@ numerics:
   cfl: 0.2
 
 run:
-  end_time: 1.5             # s
+  end_time: 1.2             # s (the mean velocity is steady from about 0.8 s)
   output_interval: 0.1      # s
 
 analysis:
   reference: herschel_bulkley
-  average_from: 1.2         # s
+  average_from: 0.9         # s
 
 geometry:
   - pipe: {centre: [0.0, 0.0], diameter: 0.04, layers: 3, fill: true}

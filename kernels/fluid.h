@@ -88,6 +88,17 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
     const int cx = sl_cell_coord(xa, P->lo[0], P->inv_cell[0], P->ncell[0]);
     const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
     const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
+    /* An mDBC wall takes nothing from this loop (its density comes from mdbc.h), and its
+     * sound-speed limit h / (c0 + max_b |mu_ab|) is never the smallest: each of its pairs is also
+     * in the loop of the fluid particle b, whose own limit is no larger. It reports h / c0. */
+    if (mdbc && !fluid_a) {
+        ax[i] = R(0.0);
+        ay[i] = R(0.0);
+        if (three) az[i] = R(0.0);
+        drho[i] = R(0.0);
+        dtp[i] = h / P->c0;
+        return;
+    }
 
     SL_FOR_EACH_NEIGHBOUR(P, cx, cy, cz, cbeg, cend, {
         if (j == i) continue;
@@ -168,7 +179,6 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
     } else {
         accx = accy = accz = R(0.0);
         dtp[i] = dt_cv;
-        if (mdbc) dsum = R(0.0);
     }
     ax[i] = accx;
     ay[i] = accy;
