@@ -11,13 +11,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cases=${1:-"newtonian hb"}
 backends=${2:-"c opencl"}
-out=bench/results/channel_convergence.csv
+out=${OUT:-bench/results/channel_convergence.csv}   # OUT=file to write elsewhere
 host=$(hostname)
 echo "host,case,backend,dp_m,across,particles,steps,wall_s,particle_steps_per_s,l2_ref,linf_ref,l2_hbp,linf_hbp,q_over_qref" > "$out"
 dps_for() {
   case $1 in
     newtonian) echo "0.002 0.001 0.0005" ;;    # 20, 40, 80 across
-    *) echo "0.004 0.002 0.001" ;;            # 10, 20, 40 across (each halving costs 8x)
+    *) echo "0.002 0.0013333333 0.001" ;;     # 20, 30, 40 across (halving dp costs 8x)
   esac
 }
 for c in $cases; do
@@ -43,4 +43,4 @@ for c in $cases; do
     done
   done
 done
-/usr/bin/python3 bench/plot_convergence.py "$out" bench/results/channel_convergence.png
+/usr/bin/python3 bench/plot_convergence.py "$out" "${out%.csv}.png"

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Error against wall time and against particle-steps for bench/channel_convergence.csv,
-one line per (case, backend), the Pareto front (no run both faster and more accurate) circled."""
+one line per (case, backend), each case's Pareto front (no run of that case both cheaper and
+more accurate) circled."""
 import csv
 import sys
 
@@ -24,7 +25,7 @@ def main(src, dst):
     groups = sorted({(r["case"], r["backend"]) for r in rows})
     for ax, xkey, xlabel in ((axes[0], "wall_s", "wall time [s]"),
                              (axes[1], None, "particle-steps")):
-        allpts = []
+        per_case = {}
         for case, backend in groups:
             rs = [r for r in rows if r["case"] == case and r["backend"] == backend]
             x = [float(r["wall_s"]) if xkey else float(r["particles"]) * float(r["steps"]) for r in rs]
@@ -32,9 +33,10 @@ def main(src, dst):
             ax.loglog(x, y, "o-", label=f"{case}, {backend}")
             for xi, yi, r in zip(x, y, rs):
                 ax.annotate(r["across"], (xi, yi), textcoords="offset points", xytext=(4, 4), fontsize=7)
-            allpts += list(zip(x, y))
-        for i in pareto(allpts):
-            ax.plot(*allpts[i], "o", ms=12, mfc="none", mec="k")
+            per_case.setdefault(case, []).extend(zip(x, y))
+        for pts in per_case.values():      # the front of each case, over its backends
+            for i in pareto(pts):
+                ax.plot(*pts[i], "o", ms=12, mfc="none", mec="k")
         ax.set_xlabel(xlabel)
         ax.set_ylabel("L2 relative error of the steady profile")
         ax.grid(True, which="both", alpha=0.3)

@@ -37,6 +37,7 @@ run:
 analysis:
   reference: power_law
   average_from: 1.2         # s
+  bins: 10                  # annuli of one spacing (dp = 2 mm)
 
 geometry:
   - pipe: {centre: [0.0, 0.0], diameter: 0.04, layers: 3, fill: true}

@@ -26,7 +26,8 @@
  *    particle's time step also obeys dt <= C h^2 rho_a / mu_a (the viscous limit of 3.30 with
  *    the local viscosity, C = numerics.viscous_dt_coef).
  *  - numerics.kernel_correction: the laminar sum is divided by its discrete second moment
- *    -sum_b V_b F_ab r_ab^2 / dim (1 for the continuous kernel, 0.963 for Wendland on a lattice at
+ *    -sum_b V_b F_ab r_ab^2 (r_ab^2 / (r_ab^2 + eta^2)) / dim (1 for the continuous kernel, 0.963
+ *    for Wendland on a lattice at
  *    h/dp = 1.3), the scalar renormalisation of the SPH Laplacian (Brookshaw 1985; Fatehi &
  *    Manzari 2011 give the tensor form). It removes the resolution-independent 3.7 % deficit
  *    that stalls the convergence of viscous flows at fixed h/dp. */

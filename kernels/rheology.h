@@ -37,7 +37,8 @@ static INLINE REAL sl_hbp_viscosity(CONST sl_params *P, REAL gdot)
 {
     REAL power;
     if (P->hbp_n == R(1.0)) power = P->hbp_k;
-    else if (gdot > R(0.0)) power = P->hbp_k * sl_pow(gdot, P->hbp_n - R(1.0));
+    /* below 1e-30 (float denormals, which OpenCL 1.2 devices may flush) counts as at rest */
+    else if (gdot > R(1e-30)) power = P->hbp_k * sl_pow(gdot, P->hbp_n - R(1.0));
     else power = P->hbp_n < R(1.0) ? P->hbp_mu_max : R(0.0);
     REAL yield = P->hbp_tau_y * P->hbp_m * sl_one_minus_exp_over(P->hbp_m * gdot);
     REAL mu = power + yield;

@@ -45,7 +45,7 @@ static INLINE REAL sl_pow2i(int k)
 }
 
 /* e^x: x = k ln2 + r with |r| <= ln2/2, Taylor series of e^r to degree 12, times 2^k.
- * Relative error below 4 ulp; returns 0 below -80 (float) / -700 (double), clamps above. */
+ * Relative error below 4 ulp; returns 0 below -87 (float) / -700 (double), clamps above. */
 static INLINE REAL sl_exp(REAL x)
 {
 #ifdef SL_DOUBLE
@@ -53,10 +53,11 @@ static INLINE REAL sl_exp(REAL x)
 #else
     const REAL lo_cut = R(-87.0), hi_cut = R(88.0);
 #endif
+    if (!(x == x)) return x;                       /* NaN (the int conversion below needs a number) */
     if (x < lo_cut) return R(0.0);
     if (x > hi_cut) x = hi_cut;
     const REAL inv_ln2 = R(1.4426950408889634);
-    const REAL ln2_hi = R(0.693145751953125);     /* 12 significant bits: k * ln2_hi exact */
+    const REAL ln2_hi = R(0.693145751953125);     /* 16 significant bits: k * ln2_hi exact */
     const REAL ln2_lo = R(1.4286068203094172e-06);
     REAL t = x * inv_ln2;
     int k = (int)(t < R(0.0) ? t - R(0.5) : t + R(0.5));
@@ -99,6 +100,7 @@ static INLINE REAL sl_log(REAL x)
 /* x^y for x > 0 as e^(y ln x); x = 0 gives 0 for y > 0 and +inf for y < 0. */
 static INLINE REAL sl_pow(REAL x, REAL y)
 {
+    if (y == R(0.0)) return R(1.0);
     if (x == R(0.0)) return y > R(0.0) ? R(0.0) : R(1.0) / R(0.0);
     return sl_exp(y * sl_log(x));
 }

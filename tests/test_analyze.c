@@ -6,6 +6,7 @@
 #include <setjmp.h>
 #include <stdint.h>
 #include <cmocka.h>
+#include "test_fs.h"
 
 #include <dirent.h>
 #include <math.h>
@@ -53,33 +54,6 @@ static sl_flow_ref unit_ref(sl_flow_geometry g, sl_reference_kind kind, double n
     return f;
 }
 
-static char *make_tmpdir(void)
-{
-    char *t = strdup("/tmp/sluice_test_analyze_XXXXXX");
-    assert_non_null(t);
-    assert_non_null(mkdtemp(t));
-    return t;
-}
-
-static void rm_rf(const char *path)
-{
-    struct stat st;
-    if (lstat(path, &st) != 0) return;
-    if (S_ISDIR(st.st_mode)) {
-        DIR *d = opendir(path);
-        struct dirent *e;
-        while (d && (e = readdir(d)) != NULL) {
-            if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
-            char sub[8192];
-            snprintf(sub, sizeof sub, "%s/%s", path, e->d_name);
-            rm_rf(sub);
-        }
-        if (d) closedir(d);
-        rmdir(path);
-    } else {
-        unlink(path);
-    }
-}
 
 static void spit(const char *path, const char *text)
 {
@@ -494,7 +468,7 @@ static void test_from_scene(void **state)
 static void test_profile_channel_hbp(void **state)
 {
     (void)state;
-    char *tmp = make_tmpdir(), run[1024], err[ERRLEN];
+    char *tmp = tu_make_tmpdir("sluice_test_analyze"), run[1024], err[ERRLEN];
     snprintf(run, sizeof run, "%s/run", tmp);
     sl_scene s;
     sl_flow_ref f;
@@ -560,14 +534,14 @@ static void test_profile_channel_hbp(void **state)
     assert_int_equal(r.n_bins, 20);
     assert_true(fabs(r.q_sim / r.q_hbp - 1.0 / 3.0) < 0.01); /* two of three snapshots at rest */
     sl_profile_result_free(&r);
-    rm_rf(tmp);
+    tu_rm_rf(tmp);
     free(tmp);
 }
 
 static void test_profile_pipe(void **state)
 {
     (void)state;
-    char *tmp = make_tmpdir(), run[1024], err[ERRLEN];
+    char *tmp = tu_make_tmpdir("sluice_test_analyze"), run[1024], err[ERRLEN];
     snprintf(run, sizeof run, "%s/run", tmp);
     sl_scene s;
     sl_flow_ref f;
@@ -627,14 +601,14 @@ static void test_profile_pipe(void **state)
     assert_non_null(strstr(csv, ",upper\n") && strstr(csv, ",lower\n"));
     free(csv);
     sl_profile_result_free(&r);
-    rm_rf(tmp);
+    tu_rm_rf(tmp);
     free(tmp);
 }
 
 static void test_profile_errors(void **state)
 {
     (void)state;
-    char *tmp = make_tmpdir(), run[1024], err[ERRLEN], path[4096];
+    char *tmp = tu_make_tmpdir("sluice_test_analyze"), run[1024], err[ERRLEN], path[4096];
     sl_scene s;
     sl_flow_ref f;
     sl_profile_result r;
@@ -724,7 +698,7 @@ static void test_profile_errors(void **state)
     snprintf(path, sizeof path, "%s/nope", tmp);
     char *miss[] = { "analyze", "profile", path, NULL };
     assert_int_equal(sl_analyze_main(3, miss), 2);
-    rm_rf(tmp);
+    tu_rm_rf(tmp);
     free(tmp);
 }
 
@@ -732,7 +706,7 @@ static void test_profile_errors(void **state)
 static void test_profile_scene_file(void **state)
 {
     (void)state;
-    char *tmp = make_tmpdir(), run[1024], err[ERRLEN], path[4096];
+    char *tmp = tu_make_tmpdir("sluice_test_analyze"), run[1024], err[ERRLEN], path[4096];
     snprintf(run, sizeof run, "%s/run", tmp);
     static const char *scene =
         "name: hb_pipe\n"
@@ -783,7 +757,7 @@ static void test_profile_scene_file(void **state)
     spit(path, "analysis.bins=1\n");
     assert_int_equal(sl_analyze_profile(run, &o, &r, err, sizeof err), 2);
     assert_non_null(strstr(err, "analysis.bins"));
-    rm_rf(tmp);
+    tu_rm_rf(tmp);
     free(tmp);
 }
 
@@ -796,7 +770,7 @@ static int have_matplotlib(void)
 static void test_profile_plot(void **state)
 {
     (void)state;
-    char *tmp = make_tmpdir(), run[1024], err[ERRLEN];
+    char *tmp = tu_make_tmpdir("sluice_test_analyze"), run[1024], err[ERRLEN];
     snprintf(run, sizeof run, "%s/run", tmp);
     sl_scene s;
     sl_flow_ref f;
@@ -838,7 +812,7 @@ static void test_profile_plot(void **state)
         assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 2);
         assert_non_null(strstr(err, "profile.png"));
     }
-    rm_rf(tmp);
+    tu_rm_rf(tmp);
     free(tmp);
 }
 

@@ -10,25 +10,18 @@
  *    the time step, HB n = 0.6 (singular viscosity at rest).
  * Errors are printed; the bounds are the validation.md 1c targets or, where stated, the
  * measured level with a margin (docs/physics.md gives the numbers). */
-#define _GNU_SOURCE
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
 #include <stdint.h>
 #include <cmocka.h>
-#include <ftw.h>
 #include <stdlib.h>
+#include "test_fs.h"
 #include "test_util.h"
 #include "sluice/analyze.h"
 #include "sluice/sim.h"
 
-static char g_tmp[256];
-
-static int rm_entry(const char *p, const struct stat *st, int flag, struct FTW *f)
-{
-    (void)st; (void)flag; (void)f;
-    return remove(p);
-}
+static char *g_tmp;
 
 /* runs cases/<name> on the C backend with the overrides into a fresh folder, then the profile
  * analysis over the scene's averaging window with `bins` bins (0: the scene's) */
@@ -178,13 +171,14 @@ static void test_hard_cases(void **state)
 
 static int setup(void **state)
 {
-    snprintf(g_tmp, sizeof(g_tmp), "/tmp/sluice_test_channels_XXXXXX");
-    return mkdtemp(g_tmp) ? 0 : -1;
+    g_tmp = tu_make_tmpdir("sluice_test_channels");
+    return 0;
 }
 
 static int teardown(void **state)
 {
-    if (g_tmp[0]) nftw(g_tmp, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+    tu_rm_rf(g_tmp);
+    free(g_tmp);
     return 0;
 }
 

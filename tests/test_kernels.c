@@ -8,6 +8,7 @@
 #define SL_DOUBLE
 #include "sl_math.h"
 #include "sph_kernel.h"
+#include "rheology.h"
 #undef SL_DOUBLE
 #include "test_util.h"
 
@@ -119,6 +120,55 @@ static void test_exp_and_root7(void **state)
     assert_true(sl_exp(-800.0) == 0.0);
 }
 
+/* sl_log and sl_pow against libm (double), and the HBP viscosity of rheology.h against its
+ * formula written with libm, including its limits at rest */
+static void test_log_pow_and_hbp(void **state)
+{
+    double worst = 0.0;
+    for (double e = -300.0; e <= 300.0; e += 0.0173) {
+        double x = pow(10.0, e), ref = log(x);
+        double err = fabs(sl_log(x) - ref) / fmax(fabs(ref), 1.0);
+        if (err > worst) worst = err;
+    }
+    printf("# sl_log (double): worst error %.2e (relative, absolute below |ln x| = 1)\n", worst);
+    assert_true(worst < 1e-15);
+    assert_true(sl_log(1.0) == 0.0 && isinf(sl_log(0.0)) && isnan(sl_log(-1.0)));
+    worst = 0.0;
+    for (double e = -6.0; e <= 6.0; e += 0.0371)
+        for (double y = -0.9; y <= 0.9; y += 0.1) {
+            double x = pow(10.0, e), rel = fabs(sl_pow(x, y) - pow(x, y)) / pow(x, y);
+            if (rel > worst) worst = rel;
+        }
+    printf("# sl_pow (double): worst relative error %.2e\n", worst);
+    assert_true(worst < 1e-13);
+    assert_true(sl_pow(0.0, 0.0) == 1.0 && sl_pow(0.0, 0.5) == 0.0 && sl_pow(2.0, 0.0) == 1.0);
+
+    sl_params P;
+    memset(&P, 0, sizeof(P));
+    const double ns[3] = {0.6, 1.0, 1.4};
+    worst = 0.0;
+    for (int k = 0; k < 3; k++) {
+        P.hbp_k = 0.2; P.hbp_n = ns[k]; P.hbp_tau_y = 3.0; P.hbp_m = 100.0; P.hbp_mu_max = 50.0;
+        for (double e = -8.0; e <= 4.0; e += 0.013) {
+            double g = pow(10.0, e);
+            double ref = fmin(50.0, 0.2 * pow(g, ns[k] - 1.0) + 3.0 * (-expm1(-100.0 * g)) / g);
+            double rel = fabs(sl_hbp_viscosity(&P, g) - ref) / ref;
+            if (rel > worst) worst = rel;
+        }
+        /* at rest: the yield term tends to tau_y m = 300, capped at 50 */
+        assert_true(sl_hbp_viscosity(&P, 0.0) == 50.0);
+    }
+    printf("# HBP viscosity (double): worst relative error %.2e over gdot = 1e-8 .. 1e4 1/s\n", worst);
+    assert_true(worst < 1e-13);
+    /* without a cap that binds: finite limits at rest (n = 1: k + tau_y m; n > 1: tau_y m) */
+    P.hbp_mu_max = 1e9; P.hbp_n = 1.0;
+    assert_true(fabs(sl_hbp_viscosity(&P, 0.0) - 300.2) < 1e-12);
+    P.hbp_n = 1.4;
+    assert_true(fabs(sl_hbp_viscosity(&P, 0.0) - 300.0) < 1e-12);
+    P.hbp_n = 0.6;
+    assert_true(sl_hbp_viscosity(&P, 0.0) == 1e9);   /* n < 1 diverges: the cap */
+}
+
 /* the cell search finds exactly the pairs closer than 2h (nearest image on periodic axes) */
 static void check_neighbours(int dim, const int periodic[3], size_t n)
 {
@@ -184,6 +234,7 @@ int main(void)
         cmocka_unit_test(test_gradient_sum_symmetric_lattice),
         cmocka_unit_test(test_gradient_factor_is_derivative),
         cmocka_unit_test(test_exp_and_root7),
+        cmocka_unit_test(test_log_pow_and_hbp),
         cmocka_unit_test(test_neighbours_2d),
         cmocka_unit_test(test_neighbours_3d),
     };

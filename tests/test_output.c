@@ -4,6 +4,7 @@
 #include <setjmp.h>
 #include <stdint.h>
 #include <cmocka.h>
+#include "test_fs.h"
 
 #include <dirent.h>
 #include <hdf5.h>
@@ -62,33 +63,6 @@ static void assert_same_particles(const sl_particles *a, const sl_particles *b, 
     }
 }
 
-static char *make_tmpdir(void)
-{
-    char *t = strdup("/tmp/sluice_test_output_XXXXXX");
-    assert_non_null(t);
-    assert_non_null(mkdtemp(t));
-    return t;
-}
-
-static void rm_rf(const char *path)
-{
-    struct stat st;
-    if (lstat(path, &st) != 0) return;
-    if (S_ISDIR(st.st_mode)) {
-        DIR *d = opendir(path);
-        struct dirent *e;
-        while (d && (e = readdir(d)) != NULL) {
-            if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
-            char sub[4096];
-            snprintf(sub, sizeof sub, "%s/%s", path, e->d_name);
-            rm_rf(sub);
-        }
-        if (d) closedir(d);
-        rmdir(path);
-    } else {
-        unlink(path);
-    }
-}
 
 static char *slurp(const char *path)
 {
@@ -136,7 +110,7 @@ static void path_in(char *buf, size_t len, const char *dir, const char *name)
 
 static void roundtrip(int dim, int float64)
 {
-    char *tmp = make_tmpdir(), run[4096], err[ERRLEN], path[4096];
+    char *tmp = tu_make_tmpdir("sluice_test_output"), run[4096], err[ERRLEN], path[4096];
     hsize_t ids = h5_open_ids();
     snprintf(run, sizeof run, "%s/a/run", tmp); /* parents are created */
     assert_int_equal(sl_output_prepare_dir(run, 0, err, sizeof err), 0);
@@ -194,7 +168,7 @@ static void roundtrip(int dim, int float64)
 
     for (int k = 0; k < 3; k++) sl_particles_free(&pts[k]);
     sl_output_close(&o);
-    if (!getenv("SL_KEEP_TEST_OUTPUT")) rm_rf(tmp);
+    if (!getenv("SL_KEEP_TEST_OUTPUT")) tu_rm_rf(tmp);
     else printf("kept %s\n", run);
     free(tmp);
 }
@@ -217,7 +191,7 @@ static int count_substr(const char *s, const char *sub)
 static void test_tiny_snapshots(void **state)
 {
     (void)state;
-    char *tmp = make_tmpdir(), err[ERRLEN], path[4096];
+    char *tmp = tu_make_tmpdir("sluice_test_output"), err[ERRLEN], path[4096];
     sl_output o;
     assert_int_equal(sl_output_open(&o, tmp, 3, 0, err, sizeof err), 0);
     for (size_t n = 0; n < 3; n++) {
@@ -239,7 +213,7 @@ static void test_tiny_snapshots(void **state)
     assert_int_equal(count_substr(x, "JOIN($0, $1, $2)"), 1);
     free(x);
     sl_output_close(&o);
-    rm_rf(tmp);
+    tu_rm_rf(tmp);
     free(tmp);
 }
 
@@ -247,7 +221,7 @@ static void test_tiny_snapshots(void **state)
 static void test_non_finite_float32(void **state)
 {
     (void)state;
-    char *tmp = make_tmpdir(), err[ERRLEN], path[4096];
+    char *tmp = tu_make_tmpdir("sluice_test_output"), err[ERRLEN], path[4096];
     sl_output o;
     sl_particles pt, back;
     make_particles(&pt, 2, 4);
@@ -267,7 +241,7 @@ static void test_non_finite_float32(void **state)
     sl_particles_free(&back);
     sl_particles_free(&pt);
     sl_output_close(&o);
-    rm_rf(tmp);
+    tu_rm_rf(tmp);
     free(tmp);
 }
 
@@ -276,7 +250,7 @@ static void test_non_finite_float32(void **state)
 static void test_prepare_dir_refuses_non_empty(void **state)
 {
     (void)state;
-    char *tmp = make_tmpdir(), err[ERRLEN] = "", keep[4096];
+    char *tmp = tu_make_tmpdir("sluice_test_output"), err[ERRLEN] = "", keep[4096];
     path_in(keep, sizeof keep, tmp, "keep.txt");
     spit(keep, "precious\n");
     assert_int_not_equal(sl_output_prepare_dir(tmp, 0, err, sizeof err), 0);
@@ -296,14 +270,14 @@ static void test_prepare_dir_refuses_non_empty(void **state)
     path_in(empty, sizeof empty, tmp, "empty");
     assert_int_equal(mkdir(empty, 0777), 0);
     assert_int_equal(sl_output_prepare_dir(empty, 0, err, sizeof err), 0); /* existing but empty */
-    rm_rf(tmp);
+    tu_rm_rf(tmp);
     free(tmp);
 }
 
 static void test_prepare_dir_bad_paths(void **state)
 {
     (void)state;
-    char *tmp = make_tmpdir(), err[ERRLEN] = "", file[4096], under[4096];
+    char *tmp = tu_make_tmpdir("sluice_test_output"), err[ERRLEN] = "", file[4096], under[4096];
     path_in(file, sizeof file, tmp, "plain");
     spit(file, "x");
     assert_int_not_equal(sl_output_prepare_dir(file, 1, err, sizeof err), 0);
@@ -318,7 +292,7 @@ static void test_prepare_dir_bad_paths(void **state)
     sl_output o;
     assert_int_not_equal(sl_output_open(&o, under, 2, 0, err, sizeof err), 0);
     assert_non_null(strstr(err, under));
-    rm_rf(tmp);
+    tu_rm_rf(tmp);
     free(tmp);
 }
 
@@ -327,7 +301,7 @@ static void test_prepare_dir_bad_paths(void **state)
 static void test_failed_write_keeps_earlier(void **state)
 {
     (void)state;
-    char *tmp = make_tmpdir(), err[ERRLEN] = "", path[4096], block[4096], xdmf[4096];
+    char *tmp = tu_make_tmpdir("sluice_test_output"), err[ERRLEN] = "", path[4096], block[4096], xdmf[4096];
     hsize_t ids = h5_open_ids();
     sl_output o;
     sl_particles a, b, back;
@@ -385,14 +359,14 @@ static void test_failed_write_keeps_earlier(void **state)
     sl_particles_free(&a);
     sl_particles_free(&b);
     sl_output_close(&o);
-    rm_rf(tmp);
+    tu_rm_rf(tmp);
     free(tmp);
 }
 
 static void test_bad_arguments(void **state)
 {
     (void)state;
-    char *tmp = make_tmpdir(), err[ERRLEN] = "";
+    char *tmp = tu_make_tmpdir("sluice_test_output"), err[ERRLEN] = "";
     sl_output o;
     sl_particles pt;
     make_particles(&pt, 3, 4);
@@ -406,7 +380,7 @@ static void test_bad_arguments(void **state)
     assert_int_equal(o.n_snaps, 0);
     sl_particles_free(&pt);
     sl_output_close(&o);
-    rm_rf(tmp);
+    tu_rm_rf(tmp);
     free(tmp);
 }
 
@@ -415,7 +389,7 @@ static void test_bad_arguments(void **state)
 static void test_read_errors(void **state)
 {
     (void)state;
-    char *tmp = make_tmpdir(), err[ERRLEN] = "", path[4096];
+    char *tmp = tu_make_tmpdir("sluice_test_output"), err[ERRLEN] = "", path[4096];
     hsize_t ids = h5_open_ids();
     sl_output o;
     sl_particles pt, back;
@@ -443,7 +417,7 @@ static void test_read_errors(void **state)
     assert_int_equal(h5_open_ids(), ids);
     sl_particles_free(&pt);
     sl_output_close(&o);
-    rm_rf(tmp);
+    tu_rm_rf(tmp);
     free(tmp);
 }
 
@@ -452,7 +426,7 @@ static void test_read_errors(void **state)
 static void test_text_and_copy(void **state)
 {
     (void)state;
-    char *tmp = make_tmpdir(), err[ERRLEN] = "", a[4096], b[4096], bad[4096];
+    char *tmp = tu_make_tmpdir("sluice_test_output"), err[ERRLEN] = "", a[4096], b[4096], bad[4096];
     path_in(a, sizeof a, tmp, "log.txt");
     path_in(b, sizeof b, tmp, "scene.yaml");
     assert_int_equal(sl_output_write_text(a, "first\n", err, sizeof err), 0);
@@ -475,7 +449,7 @@ static void test_text_and_copy(void **state)
     assert_string_equal(s, "second\nline\n"); /* untouched */
     free(s);
     assert_int_equal(count_tmp_files(tmp), 0);
-    rm_rf(tmp);
+    tu_rm_rf(tmp);
     free(tmp);
 }
 

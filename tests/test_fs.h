@@ -1,0 +1,46 @@
+/* test_fs.h: temporary folders for tests (cmocka assertions on failure). */
+#ifndef SL_TEST_FS_H
+#define SL_TEST_FS_H
+#include <dirent.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* a fresh folder /tmp/<stem>_XXXXXX; free() the name */
+static inline char *tu_make_tmpdir(const char *stem)
+{
+    char buf[256];
+    snprintf(buf, sizeof buf, "/tmp/%s_XXXXXX", stem);
+    char *t = strdup(buf);
+    assert_non_null(t);
+    assert_non_null(mkdtemp(t));
+    return t;
+}
+
+/* removes path and, for a folder, everything below it (links are not followed) */
+static inline void tu_rm_rf(const char *path)
+{
+    struct stat st;
+    if (lstat(path, &st) != 0) return;
+    if (!S_ISDIR(st.st_mode)) {
+        unlink(path);
+        return;
+    }
+    DIR *d = opendir(path);
+    struct dirent *e;
+    while (d && (e = readdir(d)) != NULL) {
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
+        size_t len = strlen(path) + strlen(e->d_name) + 2;
+        char *sub = malloc(len);
+        if (!sub) break;
+        snprintf(sub, len, "%s/%s", path, e->d_name);
+        tu_rm_rf(sub);
+        free(sub);
+    }
+    if (d) closedir(d);
+    rmdir(path);
+}
+
+#endif
