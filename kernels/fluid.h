@@ -148,14 +148,14 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
                     lvy += l * dvy;
                     lvz += l * dvz;
                 }
-                if (CFG(lap_corr)) moment += m / rhob * f * r2 * r2 / (r2 + P->eta2);
+                if (CFG(kernel_corr)) moment += m / rhob * f * r2 * r2 / (r2 + P->eta2);
             }
         }
     })
 
     REAL dt_cv = h / (P->c0 + visc_max);
     if (CFG(visc) == SL_VISC_LAMINAR) {
-        if (CFG(lap_corr)) {
+        if (CFG(kernel_corr)) {
             /* the second moment sum V F r^2 is -dim for an exact Laplacian; near free surfaces
              * (truncated support) the factor is held at 1.25 */
             const REAL dimr = three ? R(3.0) : R(2.0);

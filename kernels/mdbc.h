@@ -80,7 +80,7 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
     if (CFG(periodic_y)) gy = sl_wrap(gy, P->lo[1], P->len[1]);
     if (three && CFG(periodic_z)) gz = sl_wrap(gz, P->lo[2], P->len[2]);
     const REAL m = P->mass, inv_h = R(1.0) / P->h;
-    /* columns of b: rho, vx, vy, vz */
+    /* columns of b: rho, vx, vy (, vz in 3D): n of them, as many as unknowns */
     REAL a[16], b[16];
     for (int k = 0; k < 16; k++) {
         a[k] = R(0.0);
@@ -106,7 +106,7 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
         for (int r = 0; r < n; r++) {
             a[r * 4] += row[r];
             for (int c = 1; c < n; c++) a[r * 4 + c] -= d[c - 1] * row[r];
-            for (int k = 0; k < 4; k++) b[r * 4 + k] += val[k] * row[r];
+            for (int k = 0; k < n; k++) b[r * 4 + k] += val[k] * row[r];
         }
     })
 
@@ -116,14 +116,14 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
         rb = b[0] / shepard;
         vgx = b[1] / shepard;
         vgy = b[2] / shepard;
-        vgz = b[3] / shepard;
-        REAL det = sl_solve_small(n, 4, a, b);
+        vgz = three ? b[3] / shepard : R(0.0);
+        REAL det = sl_solve_small(n, n, a, b);
         if (sl_fabs(det) >= P->mdbc_det_min) {
             /* row 0 holds the values at g, rows 1.. their gradients */
             rb = b[0] - (ox * b[4] + oy * b[8] + (three ? oz * b[12] : R(0.0)));
             vgx = b[1];
             vgy = b[2];
-            vgz = b[3];
+            vgz = three ? b[3] : R(0.0);
         }
     }
     rho[i] = sl_wall_density(P, rb);

@@ -51,7 +51,7 @@ typedef struct sl_params {
     sl_i32 hydrostatic;/* hydrostatic correction of the diffusion term (gravity non-zero) */
     sl_i32 rheology;   /* HBP effective viscosity per particle (needs visc = laminar) */
     sl_i32 walls;      /* SL_WALLS_*: DBC or mDBC boundary density and velocity */
-    sl_i32 lap_corr;   /* laminar term renormalised by its discrete second moment (fluid.h) */
+    sl_i32 kernel_corr;   /* laminar term renormalised by its discrete second moment (fluid.h) */
     sl_i32 periodic_x; /* axis wraps (cell grid and positions) */
     sl_i32 periodic_y;
     sl_i32 periodic_z;

@@ -2,7 +2,7 @@
  * section 3.2, written once for every backend.
  *
  *   gdot   = sqrt(2 D:D),  D = (grad v + grad v^T) / 2     (simple shear u = gdot y gives gdot)
- *   mu_eff = min(mu_max, k gdot^(n-1) + tau_y (1 - exp(-m gdot)) / gdot)
+ *   mu_eff = min(mu_max, k gdot^(n-1) + tau_y (1 - e^(-m gdot)) / gdot)
  *
  * The thesis writes tau_y / (2 gdot) for the yield term. That factor 1/2 is right only if its
  * gdot is the tensor rate |D_xy| = sqrt(D:D / 2) (half the engineering shear rate), and then its
@@ -83,7 +83,7 @@ static INLINE void k_strain_rate(uint i, CONST sl_params *P,
         const REAL vby = mdbc && wall ? wvy[j] : vy[j];
         const REAL vbz = three ? (mdbc && wall ? wvz[j] : vz[j]) : R(0.0);
         const REAL s = m / rho[j] * sl_kernel_f(P, sl_sqrt(r2) * inv_h);
-        if (CFG(lap_corr)) moment += s * r2;
+        if (CFG(kernel_corr)) moment += s * r2;
         const REAL ux = s * (vbx - vxa), uy = s * (vby - vya), uz = s * (vbz - vza);
         gxx += ux * dx; gxy += ux * dy;
         gyx += uy * dx; gyy += uy * dy;
@@ -93,7 +93,7 @@ static INLINE void k_strain_rate(uint i, CONST sl_params *P,
         }
     })
 
-    if (CFG(lap_corr)) {
+    if (CFG(kernel_corr)) {
         /* sum V F r^2 = -dim for the continuous kernel (0.974 dim on the lattice at h/dp = 1.3):
          * without this the shear rate is 2.6 % low and a power-law flow 2.6 % slow */
         const REAL dimr = three ? R(3.0) : R(2.0);

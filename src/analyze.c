@@ -389,6 +389,22 @@ static double mean2(double a, double b)
     return isfinite(a) ? a : b;
 }
 
+/* u_sim of bin i of a run of consecutive bins, an empty one (bins narrower than the particle
+ * spacing) filled by linear interpolation between its nearest filled neighbours in the run, or
+ * the nearest one at the run's ends (the axis, the wall); 0 if the run has no sample at all */
+static double filled_velocity(const sl_profile_bin *b, int len, int i)
+{
+    if (b[i].samples) return b[i].u_sim;
+    int l = i - 1, r = i + 1;
+    while (l >= 0 && !b[l].samples) l--;
+    while (r < len && !b[r].samples) r++;
+    if (l < 0 && r >= len) return 0.0;
+    if (l < 0) return b[r].u_sim;
+    if (r >= len) return b[l].u_sim;
+    double t = (b[i].pos - b[l].pos) / (b[r].pos - b[l].pos);
+    return b[l].u_sim + t * (b[r].u_sim - b[l].u_sim);
+}
+
 static void derive(const sl_scene *sc, sl_profile_result *res, int semi)
 {
     const sl_flow_ref *f = &res->ref;
@@ -398,8 +414,9 @@ static void derive(const sl_scene *sc, sl_profile_result *res, int semi)
     rel_errors(b, n, 0, &res->l2_ref, &res->linf_ref);
     rel_errors(b, n, 1, &res->l2_hbp, &res->linf_hbp);
     res->q_sim = 0.0;
+    int runs = semi ? 2 : 1, per = n / runs;
     for (int i = 0; i < n; i++)
-        if (b[i].samples) res->q_sim += b[i].u_sim * b[i].area;
+        res->q_sim += filled_velocity(b + (i / per) * per, per, i % per) * b[i].area;
     res->q_ref = sl_flow_ref_flow_rate(f);
     res->q_hbp = sc->rheology.on ? sl_flow_hbp_flow_rate(f) : res->q_ref;
     res->u_mean_sim = res->q_sim / area;
@@ -714,7 +731,8 @@ int sl_analyze_profile_scene(const char *run, const sl_scene *sc, const sl_profi
     if (skipped) sb_printf(&s, "skipped %zu fluid samples with a non-finite position or velocity\n", skipped);
     if (res->empty_bins)
         sb_printf(&s, "WARNING: %d of %d bins have no fluid samples (bins narrower than the particle "
-                  "spacing?); they are left out of the errors and count as 0 in Q_sim; use fewer bins\n",
+                  "spacing?); they are left out of the errors and interpolated from their neighbours in Q_sim; "
+                  "use fewer bins\n",
                   res->empty_bins, res->n_bins);
     if (c.oom || s.oom) rc = fail(err, errlen, 1, "%s: out of memory", run);
     if (rc == 0 && sl_output_write_text(csv, c.s, err, errlen) != 0) rc = 1;

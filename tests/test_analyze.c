@@ -63,20 +63,6 @@ static void spit(const char *path, const char *text)
     fclose(f);
 }
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long len = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)len + 1);
-    assert_non_null(s);
-    assert_int_equal(fread(s, 1, (size_t)len, f), (size_t)len);
-    s[len] = '\0';
-    fclose(f);
-    return s;
-}
 
 static int file_exists(const char *dir, const char *name)
 {
@@ -503,7 +489,7 @@ static void test_profile_channel_hbp(void **state)
     /* the CSV */
     char path[4096];
     snprintf(path, sizeof path, "%s/profile.csv", run);
-    char *csv = slurp(path);
+    char *csv = tu_slurp(path);
     assert_non_null(csv);
     assert_true(!strncmp(csv, "position_m,position_over_halfwidth,u_sim_m_s,u_ref_m_s,u_hbp_m_s,samples\n", 73));
     int lines = 0;
@@ -516,7 +502,7 @@ static void test_profile_channel_hbp(void **state)
     assert_int_equal(ns, 2 * 4 * 10);
     free(csv);
     snprintf(path, sizeof path, "%s/profile_summary.txt", run);
-    char *sum = slurp(path);
+    char *sum = tu_slurp(path);
     assert_non_null(sum);
     assert_non_null(strstr(sum, "L2_rel   vs regularised:"));
     assert_non_null(strstr(sum, "plug half-width y0"));
@@ -533,6 +519,38 @@ static void test_profile_channel_hbp(void **state)
     assert_int_equal(r.n_snapshots, 3);
     assert_int_equal(r.n_bins, 20);
     assert_true(fabs(r.q_sim / r.q_hbp - 1.0 / 3.0) < 0.01); /* two of three snapshots at rest */
+    sl_profile_result_free(&r);
+    tu_rm_rf(tmp);
+    free(tmp);
+}
+
+/* bins narrower than the particle spacing: the empty ones (near the axis) are filled by
+ * interpolation in Q, which without it would lose their share of the flow */
+static void test_profile_empty_bins(void **state)
+{
+    (void)state;
+    char *tmp = tu_make_tmpdir("sluice_test_analyze"), run[1024], err[ERRLEN];
+    snprintf(run, sizeof run, "%s/run", tmp);
+    sl_scene s;
+    sl_flow_ref f;
+    pipe_scene(&s, 0.03, 0.02, 0.01);
+    s.body_force[0] = 1.0;
+    s.reference = SL_REF_NEWTONIAN;
+    s.nu = 1e-3;
+    assert_int_equal(sl_flow_ref_from_scene(&s, &f, err, sizeof err), 0);
+    static const double times[1] = { 1.0 };
+    write_run(run, &f, sl_flow_ref_velocity, 0.01 / 10, 0, times, 1);   /* 20 across, 40 bins */
+    sl_profile_result r;
+    sl_profile_options o = quiet_options();
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 0);
+    double q_filled_only = 0.0;
+    for (int i = 0; i < r.n_bins; i++)
+        if (r.bins[i].samples) q_filled_only += r.bins[i].u_sim * r.bins[i].area;
+    printf("# %d of %d bins empty: Q/Q_ref %.4f (filled bins only: %.4f)\n", r.empty_bins,
+           r.n_bins, r.q_sim / r.q_ref, q_filled_only / r.q_ref);
+    assert_true(r.empty_bins > 0);
+    assert_true(fabs(r.q_sim / r.q_ref - 1.0) < 0.02);
+    assert_true(q_filled_only / r.q_ref < 0.98);
     sl_profile_result_free(&r);
     tu_rm_rf(tmp);
     free(tmp);
@@ -595,7 +613,7 @@ static void test_profile_pipe(void **state)
     assert_true(fabs(r.tau_w_sim / r.tau_w - 1.0) < 0.05);
     char path[4096];
     snprintf(path, sizeof path, "%s/profile.csv", run);
-    char *csv = slurp(path);
+    char *csv = tu_slurp(path);
     assert_non_null(csv);
     assert_non_null(strstr(csv, "samples,side\n"));
     assert_non_null(strstr(csv, ",upper\n") && strstr(csv, ",lower\n"));
@@ -659,13 +677,13 @@ static void test_profile_errors(void **state)
     assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 2);
     assert_non_null(strstr(err, path));
     assert_non_null(strstr(err, "--force"));
-    char *c = slurp(path);
+    char *c = tu_slurp(path);
     assert_string_equal(c, "earlier\n");
     free(c);
     o.force = 1;
     assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 0);
     sl_profile_result_free(&r);
-    c = slurp(path);
+    c = tu_slurp(path);
     assert_true(!strncmp(c, "position_m,", 11));
     free(c);
 
@@ -827,6 +845,7 @@ int main(void)
         cmocka_unit_test(test_from_scene),
         cmocka_unit_test(test_profile_channel_hbp),
         cmocka_unit_test(test_profile_pipe),
+        cmocka_unit_test(test_profile_empty_bins),
         cmocka_unit_test(test_profile_errors),
         cmocka_unit_test(test_profile_scene_file),
         cmocka_unit_test(test_profile_plot),

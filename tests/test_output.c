@@ -64,20 +64,6 @@ static void assert_same_particles(const sl_particles *a, const sl_particles *b, 
 }
 
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long len = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)len + 1);
-    assert_non_null(s);
-    assert_int_equal(fread(s, 1, (size_t)len, f), (size_t)len);
-    s[len] = '\0';
-    fclose(f);
-    return s;
-}
 
 static void spit(const char *path, const char *text)
 {
@@ -150,7 +136,7 @@ static void roundtrip(int dim, int float64)
     sl_particles_free(&back);
 
     path_in(path, sizeof path, run, "sluice.xdmf");
-    char *x = slurp(path);
+    char *x = tu_slurp(path);
     assert_non_null(x);
     for (int k = 0; k < 3; k++) {
         char ref[64];
@@ -205,7 +191,7 @@ static void test_tiny_snapshots(void **state)
         sl_particles_free(&pt);
     }
     path_in(path, sizeof path, tmp, "sluice.xdmf");
-    char *x = slurp(path);
+    char *x = tu_slurp(path);
     assert_non_null(strstr(x, "<Information Name=\"empty snapshot\" Value=\"snap_00000.h5\"/>"));
     assert_null(strstr(x, "snap_00000.h5:/"));
     assert_int_equal(count_substr(x, "<Grid Name=\"snap_"), 2);
@@ -256,13 +242,13 @@ static void test_prepare_dir_refuses_non_empty(void **state)
     assert_int_not_equal(sl_output_prepare_dir(tmp, 0, err, sizeof err), 0);
     assert_non_null(strstr(err, tmp));
     assert_non_null(strstr(err, "output folder exists and is not empty (use --force to overwrite)"));
-    char *s = slurp(keep);
+    char *s = tu_slurp(keep);
     assert_string_equal(s, "precious\n");
     free(s);
     assert_int_equal(count_tmp_files(tmp), 0);
 
     assert_int_equal(sl_output_prepare_dir(tmp, 1, err, sizeof err), 0); /* force: keeps going */
-    s = slurp(keep);
+    s = tu_slurp(keep);
     assert_string_equal(s, "precious\n");
     free(s);
 
@@ -311,7 +297,7 @@ static void test_failed_write_keeps_earlier(void **state)
     assert_int_equal(sl_output_write_snapshot(&o, &a, 0.5, 5, NULL, 1, err, sizeof err), 0);
     assert_int_equal(sl_output_write_snapshot(&o, &a, 0.5, 5, "last_good", 0, err, sizeof err), 0);
     path_in(xdmf, sizeof xdmf, tmp, "sluice.xdmf");
-    char *before = slurp(xdmf);
+    char *before = tu_slurp(xdmf);
 
     /* a directory where the temporary file goes makes the write fail, even for root */
     path_in(block, sizeof block, tmp, ".last_good.h5.tmp");
@@ -331,7 +317,7 @@ static void test_failed_write_keeps_earlier(void **state)
     assert_int_not_equal(sl_output_write_snapshot(&o, &b, 1.0, 10, NULL, 1, err, sizeof err), 0);
     assert_non_null(strstr(err, xdmf));
     assert_int_equal(o.n_snaps, 1);
-    char *after = slurp(xdmf);
+    char *after = tu_slurp(xdmf);
     assert_string_equal(before, after);
     free(after);
     rmdir(block);
@@ -432,7 +418,7 @@ static void test_text_and_copy(void **state)
     assert_int_equal(sl_output_write_text(a, "first\n", err, sizeof err), 0);
     assert_int_equal(sl_output_write_text(a, "second\nline\n", err, sizeof err), 0);
     assert_int_equal(sl_output_copy_file(a, b, err, sizeof err), 0);
-    char *s = slurp(b);
+    char *s = tu_slurp(b);
     assert_string_equal(s, "second\nline\n");
     free(s);
 
@@ -445,7 +431,7 @@ static void test_text_and_copy(void **state)
     assert_int_not_equal(sl_output_copy_file(bad, b, err, sizeof err), 0);
     assert_non_null(strstr(err, bad));
     assert_non_null(strstr(err, "No such file"));
-    s = slurp(b);
+    s = tu_slurp(b);
     assert_string_equal(s, "second\nline\n"); /* untouched */
     free(s);
     assert_int_equal(count_tmp_files(tmp), 0);

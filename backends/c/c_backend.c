@@ -73,7 +73,7 @@ size_t SL_CNAME(sl_params_fill)(const sl_model *m, void *blob)
     P.mdbc_det_min = (REAL)m->mdbc_det_min;
     P.rheology = m->rheology;
     P.walls = m->walls;
-    P.lap_corr = m->lap_corr;
+    P.kernel_corr = m->kernel_corr;
     P.dim = m->dim;
     P.kernel_kind = m->kernel;
     P.visc = m->visc;
