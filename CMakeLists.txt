@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.18)
 project(sluice VERSION 0.1.0 LANGUAGES C)
 
 option(SLUICE_OPENCL "Build the OpenCL backend" ON)
-option(SLUICE_CUDA "Build the CUDA backend (not implemented yet)" OFF)
+set(SLUICE_CUDA AUTO CACHE STRING "Build the CUDA backend: AUTO (when nvcc is found), ON or OFF")
+set_property(CACHE SLUICE_CUDA PROPERTY STRINGS AUTO ON OFF)
 option(SLUICE_MPI "Build with MPI (not implemented yet)" OFF)
 option(SLUICE_TESTS "Build the test suite" ON)
 
@@ -27,8 +28,39 @@ find_package(OpenMP COMPONENTS C)
 if(SLUICE_OPENCL)
   find_package(OpenCL REQUIRED)
 endif()
-if(SLUICE_CUDA OR SLUICE_MPI)
-  message(FATAL_ERROR "SLUICE_CUDA and SLUICE_MPI are planned (issues 6 and later) and not implemented yet")
+if(SLUICE_MPI)
+  message(FATAL_ERROR "SLUICE_MPI is planned and not implemented yet")
+endif()
+
+# CUDA: on when nvcc is found (PATH, CUDACXX, or the toolkit's usual place), unless switched off.
+set(SL_WITH_CUDA OFF)
+if(SLUICE_CUDA STREQUAL "AUTO")
+  if(NOT CMAKE_CUDA_COMPILER AND NOT DEFINED ENV{CUDACXX} AND EXISTS /usr/local/cuda/bin/nvcc)
+    find_program(SL_NVCC nvcc)
+    if(NOT SL_NVCC)
+      set(CMAKE_CUDA_COMPILER /usr/local/cuda/bin/nvcc)
+    endif()
+  endif()
+  include(CheckLanguage)
+  check_language(CUDA)
+  if(CMAKE_CUDA_COMPILER)
+    set(SL_WITH_CUDA ON)
+  else()
+    message(STATUS "sluice: nvcc not found, building without the CUDA backend")
+  endif()
+elseif(SLUICE_CUDA)
+  set(SL_WITH_CUDA ON)
+endif()
+if(SL_WITH_CUDA)
+  # Turing/Ampere/Hopper machine code, and Hopper PTX that newer cards compile at load time
+  if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+    set(CMAKE_CUDA_ARCHITECTURES 75-real 80-real 90-real 90-virtual)
+  endif()
+  enable_language(CUDA)
+  set(CMAKE_CUDA_STANDARD 17)
+  set(CMAKE_CUDA_STANDARD_REQUIRED ON)
+  find_package(CUDAToolkit REQUIRED)
+  message(STATUS "sluice: CUDA backend on (nvcc ${CMAKE_CUDA_COMPILER_VERSION}, architectures ${CMAKE_CUDA_ARCHITECTURES})")
 endif()
 
 # The kernel source, embedded into the binary so that it runs from any folder.
@@ -58,20 +90,31 @@ endforeach()
 set(SL_CORE_SOURCES
   src/scene.c src/output.c src/particles.c src/setup.c src/sim.c src/log.c
   src/analytic.c src/analyze.c
-  backends/c/c_select.c
+  backends/c/c_select.c backends/common/staging.c
   ${CMAKE_BINARY_DIR}/kernel_sources.c)
 if(SLUICE_OPENCL)
   list(APPEND SL_CORE_SOURCES backends/opencl/cl_backend.c)
 endif()
-add_library(sluice_core STATIC ${SL_CORE_SOURCES}
-  $<TARGET_OBJECTS:sluice_cbackend_f32> $<TARGET_OBJECTS:sluice_cbackend_f64>)
-target_include_directories(sluice_core PUBLIC include PRIVATE kernels src)
+set(SL_CORE_OBJECTS $<TARGET_OBJECTS:sluice_cbackend_f32> $<TARGET_OBJECTS:sluice_cbackend_f64>)
+if(SL_WITH_CUDA)
+  add_subdirectory(backends/cuda)
+  list(APPEND SL_CORE_OBJECTS $<TARGET_OBJECTS:sluice_cuda_f32> $<TARGET_OBJECTS:sluice_cuda_f64>
+       $<TARGET_OBJECTS:sluice_cuda_devices>)
+endif()
+add_library(sluice_core STATIC ${SL_CORE_SOURCES} ${SL_CORE_OBJECTS})
+target_include_directories(sluice_core PUBLIC include PRIVATE kernels src backends/common)
 target_compile_definitions(sluice_core PUBLIC SLUICE_VERSION="${PROJECT_VERSION}"
   SLUICE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(sluice_core PUBLIC PkgConfig::YAML ${HDF5_C_LIBRARIES} m)
 target_include_directories(sluice_core PUBLIC ${HDF5_C_INCLUDE_DIRS})
 if(OpenMP_C_FOUND)
   target_link_libraries(sluice_core PUBLIC OpenMP::OpenMP_C)
+endif()
+if(SL_WITH_CUDA)
+  # the static runtime loads the driver (libcuda) when first called: the binary runs, and the
+  # CUDA tests skip, on machines without an NVIDIA driver
+  target_compile_definitions(sluice_core PUBLIC SLUICE_HAVE_CUDA)
+  target_link_libraries(sluice_core PUBLIC CUDA::cudart_static stdc++)
 endif()
 if(SLUICE_OPENCL)
   target_compile_definitions(sluice_core PUBLIC SLUICE_HAVE_OPENCL CL_TARGET_OPENCL_VERSION=120)

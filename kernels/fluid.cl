@@ -1,15 +1,15 @@
-/* fluid.cl: OpenCL entry points of the fluid stages (bodies in fluid.h, rheology.h, mdbc.h) */
+/* fluid.cl: entry points (OpenCL and CUDA) of the fluid stages (bodies in fluid.h, rheology.h, mdbc.h) */
 #include "fluid.h"
 #include "rheology.h"
 #include "mdbc.h"
 
-__kernel void eos(CONST sl_params *P, uint n, GLOBAL const REAL *rho, GLOBAL REAL *p)
+SL_KERNEL eos(CONST sl_params *P, uint n, GLOBAL const REAL *rho, GLOBAL REAL *p)
 {
-    uint i = get_global_id(0);
+    uint i = SL_GID;
     if (i < n) k_eos(i, P, rho, p);
 }
 
-__kernel void mdbc(CONST sl_params *P, uint n,
+SL_KERNEL mdbc(CONST sl_params *P, uint n,
                    GLOBAL const REAL *x, GLOBAL const REAL *y, GLOBAL const REAL *z,
                    GLOBAL const REAL *vx, GLOBAL const REAL *vy, GLOBAL const REAL *vz,
                    GLOBAL REAL *rho, GLOBAL const sl_u32 *kind,
@@ -17,12 +17,12 @@ __kernel void mdbc(CONST sl_params *P, uint n,
                    GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
                    GLOBAL REAL *wvx, GLOBAL REAL *wvy, GLOBAL REAL *wvz)
 {
-    uint i = get_global_id(0);
+    uint i = SL_GID;
     if (i < n)
         k_mdbc(i, P, x, y, z, vx, vy, vz, rho, kind, gox, goy, goz, cbeg, cend, wvx, wvy, wvz);
 }
 
-__kernel void strain_rate(CONST sl_params *P, uint n,
+SL_KERNEL strain_rate(CONST sl_params *P, uint n,
                           GLOBAL const REAL *x, GLOBAL const REAL *y, GLOBAL const REAL *z,
                           GLOBAL const REAL *vx, GLOBAL const REAL *vy, GLOBAL const REAL *vz,
                           GLOBAL const REAL *wvx, GLOBAL const REAL *wvy, GLOBAL const REAL *wvz,
@@ -30,12 +30,12 @@ __kernel void strain_rate(CONST sl_params *P, uint n,
                           GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
                           GLOBAL REAL *mu, GLOBAL REAL *gdot)
 {
-    uint i = get_global_id(0);
+    uint i = SL_GID;
     if (i < n)
         k_strain_rate(i, P, x, y, z, vx, vy, vz, wvx, wvy, wvz, rho, kind, cbeg, cend, mu, gdot);
 }
 
-__kernel void fluid_forces(CONST sl_params *P, uint n,
+SL_KERNEL fluid_forces(CONST sl_params *P, uint n,
                            GLOBAL const REAL *x, GLOBAL const REAL *y, GLOBAL const REAL *z,
                            GLOBAL const REAL *vx, GLOBAL const REAL *vy, GLOBAL const REAL *vz,
                            GLOBAL const REAL *rho, GLOBAL const REAL *press,
@@ -46,7 +46,7 @@ __kernel void fluid_forces(CONST sl_params *P, uint n,
                            GLOBAL REAL *ax, GLOBAL REAL *ay, GLOBAL REAL *az,
                            GLOBAL REAL *drho, GLOBAL REAL *dtp)
 {
-    uint i = get_global_id(0);
+    uint i = SL_GID;
     if (i < n)
         k_fluid_forces(i, P, x, y, z, vx, vy, vz, rho, press, kind, cbeg, cend, mu, wvx, wvy,
                        wvz, ax, ay, az, drho, dtp);

@@ -75,7 +75,7 @@ static INLINE REAL sl_exp(REAL x)
  * Relative error below 4 ulp away from x = 1, absolute below 2 ulp near it. */
 static INLINE REAL sl_log(REAL x)
 {
-    if (!(x > R(0.0))) return x == R(0.0) ? -R(1.0) / R(0.0) : (x - x) / R(0.0);
+    if (!(x > R(0.0))) return x == R(0.0) ? -SL_INF : (x - x) / (x - x);
     if (x - x != R(0.0)) return x;                 /* +inf */
     int k = 0;
     REAL f = x;
@@ -101,7 +101,7 @@ static INLINE REAL sl_log(REAL x)
 static INLINE REAL sl_pow(REAL x, REAL y)
 {
     if (y == R(0.0)) return R(1.0);
-    if (x == R(0.0)) return y > R(0.0) ? R(0.0) : R(1.0) / R(0.0);
+    if (x == R(0.0)) return y > R(0.0) ? R(0.0) : SL_INF;
     return sl_exp(y * sl_log(x));
 }
 

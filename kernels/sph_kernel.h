@@ -13,7 +13,7 @@
 #define SL_SPH_KERNEL_H
 #include "params.h"
 
-#ifndef SL_OPENCL_C
+#if !defined(SL_OPENCL_C) && !defined(SL_CUDA_C)
 /* alpha_D for the host (double precision); kernels read it from the parameter block */
 static INLINE double sl_kernel_norm_host(int kind, int dim, double h)
 {

@@ -1,7 +1,7 @@
 /* main.c: the sluice command line.
  *   sluice run SCENE [options]     run a scene, writing snapshots to a run folder
  *   sluice check SCENE [--set k=v] validate a scene and print what a run would use
- *   sluice devices                 list OpenCL platforms and devices
+ *   sluice devices                 list OpenCL platforms and devices, and CUDA devices
  *   sluice analyze profile RUN     steady velocity profile of a run against the analytic one
  * Exit status: 0 success, 1 the run failed (health check, I/O), 2 bad command line or scene. */
 #include <math.h>
@@ -25,7 +25,7 @@ typedef struct cli {
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: sluice run SCENE [--backend c|opencl] [--platform N] [--device N]\n"
+            "usage: sluice run SCENE [--backend c|opencl|cuda] [--platform N] [--device N]\n"
             "                        [--out DIR] [--until T] [--max-steps N] [--force] [--quiet]\n"
             "                        [--set section.key=value ...]\n"
             "       sluice check SCENE [--backend ...] [--set section.key=value ...]\n"
@@ -66,8 +66,9 @@ static int parse_option(cli *c, int argc, char **argv, int *i)
         c->backend_given = 1;
         if (!strcmp(b, "c")) c->run.backend.kind = SL_BACKEND_C;
         else if (!strcmp(b, "opencl")) c->run.backend.kind = SL_BACKEND_OPENCL;
+        else if (!strcmp(b, "cuda")) c->run.backend.kind = SL_BACKEND_CUDA;
         else {
-            fprintf(stderr, "sluice: --backend: '%s' is not one of c, opencl\n", b);
+            fprintf(stderr, "sluice: --backend: '%s' is not one of c, opencl, cuda\n", b);
             return -1;
         }
     } else if (!strcmp(a, "--platform") || !strcmp(a, "--device") || !strcmp(a, "--until") ||
@@ -233,6 +234,23 @@ static int cmd_run(cli *c, int argc, char **argv)
     return rc;
 }
 
+/* OpenCL platforms and devices, then CUDA devices; exit 0 when at least one device exists */
+static int cmd_devices(void)
+{
+    int total = 0;
+#ifdef SLUICE_HAVE_OPENCL
+    total += sl_opencl_list_devices();
+#else
+    printf("OpenCL: built without OpenCL (SLUICE_OPENCL=OFF)\n");
+#endif
+#ifdef SLUICE_HAVE_CUDA
+    total += sl_cuda_list_devices();
+#else
+    printf("CUDA: built without CUDA (nvcc not found, or SLUICE_CUDA=OFF)\n");
+#endif
+    return total > 0 ? 0 : 1;
+}
+
 int main(int argc, char **argv)
 {
     cli c;
@@ -251,14 +269,7 @@ int main(int argc, char **argv)
     }
     if (!strcmp(c.command, "run")) return cmd_run(&c, argc, argv);
     if (!strcmp(c.command, "check")) return cmd_check(&c);
-    if (!strcmp(c.command, "devices")) {
-#ifdef SLUICE_HAVE_OPENCL
-        return sl_opencl_list_devices() > 0 ? 0 : 1;
-#else
-        printf("built without OpenCL (SLUICE_OPENCL=OFF)\n");
-        return 1;
-#endif
-    }
+    if (!strcmp(c.command, "devices")) return cmd_devices();
     fprintf(stderr, "sluice: unknown command '%s'\n", c.command);
     usage(stderr);
     return 2;

@@ -63,8 +63,8 @@ static const char *const N_PREC[] = {"float32", "float64", NULL};
 static const int V_PREC[] = {0, 1};
 static const char *const N_WALLS[] = {"dbc", "mdbc", NULL};
 static const int V_WALLS[] = {SL_WALL_DBC, SL_WALL_MDBC};
-static const char *const N_BACKEND[] = {"default", "c", "opencl", NULL};
-static const int V_BACKEND[] = {SL_BACKEND_DEFAULT, SL_BACKEND_C, SL_BACKEND_OPENCL};
+static const char *const N_BACKEND[] = {"default", "c", "opencl", "cuda", NULL};
+static const int V_BACKEND[] = {SL_BACKEND_DEFAULT, SL_BACKEND_C, SL_BACKEND_OPENCL, SL_BACKEND_CUDA};
 static const char *const N_REF[] = {"none", "newtonian", "power_law", "bingham",
                                     "herschel_bulkley", NULL};
 static const int V_REF[] = {SL_REF_NONE, SL_REF_NEWTONIAN, SL_REF_POWER_LAW, SL_REF_BINGHAM,

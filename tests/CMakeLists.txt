@@ -12,3 +12,15 @@ foreach(src ${SL_TEST_SOURCES})
   set_tests_properties(${name} PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77
                        ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endforeach()
+
+# the same comparisons against the CUDA backend: skipped (exit 77) without a CUDA device
+if(SL_WITH_CUDA)
+  add_test(NAME test_bitequal_cuda COMMAND test_bitequal cuda)
+  set_tests_properties(test_bitequal_cuda PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+endif()
+if(SL_WITH_CUDA)
+  add_test(NAME cuda_ptx_exact COMMAND ${CMAKE_COMMAND}
+           "-DPTX=$<TARGET_OBJECTS:sluice_cuda_ptx_f32>;$<TARGET_OBJECTS:sluice_cuda_ptx_f64>"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_ptx.cmake)
+endif()

@@ -1,17 +1,23 @@
-/* test_bitequal.c: the C backend and OpenCL (PoCL here) give byte-identical results.
+/* test_bitequal.c: the C backend and a device backend give byte-identical results.
+ *   test_bitequal [opencl|cuda]   (default opencl; PoCL in CI)
  * Every stage kernel on random valid input, in several model flavours (2D/3D, both kernels,
  * both viscosities, periodic axes, float32/float64, HBP rheology, mDBC walls); then 200 steps
- * of the shipped scenes (the 3D pipes included);
- * then two runs on the same backend. Skips (with the reason) when no OpenCL device exists. */
+ * of shipped scenes (a fixed set; every scene in cases/ for CUDA, or with
+ * SLUICE_BITEQUAL_ALL_SCENES=1); then two runs on the same backend.
+ * Without a device for the chosen backend: OpenCL skips each test with the reason, CUDA exits
+ * 77 (ctest: skipped) after printing why. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
 #include <stdint.h>
 #include <cmocka.h>
 #include "test_util.h"
+#include <dirent.h>
 #include "sluice/sim.h"
 
-static int have_cl;
+static int have_cl;                         /* a device for the candidate backend exists */
+static int candidate = SL_BACKEND_OPENCL;   /* the backend compared with C */
+static const char *cand_name = "OpenCL";
 
 typedef struct pair { sl_model m; sl_backend *b[2]; } pair;
 
@@ -36,8 +42,9 @@ static void make_pair(pair *p, const sl_model *m, uint64_t seed)
     sl_particles pt;
     p->m = *m;
     tu_random_particles(m, &pt, seed);
+    sl_backend_request req = {candidate, -1, -1};
     assert_int_equal(sl_backend_c_create(m, &p->b[0], err, sizeof(err)), 0);
-    if (sl_backend_opencl_create(m, -1, -1, &p->b[1], err, sizeof(err)) != 0) fail_msg("%s", err);
+    if (sl_backend_create(&req, m, &p->b[1], err, sizeof(err)) != 0) fail_msg("%s", err);
     for (int k = 0; k < 2; k++) assert_int_equal(p->b[k]->ops->upload(p->b[k], &pt, err, sizeof(err)), 0);
     sl_particles_free(&pt);
     /* the stage inputs that upload does not set */
@@ -68,8 +75,8 @@ static void assert_same_bytes(pair *p, const char *after)
             while (memcmp(a + i * rs, b + i * rs, rs) == 0) i++;
             double va = rs == 8 ? ((double *)a)[i] : ((float *)a)[i];
             double vb = rs == 8 ? ((double *)b)[i] : ((float *)b)[i];
-            fail_msg("after %s: field %s differs first at index %zu (C %.17g, OpenCL %.17g)", after,
-                     sl_field_name((sl_field)f), i, va, vb);
+            fail_msg("after %s: field %s differs first at index %zu (C %.17g, %s %.17g)", after,
+                     sl_field_name((sl_field)f), i, va, cand_name, vb);
         }
     }
     for (int u = 0; u < SL_U_COUNT; u++) {
@@ -172,7 +179,8 @@ static void check_flavour_with(const char *name, int dim, const int periodic[3],
         free(c[0][j]);
         free(c[1][j]);
     }
-    printf("# %s: every stage byte-identical on C and OpenCL (%zu particles, dt %.6g s)\n", name, n, dt[0]);
+    printf("# %s: every stage byte-identical on C and %s (%zu particles, dt %.6g s)\n", name,
+           cand_name, n, dt[0]);
     free_pair(&p);
 }
 
@@ -221,32 +229,28 @@ static void compare_scene(const char *scene, long steps)
     if (!have_cl) skip();
     sl_sim c, cl;
     run_steps(scene, SL_BACKEND_C, steps, &c);
-    run_steps(scene, SL_BACKEND_OPENCL, steps, &cl);
+    run_steps(scene, candidate, steps, &cl);
     assert_same_runs(&c, &cl, scene);
-    printf("# %s: %ld steps, %zu particles, t = %.6g s: C and OpenCL byte-identical\n", scene,
-           steps, c.model.n, c.t);
+    printf("# %s: %ld steps, %zu particles, t = %.6g s: C and %s byte-identical\n", scene,
+           steps, c.model.n, c.t, cand_name);
     sl_sim_destroy(&c);
     sl_sim_destroy(&cl);
 }
 
-static void test_run_dam_break_2d(void **s) { compare_scene("dam_break_2d.yaml", 200); }
-static void test_run_dam_break_3d(void **s) { compare_scene("dam_break_3d.yaml", 200); }
-static void test_run_poiseuille_2d(void **s) { compare_scene("poiseuille_2d.yaml", 200); }
-static void test_run_hydrostatic_2d(void **s) { compare_scene("hydrostatic_2d.yaml", 200); }
-static void test_run_channel_hb_2d(void **s) { compare_scene("channel_hb_2d.yaml", 200); }
-static void test_run_pipe_newtonian_3d(void **s) { compare_scene("pipe_newtonian_3d.yaml", 200); }
-static void test_run_pipe_cmc_3d(void **s) { compare_scene("pipe_cmc_3d.yaml", 200); }
+/* the scene file name is the test's prestate */
+static void test_run_scene(void **state) { compare_scene((const char *)*state, 200); }
 
 static void test_repeat_same_backend(void **state)
 {
-    for (int kind = SL_BACKEND_C; kind <= SL_BACKEND_OPENCL; kind++) {
-        if (kind == SL_BACKEND_OPENCL && !have_cl) {
-            printf("# OpenCL repeat skipped: no OpenCL device\n");
+    const int kinds[2] = {SL_BACKEND_C, candidate};
+    for (int k = 0; k < 2; k++) {
+        if (k == 1 && !have_cl) {
+            printf("# %s repeat skipped: no %s device\n", cand_name, cand_name);
             continue;
         }
         sl_sim a, b;
-        run_steps("dam_break_2d.yaml", kind, 200, &a);
-        run_steps("dam_break_2d.yaml", kind, 200, &b);
+        run_steps("dam_break_2d.yaml", kinds[k], 200, &a);
+        run_steps("dam_break_2d.yaml", kinds[k], 200, &b);
         assert_same_runs(&a, &b, "a repeated run");
         printf("# dam_break_2d on %s twice: byte-identical\n", a.b->name);
         sl_sim_destroy(&a);
@@ -254,11 +258,65 @@ static void test_repeat_same_backend(void **state)
     }
 }
 
-int main(void)
+static int by_name(const void *a, const void *b)
 {
-    have_cl = tu_have_opencl();
-    if (!have_cl) printf("# SKIP: the C-vs-OpenCL comparisons need an OpenCL device; none found\n");
-    const struct CMUnitTest tests[] = {
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+/* every .yaml file of cases/, sorted; returns the count (names are malloc'ed) */
+static int list_scenes(char **names, int max)
+{
+    char dir[1024];
+    snprintf(dir, sizeof(dir), "%s/cases", SL_TEST_SOURCE_DIR);
+    DIR *d = opendir(dir);
+    int n = 0;
+    struct dirent *e;
+    while (d && (e = readdir(d)) && n < max) {
+        size_t len = strlen(e->d_name);
+        if (len > 5 && !strcmp(e->d_name + len - 5, ".yaml")) names[n++] = strdup(e->d_name);
+    }
+    if (d) closedir(d);
+    qsort(names, (size_t)n, sizeof(*names), by_name);
+    return n;
+}
+
+static int pick_candidate(int argc, char **argv)
+{
+    if (argc < 2 || !strcmp(argv[1], "opencl")) {
+        have_cl = tu_have_opencl();
+        if (!have_cl) printf("# SKIP: the C-vs-OpenCL comparisons need an OpenCL device; none found\n");
+        return 0;
+    }
+    if (!strcmp(argv[1], "cuda")) {
+        candidate = SL_BACKEND_CUDA;
+        cand_name = "CUDA";
+#ifdef SLUICE_HAVE_CUDA
+        char why[256];
+        if (sl_cuda_device_count(why, sizeof(why)) == 0) {
+            printf("# SKIP: the C-vs-CUDA comparisons need a CUDA device; none here (%s)\n", why);
+            return 77;
+        }
+        have_cl = 1;
+        return 0;
+#else
+        printf("# SKIP: this build has no CUDA backend (nvcc not found at configure time)\n");
+        return 77;
+#endif
+    }
+    fprintf(stderr, "usage: test_bitequal [opencl|cuda]\n");
+    return 2;
+}
+
+#define SL_MAX_TESTS 96
+static const char *const ci_scenes[] = {"dam_break_2d.yaml", "poiseuille_2d.yaml",
+    "hydrostatic_2d.yaml", "dam_break_3d.yaml", "channel_hb_2d.yaml", "pipe_newtonian_3d.yaml",
+    "pipe_cmc_3d.yaml"};
+
+int main(int argc, char **argv)
+{
+    int rc = pick_candidate(argc, argv);
+    if (rc) return rc;
+    struct CMUnitTest tests[SL_MAX_TESTS] = {
         cmocka_unit_test(test_2d_wendland_artificial_f32),
         cmocka_unit_test(test_2d_cubic_laminar_periodic_f32),
         cmocka_unit_test(test_3d_cubic_laminar_periodic_f32),
@@ -270,14 +328,24 @@ int main(void)
         cmocka_unit_test(test_2d_hbp_mdbc_f64),
         cmocka_unit_test(test_3d_hbp_mdbc_f32),
         cmocka_unit_test(test_3d_mdbc_artificial_f64),
-        cmocka_unit_test(test_run_dam_break_2d),
-        cmocka_unit_test(test_run_poiseuille_2d),
-        cmocka_unit_test(test_run_hydrostatic_2d),
-        cmocka_unit_test(test_run_dam_break_3d),
-        cmocka_unit_test(test_run_channel_hb_2d),
-        cmocka_unit_test(test_run_pipe_newtonian_3d),
-        cmocka_unit_test(test_run_pipe_cmc_3d),
-        cmocka_unit_test(test_repeat_same_backend),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    int nt = 11;
+    char *scenes[64];
+    const char *all = getenv("SLUICE_BITEQUAL_ALL_SCENES");
+    int nscenes;
+    if (candidate == SL_BACKEND_CUDA || (all && strcmp(all, "0"))) {
+        nscenes = list_scenes(scenes, 64);
+    } else {
+        nscenes = (int)(sizeof(ci_scenes) / sizeof(ci_scenes[0]));
+        for (int k = 0; k < nscenes; k++) scenes[k] = strdup(ci_scenes[k]);
+    }
+    for (int k = 0; k < nscenes && nt < SL_MAX_TESTS - 1; k++)
+        tests[nt++] = (struct CMUnitTest)cmocka_unit_test_prestate(test_run_scene, scenes[k]);
+    for (int k = 0; k < nt; k++)
+        if (tests[k].test_func == test_run_scene) tests[k].name = (const char *)tests[k].initial_state;
+    tests[nt++] = (struct CMUnitTest)cmocka_unit_test(test_repeat_same_backend);
+    rc = _cmocka_run_group_tests(candidate == SL_BACKEND_CUDA ? "bitequal_cuda" : "bitequal_opencl",
+                                 tests, (size_t)nt, NULL, NULL);
+    for (int k = 0; k < nscenes; k++) free(scenes[k]);
+    return rc;
 }

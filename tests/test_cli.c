@@ -24,6 +24,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "sluice/backend.h"
 #include "sluice/output.h"
 #include "sluice/particles.h"
 
@@ -851,6 +852,45 @@ static int clinfo_platforms(void)
     return found;
 }
 
+/* --backend cuda: runs where a CUDA device exists; elsewhere a clear error that touches nothing */
+static void test_cuda_backend(void **state)
+{
+    (void)state;
+    char scene[700], kept[600];
+    src_path(scene, sizeof scene, "tests/scenes/minimal.yaml");
+    fresh_path(kept, sizeof kept, "cuda_kept");
+    result d = sluice("devices", NULL);
+#ifdef SLUICE_HAVE_CUDA
+    char why[256];
+    int have = sl_cuda_device_count(why, sizeof why);
+    expect_contains("devices", d.out, "CUDA (runtime ");
+    if (have > 0) {
+        expect_contains("devices", d.out, "  device 0: ");
+        result r = sluice("run", scene, "--backend", "cuda", "--quiet", "--out", kept, NULL);
+        expect_status("--backend cuda with a device", &r, 0);
+        result_free(&r);
+    } else {
+        expect_contains("devices", d.out, "no device (");
+        make_kept_dir(kept);
+        result r = sluice("run", scene, "--backend", "cuda", "--force", "--out", kept, NULL);
+        expect_status("--backend cuda without a device", &r, 2);
+        expect_contains("--backend cuda without a device", r.err, "CUDA: no device (");
+        expect_contains("--backend cuda without a device", r.err, "--backend opencl or c");
+        expect_kept_dir_untouched("--backend cuda without a device", kept);
+        result_free(&r);
+    }
+#else
+    expect_contains("devices", d.out, "built without CUDA");
+    make_kept_dir(kept);
+    result r = sluice("run", scene, "--backend", "cuda", "--force", "--out", kept, NULL);
+    expect_status("--backend cuda in a build without CUDA", &r, 2);
+    expect_contains("--backend cuda in a build without CUDA", r.err, "built without CUDA");
+    expect_kept_dir_untouched("--backend cuda in a build without CUDA", kept);
+    result_free(&r);
+#endif
+    result_free(&d);
+}
+
 static void test_devices(void **state)
 {
     (void)state;
@@ -911,6 +951,7 @@ int main(void)
         cmocka_unit_test(test_help_and_version),
         cmocka_unit_test(test_cli_errors),
         cmocka_unit_test(test_devices),
+        cmocka_unit_test(test_cuda_backend),
         cmocka_unit_test(test_opencl_build_error),
     };
     return cmocka_run_group_tests(tests, group_setup, group_teardown);

@@ -286,7 +286,8 @@ static void test_override_errors(void **state)
     /* an overridden value is validated like one in the file (reported at line 0) */
     expect_error(f, (const char *[]){"numerics.dp=-1"}, 1,
                  (const char *[]){"dam_break_2d.yaml:0: numerics.dp: ", "must be > 0", NULL});
-    expect_error(f, (const char *[]){"backend.type=cuda"}, 1, (const char *[]){":0: backend.type: ", NULL});
+    expect_error(f, (const char *[]){"backend.type=hip"}, 1,
+                 (const char *[]){":0: backend.type: ", "cuda", NULL});
     expect_error(f, (const char *[]){"forces.gravity=[0]"}, 1,
                  (const char *[]){":0: forces.gravity: ", "list of 2", NULL});
     expect_error(f, (const char *[]){"numerics.dp=nan"}, 1, (const char *[]){":0: numerics.dp: ", "finite", NULL});

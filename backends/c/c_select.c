@@ -98,6 +98,15 @@ int sl_backend_create(const sl_backend_request *req, const sl_model *m, sl_backe
                       char *err, size_t errlen)
 {
     if (req->kind == SL_BACKEND_C) return sl_backend_c_create(m, out, err, errlen);
+    if (req->kind == SL_BACKEND_CUDA) {
+#ifdef SLUICE_HAVE_CUDA
+        return sl_backend_cuda_create(m, req->device, out, err, errlen);
+#else
+        snprintf(err, errlen, "this sluice was built without CUDA (nvcc was not found, or "
+                 "SLUICE_CUDA=OFF)");
+        return -1;
+#endif
+    }
 #ifdef SLUICE_HAVE_OPENCL
     return sl_backend_opencl_create(m, req->platform, req->device, out, err, errlen);
 #else

@@ -11,6 +11,7 @@
 #include <CL/cl.h>
 #include "sluice/backend.h"
 #include "params.h"
+#include "staging.h"
 
 #define SL_CHUNK 256u
 
@@ -237,20 +238,6 @@ static int write_buf(clstate *s, cl_mem m, size_t bytes, const void *src, const 
     return 0;
 }
 
-static void to_real(void *dst, const double *src, size_t n, size_t rs)
-{
-    for (size_t i = 0; i < n; i++) {
-        if (rs == 8) ((double *)dst)[i] = src[i];
-        else ((float *)dst)[i] = (float)src[i];
-    }
-}
-
-static void from_real(double *dst, const void *src, size_t n, size_t rs)
-{
-    for (size_t i = 0; i < n; i++)
-        dst[i] = rs == 8 ? ((const double *)src)[i] : (double)((const float *)src)[i];
-}
-
 static int cl_upload(sl_backend *b, const sl_particles *pt, char *err, size_t errlen)
 {
     clstate *s = S(b);
@@ -265,12 +252,12 @@ static int cl_upload(sl_backend *b, const sl_particles *pt, char *err, size_t er
         snprintf(err, errlen, "OpenCL backend: upload: out of host memory");
         return -1;
     }
-    const double *src[SL_F_SORTED_COUNT] = {pt->x, pt->y, pt->z, pt->vx, pt->vy, pt->vz, pt->rho,
-                                            NULL, NULL, NULL, NULL, pt->gox, pt->goy, pt->goz};
+    const double *src[SL_F_SORTED_COUNT];
+    sl_stage_upload_sources(pt, src);
     int rc = 0;
     for (int f = 0; f < SL_F_SORTED_COUNT && rc == 0; f++) {
         if (!s->f[f] || !src[f]) continue;
-        to_real(tmp, src[f], s->n, s->rs);
+        sl_stage_to_real(tmp, src[f], s->n, s->rs);
         rc = write_buf(s, s->f[f], s->n * s->rs, tmp, sl_field_name((sl_field)f), err, errlen);
     }
     for (size_t i = 0; i < s->n; i++) kind[i] = (uint32_t)pt->kind[i];
@@ -292,17 +279,16 @@ static int cl_download(sl_backend *b, sl_particles *pt, char *err, size_t errlen
     uint32_t *kind = malloc(s->n * 4 + 4);
     int rc = (!tmp || !kind) ? -1 : 0;
     if (rc) snprintf(err, errlen, "OpenCL backend: download: out of host memory");
-    double *dst[11] = {pt->x, pt->y, pt->z, pt->vx, pt->vy, pt->vz, pt->rho, pt->p,
-                       pt->gox, pt->goy, pt->goz};
-    const sl_field from[11] = {SL_F_X, SL_F_Y, SL_F_Z, SL_F_VX, SL_F_VY, SL_F_VZ, SL_F_RHO, SL_F_P,
-                               SL_F_GOX, SL_F_GOY, SL_F_GOZ};
-    for (int k = 0; k < 11 && rc == 0; k++) {
+    double *dst[SL_STAGE_OUT_COUNT];
+    sl_field from[SL_STAGE_OUT_COUNT];
+    sl_stage_download_targets(pt, dst, from);
+    for (int k = 0; k < SL_STAGE_OUT_COUNT && rc == 0; k++) {
         if (!s->f[from[k]]) {
             memset(dst[k], 0, s->n * sizeof(double));
             continue;
         }
         rc = read_buf(s, s->f[from[k]], s->n * s->rs, tmp, sl_field_name(from[k]), err, errlen);
-        if (rc == 0) from_real(dst[k], tmp, s->n, s->rs);
+        if (rc == 0) sl_stage_from_real(dst[k], tmp, s->n, s->rs);
     }
     if (rc == 0) rc = read_buf(s, s->u[SL_U_ID], s->n * 4, pt->id, "id", err, errlen);
     if (rc == 0) rc = read_buf(s, s->u[SL_U_KIND], s->n * 4, kind, "kind", err, errlen);
@@ -432,7 +418,7 @@ static int cl_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
     void *raw = calloc(nch, s->rs);
     int rc = (!v || !raw) ? -1 : read_buf(s, s->chunk_real, nch * s->rs, raw, "min_chunk", err, errlen);
     if (rc == 0) {
-        from_real(v, raw, nch, s->rs);
+        sl_stage_from_real(v, raw, nch, s->rs);
         *dt = sl_combine_min(v, nch);
     }
     free(v);
@@ -492,17 +478,8 @@ static int cl_health(sl_backend *b, sl_health *h, char *err, size_t errlen)
     if (rc == 0) rc = read_buf(s, s->chunk_code, nch * 4, code, "health_chunk", err, errlen);
     if (rc == 0) rc = read_buf(s, s->chunk_real, nch * s->rs, raw, "health_chunk", err, errlen);
     if (rc == 0) {
-        from_real(dev, raw, nch, s->rs);
-        h->first_bad = -1;
-        h->code = SL_HEALTH_OK;
-        h->max_rho_dev = 0.0;
-        for (cl_uint c = 0; c < nch; c++) {
-            if (h->first_bad < 0 && first[c] >= 0) {
-                h->first_bad = first[c];
-                h->code = code[c];
-            }
-            if (dev[c] > h->max_rho_dev) h->max_rho_dev = dev[c];
-        }
+        sl_stage_from_real(dev, raw, nch, s->rs);
+        sl_stage_health(h, first, code, dev, nch);
     }
     free(first); free(code); free(raw); free(dev);
     return rc;

@@ -1,4 +1,4 @@
-/* backend.h: what the time loop asks of a backend (C loops or OpenCL), one call per stage.
+/* backend.h: what the time loop asks of a backend (C loops, OpenCL or CUDA), one call per stage.
  * A backend owns the particle buffers in working precision (structure of arrays), runs the
  * kernel bodies of kernels/ on them and knows nothing about which physics they contain.
  * Promise: for the same model and input, every backend produces the same bytes. */
@@ -62,7 +62,7 @@ typedef struct sl_backend_ops {
 
 struct sl_backend {
     const sl_backend_ops *ops;
-    char name[32];            /* "c" or "opencl" */
+    char name[32];            /* "c", "opencl" or "cuda" */
     char device[256];         /* device description for logs */
     sl_model model;
     size_t real_size;         /* 4 or 8 */
@@ -74,14 +74,20 @@ typedef struct sl_backend_request {
     int platform, device;     /* -1: first available */
 } sl_backend_request;
 
-/* the C backend always exists; OpenCL when built with it */
+/* the C backend always exists; OpenCL and CUDA when built with them */
 int sl_backend_create(const sl_backend_request *req, const sl_model *m, sl_backend **out,
                       char *err, size_t errlen);
 int sl_backend_c_create(const sl_model *m, sl_backend **out, char *err, size_t errlen);
 int sl_backend_opencl_create(const sl_model *m, int platform, int device, sl_backend **out,
                              char *err, size_t errlen);
+int sl_backend_cuda_create(const sl_model *m, int device, sl_backend **out, char *err,
+                           size_t errlen);
 /* prints OpenCL platforms and devices; returns the number of devices */
 int sl_opencl_list_devices(void);
+/* prints the CUDA devices (or why there is none); returns their number */
+int sl_cuda_list_devices(void);
+/* number of CUDA devices; when 0, why says why (no driver, no device) */
+int sl_cuda_device_count(char *why, size_t whylen);
 int sl_field_present(const sl_model *m, sl_field f);
 int sl_openmp_threads(void);
 /* the host side of every min reduction over chunk results: NaN-sticky, in chunk order */

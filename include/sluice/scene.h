@@ -13,7 +13,7 @@ typedef enum {
     SL_PIECE_BOX = 0, SL_PIECE_FLUID_BLOCK = 1, SL_PIECE_CHANNEL = 2, SL_PIECE_PIPE = 3
 } sl_piece_kind;
 typedef enum { SL_INTEG_SYMPLECTIC = 0, SL_INTEG_VERLET = 1 } sl_integrator;
-typedef enum { SL_BACKEND_DEFAULT = 0, SL_BACKEND_C = 1, SL_BACKEND_OPENCL = 2 } sl_backend_kind;
+typedef enum { SL_BACKEND_DEFAULT = 0, SL_BACKEND_C = 1, SL_BACKEND_OPENCL = 2, SL_BACKEND_CUDA = 3 } sl_backend_kind;
 typedef enum { SL_WALL_DBC = 0, SL_WALL_MDBC = 1 } sl_wall_model;
 /* analytic steady profile an analysis compares against (analysis.reference) */
 typedef enum {

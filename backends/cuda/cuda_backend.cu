@@ -1,0 +1,584 @@
+/* cuda_backend.cu: the CUDA backend. The entry points are the kernels/ .cl files themselves, compiled by
+ * nvcc through kernels/portable.h (SL_KERNEL, SL_GID): no physics is written here. This file
+ * owns one device buffer per field, launches the stage kernels on one stream, sorts with CUB's
+ * radix sort (the (cell, id) keys are unique, so any correct sort gives the one canonical order
+ * of the other backends) and checks every CUDA call and launch, naming the kernel.
+ * Compiled twice, with REAL = float (suffix _f32) and REAL = double (suffix _f64); nvcc runs with
+ * --fmad=false, -prec-div=true, -prec-sqrt=true and -ftz=false (backends/cuda/CMakeLists.txt). */
+#include <stdint.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cuda_runtime.h>
+#include <cub/device/device_radix_sort.cuh>
+extern "C" {
+#include "sluice/backend.h"
+#include "staging.h"
+}
+#include "cuda_check.h"
+#include "cells.cl"
+#include "fluid.cl"
+#include "integrate.cl"
+#include "reduce.cl"
+
+#define SL_CAT2(a, b) a##_##b
+#define SL_CAT(a, b) SL_CAT2(a, b)
+#define SL_CNAME(name) SL_CAT(name, SL_CNAME_SUFFIX)
+
+#define SL_CHUNK 256u
+
+enum { K_CELL_KEYS, K_GATHER_REAL, K_GATHER_U32, K_CELL_CLEAR, K_CELL_BOUNDS, K_COUNT_NB, K_EOS,
+       K_MDBC, K_STRAIN_RATE, K_FORCES, K_PREDICT, K_CORRECT, K_VERLET, K_MIN_CHUNK, K_HEALTH,
+       K_COUNT };
+static const char *const kernel_names[K_COUNT] = {
+    "cell_keys", "gather_real", "gather_u32", "cell_clear", "cell_bounds", "count_neighbours",
+    "eos", "mdbc", "strain_rate", "fluid_forces", "sym_predict", "sym_correct", "verlet",
+    "min_chunk", "health_chunk"};
+
+typedef struct custate {
+    int device;
+    cudaStream_t stream;
+    size_t n, ncells, nchunks;
+    int block[K_COUNT];       /* threads per block, from the occupancy query of each kernel */
+    int sync_each;            /* SLUICE_CUDA_SYNC=1: wait after every launch (exact fault site) */
+    const char *last;         /* the kernel launched last, named by errors found at a sync */
+    sl_params *params;
+    REAL *f[SL_F_COUNT], *backup[SL_F_SORTED_COUNT];
+    sl_u32 *u[SL_U_COUNT], *ubackup[SL_U_COUNT];
+    sl_u64 *key, *key_sorted;
+    sl_u32 *perm, *perm_sorted, *cbeg, *cend, *utmp;
+    REAL *tmp, *chunk_real;
+    sl_i32 *chunk_first, *chunk_code;
+    sl_u32 *nb_count, *nb_sum, *nb_sq;
+    void *sort_temp;
+    size_t sort_temp_bytes;
+    int sort_end_bit;         /* keys are (cell << 32 | id): 32 + bits of the cell count */
+} custate;
+
+static custate *S(sl_backend *b) { return (custate *)b->impl; }
+
+template <typename K> static int pick_block(K kernel)
+{
+    int grid = 0, block = 0;
+    if (cudaOccupancyMaxPotentialBlockSize(&grid, &block, kernel, 0, 256) != cudaSuccess ||
+        block <= 0)
+        block = 128;
+    return block;
+}
+
+static void pick_blocks(custate *s)
+{
+    s->block[K_CELL_KEYS] = pick_block(cell_keys);
+    s->block[K_GATHER_REAL] = pick_block(gather_real);
+    s->block[K_GATHER_U32] = pick_block(gather_u32);
+    s->block[K_CELL_CLEAR] = pick_block(cell_clear);
+    s->block[K_CELL_BOUNDS] = pick_block(cell_bounds);
+    s->block[K_COUNT_NB] = pick_block(count_neighbours);
+    s->block[K_EOS] = pick_block(eos);
+    s->block[K_MDBC] = pick_block(mdbc);
+    s->block[K_STRAIN_RATE] = pick_block(strain_rate);
+    s->block[K_FORCES] = pick_block(fluid_forces);
+    s->block[K_PREDICT] = pick_block(sym_predict);
+    s->block[K_CORRECT] = pick_block(sym_correct);
+    s->block[K_VERLET] = pick_block(verlet);
+    s->block[K_MIN_CHUNK] = pick_block(min_chunk);
+    s->block[K_HEALTH] = pick_block(health_chunk);
+}
+
+static int after_launch(custate *s, int kid, char *err, size_t errlen)
+{
+    s->last = kernel_names[kid];
+    SL_CU(cudaGetLastError(), kernel_names[kid]);
+    if (s->sync_each) SL_CU(cudaStreamSynchronize(s->stream), kernel_names[kid]);
+    return 0;
+}
+
+/* one work-item per index below count, as the OpenCL NDRange */
+#define SL_LAUNCH(s, kid, kernel, count, ...)                                                \
+    do {                                                                                   \
+        unsigned c_ = (unsigned)(count);                                                   \
+        if (c_ == 0) break;                                                                \
+        int b_ = (s)->block[kid];                                                          \
+        kernel<<<(c_ + (unsigned)b_ - 1) / (unsigned)b_, b_, 0, (s)->stream>>>(__VA_ARGS__); \
+        if (after_launch((s), (kid), err, errlen)) return -1;                              \
+    } while (0)
+
+/* errors of earlier asynchronous work surface at the next synchronising call */
+static const char *since(custate *s)
+{
+    static char what[96];
+    snprintf(what, sizeof(what), "the stream (last kernel launched: %s)", s->last ? s->last : "none");
+    return what;
+}
+
+static int to_host(custate *s, void *dst, const void *src, size_t bytes, char *err, size_t errlen)
+{
+    SL_CU(cudaMemcpyAsync(dst, src, bytes, cudaMemcpyDeviceToHost, s->stream), since(s));
+    SL_CU(cudaStreamSynchronize(s->stream), since(s));
+    return 0;
+}
+
+static int to_device(custate *s, void *dst, const void *src, size_t bytes, char *err,
+                     size_t errlen)
+{
+    SL_CU(cudaMemcpyAsync(dst, src, bytes, cudaMemcpyHostToDevice, s->stream), since(s));
+    SL_CU(cudaStreamSynchronize(s->stream), since(s));
+    return 0;
+}
+
+static int cu_upload(sl_backend *b, const sl_particles *pt, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    if (pt->n != s->n) {
+        snprintf(err, errlen, "CUDA backend: upload: particle count differs from the model");
+        return -1;
+    }
+    REAL *tmp = (REAL *)malloc(s->n * sizeof(REAL) + 8);
+    sl_u32 *kind = (sl_u32 *)malloc(s->n * 4 + 4);
+    int rc = (!tmp || !kind) ? -1 : 0;
+    if (rc) snprintf(err, errlen, "CUDA backend: upload: out of host memory");
+    const double *src[SL_F_SORTED_COUNT];
+    sl_stage_upload_sources(pt, src);
+    for (int f = 0; f < SL_F_SORTED_COUNT && rc == 0; f++) {
+        if (!s->f[f] || !src[f]) continue;
+        sl_stage_to_real(tmp, src[f], s->n, sizeof(REAL));
+        rc = to_device(s, s->f[f], tmp, s->n * sizeof(REAL), err, errlen);
+    }
+    if (rc == 0) {
+        for (size_t i = 0; i < s->n; i++) kind[i] = (sl_u32)pt->kind[i];
+        rc = to_device(s, s->u[SL_U_ID], pt->id, s->n * 4, err, errlen);
+    }
+    if (rc == 0) rc = to_device(s, s->u[SL_U_KIND], kind, s->n * 4, err, errlen);
+    free(tmp);
+    free(kind);
+    return rc;
+}
+
+static int cu_download(sl_backend *b, sl_particles *pt, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    if (sl_particles_resize(pt, s->n) != 0) {
+        snprintf(err, errlen, "CUDA backend: download: out of host memory");
+        return -1;
+    }
+    REAL *tmp = (REAL *)malloc(s->n * sizeof(REAL) + 8);
+    sl_u32 *kind = (sl_u32 *)malloc(s->n * 4 + 4);
+    int rc = (!tmp || !kind) ? -1 : 0;
+    if (rc) snprintf(err, errlen, "CUDA backend: download: out of host memory");
+    double *dst[SL_STAGE_OUT_COUNT];
+    sl_field from[SL_STAGE_OUT_COUNT];
+    sl_stage_download_targets(pt, dst, from);
+    for (int k = 0; k < SL_STAGE_OUT_COUNT && rc == 0; k++) {
+        if (!s->f[from[k]]) {
+            memset(dst[k], 0, s->n * sizeof(double));
+            continue;
+        }
+        rc = to_host(s, tmp, s->f[from[k]], s->n * sizeof(REAL), err, errlen);
+        if (rc == 0) sl_stage_from_real(dst[k], tmp, s->n, sizeof(REAL));
+    }
+    if (rc == 0) rc = to_host(s, pt->id, s->u[SL_U_ID], s->n * 4, err, errlen);
+    if (rc == 0) rc = to_host(s, kind, s->u[SL_U_KIND], s->n * 4, err, errlen);
+    if (rc == 0)
+        for (size_t i = 0; i < s->n; i++) pt->kind[i] = (int32_t)kind[i];
+    free(tmp);
+    free(kind);
+    return rc;
+}
+
+static int cu_read_field(sl_backend *b, sl_field f, void *dst, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    if (!s->f[f]) {
+        snprintf(err, errlen, "CUDA backend: field %s not allocated", sl_field_name(f));
+        return -1;
+    }
+    return to_host(s, dst, s->f[f], s->n * sizeof(REAL), err, errlen);
+}
+
+static int cu_write_field(sl_backend *b, sl_field f, const void *src, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    if (!s->f[f]) {
+        snprintf(err, errlen, "CUDA backend: field %s not allocated", sl_field_name(f));
+        return -1;
+    }
+    return to_device(s, s->f[f], src, s->n * sizeof(REAL), err, errlen);
+}
+
+static int cu_read_ufield(sl_backend *b, sl_ufield f, uint32_t *dst, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    return to_host(s, dst, s->u[f], s->n * 4, err, errlen);
+}
+
+template <typename T> static void swap_ptr(T **a, T **b)
+{
+    T *t = *a;
+    *a = *b;
+    *b = t;
+}
+
+static int cu_sort(sl_backend *b, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    uint n = (uint)s->n, nc = (uint)s->ncells;
+    REAL **f = s->f;
+    SL_LAUNCH(s, K_CELL_KEYS, cell_keys, n, s->params, n, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
+              s->u[SL_U_ID], s->key, s->perm);
+    size_t bytes = s->sort_temp_bytes;
+    SL_CU(cub::DeviceRadixSort::SortPairs(s->sort_temp, bytes, s->key, s->key_sorted, s->perm,
+                                          s->perm_sorted, (int)n, 0, s->sort_end_bit, s->stream),
+          "the cell sort");
+    s->last = "cub::DeviceRadixSort::SortPairs";
+    for (int a = 0; a < SL_F_SORTED_COUNT; a++) {
+        if (!f[a]) continue;
+        SL_LAUNCH(s, K_GATHER_REAL, gather_real, n, n, s->perm_sorted, f[a], s->tmp);
+        swap_ptr(&f[a], &s->tmp);
+    }
+    for (int a = 0; a < SL_U_COUNT; a++) {
+        SL_LAUNCH(s, K_GATHER_U32, gather_u32, n, n, s->perm_sorted, s->u[a], s->utmp);
+        swap_ptr(&s->u[a], &s->utmp);
+    }
+    SL_LAUNCH(s, K_CELL_CLEAR, cell_clear, nc, nc, s->cbeg, s->cend);
+    SL_LAUNCH(s, K_CELL_BOUNDS, cell_bounds, n, n, s->key_sorted, s->cbeg, s->cend);
+    return 0;
+}
+
+static int cu_eos(sl_backend *b, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    uint n = (uint)s->n;
+    SL_LAUNCH(s, K_EOS, eos, n, s->params, n, s->f[SL_F_RHO], s->f[SL_F_P]);
+    return 0;
+}
+
+/* absent fields are NULL; the kernels do not touch them (their module is switched off) */
+static int cu_walls(sl_backend *b, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    if (b->model.walls != SL_WALLS_MDBC) return 0;
+    uint n = (uint)s->n;
+    REAL **f = s->f;
+    SL_LAUNCH(s, K_MDBC, mdbc, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX],
+              f[SL_F_VY], f[SL_F_VZ], f[SL_F_RHO], s->u[SL_U_KIND], f[SL_F_GOX], f[SL_F_GOY],
+              f[SL_F_GOZ], s->cbeg, s->cend, f[SL_F_WVX], f[SL_F_WVY], f[SL_F_WVZ]);
+    return 0;
+}
+
+static int cu_rheology(sl_backend *b, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    if (!b->model.rheology) return 0;
+    uint n = (uint)s->n;
+    REAL **f = s->f;
+    SL_LAUNCH(s, K_STRAIN_RATE, strain_rate, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
+              f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ], f[SL_F_WVX], f[SL_F_WVY], f[SL_F_WVZ],
+              f[SL_F_RHO], s->u[SL_U_KIND], s->cbeg, s->cend, f[SL_F_MU], f[SL_F_GDOT]);
+    return 0;
+}
+
+static int cu_forces(sl_backend *b, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    uint n = (uint)s->n;
+    REAL **f = s->f;
+    SL_LAUNCH(s, K_FORCES, fluid_forces, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
+              f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ], f[SL_F_RHO], f[SL_F_P], s->u[SL_U_KIND],
+              s->cbeg, s->cend, f[SL_F_MU], f[SL_F_WVX], f[SL_F_WVY], f[SL_F_WVZ], f[SL_F_AX],
+              f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_DTP]);
+    return 0;
+}
+
+static int cu_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    uint n = (uint)s->n, nch = (uint)s->nchunks;
+    SL_LAUNCH(s, K_MIN_CHUNK, min_chunk, nch, nch, n, SL_CHUNK, s->f[SL_F_DTP], s->chunk_real);
+    REAL *raw = (REAL *)malloc(nch * sizeof(REAL) + 8);
+    double *v = (double *)malloc(nch * sizeof(double) + 8);
+    int rc = (!raw || !v) ? -1 : to_host(s, raw, s->chunk_real, nch * sizeof(REAL), err, errlen);
+    if (!raw || !v) snprintf(err, errlen, "CUDA backend: min_dtp: out of host memory");
+    if (rc == 0) {
+        sl_stage_from_real(v, raw, nch, sizeof(REAL));
+        *dt = sl_combine_min(v, nch);
+    }
+    free(raw);
+    free(v);
+    return rc;
+}
+
+/* the arguments every integration entry point takes after dt (kernels/integrate.cl order) */
+#define SL_INTEGRATION_FIELDS(s, f)                                                             \
+    (s)->u[SL_U_KIND], f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ],     \
+        f[SL_F_RHO], f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_VX0], f[SL_F_VY0], \
+        f[SL_F_VZ0], f[SL_F_RHO0]
+
+static int cu_sym_predict(sl_backend *b, double dt, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    uint n = (uint)s->n;
+    REAL **f = s->f;
+    SL_LAUNCH(s, K_PREDICT, sym_predict, n, s->params, n, (REAL)dt, SL_INTEGRATION_FIELDS(s, f));
+    return 0;
+}
+
+static int cu_sym_correct(sl_backend *b, double dt, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    uint n = (uint)s->n;
+    REAL **f = s->f;
+    SL_LAUNCH(s, K_CORRECT, sym_correct, n, s->params, n, (REAL)dt, SL_INTEGRATION_FIELDS(s, f));
+    return 0;
+}
+
+static int cu_verlet(sl_backend *b, double dt, int euler, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    uint n = (uint)s->n;
+    REAL **f = s->f;
+    SL_LAUNCH(s, K_VERLET, verlet, n, s->params, n, (REAL)dt, euler, SL_INTEGRATION_FIELDS(s, f));
+    return 0;
+}
+
+static int cu_health(sl_backend *b, sl_health *h, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    uint n = (uint)s->n, nch = (uint)s->nchunks;
+    REAL **f = s->f;
+    SL_LAUNCH(s, K_HEALTH, health_chunk, nch, s->params, nch, n, SL_CHUNK, s->u[SL_U_KIND],
+              f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ], f[SL_F_RHO],
+              s->chunk_first, s->chunk_code, s->chunk_real);
+    int32_t *first = (int32_t *)malloc(nch * 4 + 4), *code = (int32_t *)malloc(nch * 4 + 4);
+    REAL *raw = (REAL *)malloc(nch * sizeof(REAL) + 8);
+    double *dev = (double *)malloc(nch * sizeof(double) + 8);
+    int rc = (!first || !code || !raw || !dev) ? -1 : 0;
+    if (rc) snprintf(err, errlen, "CUDA backend: health: out of host memory");
+    if (rc == 0) rc = to_host(s, first, s->chunk_first, nch * 4, err, errlen);
+    if (rc == 0) rc = to_host(s, code, s->chunk_code, nch * 4, err, errlen);
+    if (rc == 0) rc = to_host(s, raw, s->chunk_real, nch * sizeof(REAL), err, errlen);
+    if (rc == 0) {
+        sl_stage_from_real(dev, raw, nch, sizeof(REAL));
+        sl_stage_health(h, first, code, dev, nch);
+    }
+    free(first);
+    free(code);
+    free(raw);
+    free(dev);
+    return rc;
+}
+
+static int copy_state(custate *s, int to_backup, char *err, size_t errlen)
+{
+    for (int a = 0; a < SL_F_SORTED_COUNT + SL_U_COUNT; a++) {
+        int real = a < SL_F_SORTED_COUNT;
+        void *live = real ? (void *)s->f[a] : (void *)s->u[a - SL_F_SORTED_COUNT];
+        void *bak = real ? (void *)s->backup[a] : (void *)s->ubackup[a - SL_F_SORTED_COUNT];
+        if (!live) continue;
+        size_t bytes = s->n * (real ? sizeof(REAL) : 4);
+        SL_CU(cudaMemcpyAsync(to_backup ? bak : live, to_backup ? live : bak, bytes,
+                              cudaMemcpyDeviceToDevice, s->stream), "the state backup");
+    }
+    return 0;
+}
+
+static int cu_backup(sl_backend *b, char *err, size_t errlen) { return copy_state(S(b), 1, err, errlen); }
+static int cu_restore(sl_backend *b, char *err, size_t errlen) { return copy_state(S(b), 0, err, errlen); }
+
+static int cu_count_neighbours(sl_backend *b, uint32_t *count, uint32_t *idsum, uint32_t *idsq,
+                               char *err, size_t errlen)
+{
+    custate *s = S(b);
+    uint n = (uint)s->n;
+    REAL **f = s->f;
+    SL_LAUNCH(s, K_COUNT_NB, count_neighbours, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
+              s->u[SL_U_ID], s->cbeg, s->cend, s->nb_count, s->nb_sum, s->nb_sq);
+    if (to_host(s, count, s->nb_count, n * 4, err, errlen)) return -1;
+    if (to_host(s, idsum, s->nb_sum, n * 4, err, errlen)) return -1;
+    return to_host(s, idsq, s->nb_sq, n * 4, err, errlen);
+}
+
+static int cu_finish(sl_backend *b, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    SL_CU(cudaStreamSynchronize(s->stream), since(s));
+    return 0;
+}
+
+static void release(void *p)
+{
+    if (p) cudaFree(p);
+}
+
+static void cu_destroy(sl_backend *b)
+{
+    if (!b) return;
+    custate *s = S(b);
+    if (s) {
+        cudaSetDevice(s->device);
+        if (s->stream) cudaStreamSynchronize(s->stream);
+        for (int a = 0; a < SL_F_COUNT; a++) release(s->f[a]);
+        for (int a = 0; a < SL_F_SORTED_COUNT; a++) release(s->backup[a]);
+        for (int a = 0; a < SL_U_COUNT; a++) {
+            release(s->u[a]);
+            release(s->ubackup[a]);
+        }
+        void *misc[] = {s->params, s->key, s->key_sorted, s->perm, s->perm_sorted, s->cbeg,
+                        s->cend, s->utmp, s->tmp, s->chunk_real, s->chunk_first, s->chunk_code,
+                        s->nb_count, s->nb_sum, s->nb_sq, s->sort_temp};
+        for (size_t i = 0; i < sizeof(misc) / sizeof(misc[0]); i++) release(misc[i]);
+        if (s->stream) cudaStreamDestroy(s->stream);
+        free(s);
+    }
+    free(b);
+}
+
+static const sl_backend_ops cu_ops = {
+    cu_upload, cu_download, cu_read_field, cu_write_field, cu_read_ufield,
+    cu_sort, cu_walls, cu_eos, cu_rheology, cu_forces, cu_min_dtp, cu_sym_predict,
+    cu_sym_correct, cu_verlet, cu_health, cu_backup, cu_restore, cu_count_neighbours,
+    cu_finish, cu_destroy,
+};
+
+/* device memory the buffers below take, in bytes (the sort's scratch comes on top) */
+static double bytes_needed(const custate *s, const sl_model *m)
+{
+    double fields = 0;
+    for (int a = 0; a < SL_F_COUNT; a++)
+        if (sl_field_present(m, (sl_field)a)) fields += a < SL_F_SORTED_COUNT ? 2 : 1;
+    return (double)s->n * sizeof(REAL) * (fields + 2) + (double)s->n * (4 * SL_U_COUNT * 2 + 16 + 8 + 4 + 12) +
+           (double)s->ncells * 8 + (double)s->nchunks * (sizeof(REAL) + 8) + sizeof(sl_params);
+}
+
+/* every buffer zero at the start, as the C backend's calloc */
+template <typename T> static int dalloc(T **p, size_t count, const char *what, char *err,
+                                        size_t errlen)
+{
+    size_t bytes = (count ? count : 1) * sizeof(T);
+    SL_CU(cudaMalloc((void **)p, bytes), what);
+    SL_CU(cudaMemset(*p, 0, bytes), what);
+    return 0;
+}
+
+static int alloc_buffers(custate *s, const sl_model *m, char *err, size_t errlen)
+{
+    size_t n = s->n;
+#define MK(p, count, what) do { if (dalloc(&(p), (count), (what), err, errlen)) return -1; } while (0)
+    for (int a = 0; a < SL_F_COUNT; a++)
+        if (sl_field_present(m, (sl_field)a)) MK(s->f[a], n, sl_field_name((sl_field)a));
+    for (int a = 0; a < SL_F_SORTED_COUNT; a++)
+        if (s->f[a]) MK(s->backup[a], n, "the state backup");
+    for (int a = 0; a < SL_U_COUNT; a++) {
+        MK(s->u[a], n, "id/kind");
+        MK(s->ubackup[a], n, "the id/kind backup");
+    }
+    MK(s->key, n, "sort keys");
+    MK(s->key_sorted, n, "sorted keys");
+    MK(s->perm, n, "the sort permutation");
+    MK(s->perm_sorted, n, "the sorted permutation");
+    MK(s->cbeg, s->ncells, "cell begin");
+    MK(s->cend, s->ncells, "cell end");
+    MK(s->tmp, n, "reorder scratch");
+    MK(s->utmp, n, "reorder scratch");
+    MK(s->chunk_real, s->nchunks, "chunk results");
+    MK(s->chunk_first, s->nchunks, "chunk results");
+    MK(s->chunk_code, s->nchunks, "chunk results");
+    MK(s->nb_count, n, "neighbour counts");
+    MK(s->nb_sum, n, "neighbour counts");
+    MK(s->nb_sq, n, "neighbour counts");
+    MK(s->params, 1, "the parameter block");
+#undef MK
+    unsigned char blob[sizeof(sl_params) + 64];
+    size_t psize = sl_params_fill(m, blob);
+    if (psize != sizeof(sl_params)) {
+        snprintf(err, errlen, "CUDA backend: parameter block of %zu bytes, kernels expect %zu",
+                 psize, sizeof(sl_params));
+        return -1;
+    }
+    SL_CU(cudaMemcpy(s->params, blob, psize, cudaMemcpyHostToDevice), "the parameter block");
+    int bits = 0;
+    while (bits < 32 && ((size_t)1 << bits) < s->ncells) bits++;
+    s->sort_end_bit = 32 + bits;
+    s->sort_temp_bytes = 0;
+    SL_CU(cub::DeviceRadixSort::SortPairs(NULL, s->sort_temp_bytes, s->key, s->key_sorted, s->perm,
+                                          s->perm_sorted, (int)n, 0, s->sort_end_bit, s->stream),
+          "the cell sort's scratch size");
+    SL_CU(cudaMalloc(&s->sort_temp, s->sort_temp_bytes ? s->sort_temp_bytes : 1),
+          "the cell sort's scratch");
+    return 0;
+}
+
+static int open_device(custate *s, sl_backend *b, const sl_model *m, int device, char *err,
+                       size_t errlen)
+{
+    int count = 0;
+    cudaError_t e = cudaGetDeviceCount(&count);
+    if (e != cudaSuccess || count == 0) {
+        snprintf(err, errlen, "CUDA: no device (%s: %s): run on a machine with an NVIDIA GPU and "
+                 "driver, or use --backend opencl or c",
+                 e == cudaSuccess ? "cudaGetDeviceCount" : cudaGetErrorName(e),
+                 e == cudaSuccess ? "0 devices" : cudaGetErrorString(e));
+        return -1;
+    }
+    s->device = device >= 0 ? device : 0;
+    if (s->device >= count) {
+        snprintf(err, errlen, "CUDA: there is no device %d (%d found; run 'sluice devices')",
+                 s->device, count);
+        return -1;
+    }
+    SL_CU(cudaSetDevice(s->device), "the device");
+    cudaDeviceProp prop;
+    SL_CU(cudaGetDeviceProperties(&prop, s->device), "the device properties");
+    char name[128];
+    snprintf(name, sizeof(name), "%.127s", prop.name);
+    snprintf(b->device, sizeof(b->device), "CUDA device %d (%s, sm_%d%d, %d SMs), %s", s->device,
+             name, prop.major, prop.minor, prop.multiProcessorCount,
+             sizeof(REAL) == 8 ? "float64" : "float32");
+    size_t free_b = 0, total_b = 0;
+    SL_CU(cudaMemGetInfo(&free_b, &total_b), "the free device memory");
+    double need = bytes_needed(s, m);
+    if (need > (double)free_b) {
+        snprintf(err, errlen, "CUDA: the scene needs about %.1f MiB of device memory, the device "
+                 "has %.1f MiB free of %.1f MiB: use --backend c or a coarser numerics.dp",
+                 need / 1048576.0, (double)free_b / 1048576.0, (double)total_b / 1048576.0);
+        return -1;
+    }
+    SL_CU(cudaStreamCreate(&s->stream), "the stream");
+    return 0;
+}
+
+extern "C" int SL_CNAME(sl_backend_cuda_create)(const sl_model *m, int device, sl_backend **out,
+                                               char *err, size_t errlen)
+{
+    sl_backend *b = (sl_backend *)calloc(1, sizeof(*b));
+    custate *s = (custate *)calloc(1, sizeof(*s));
+    if (!b || !s) {
+        free(b);
+        free(s);
+        snprintf(err, errlen, "CUDA backend: out of host memory");
+        return -1;
+    }
+    b->ops = &cu_ops;
+    b->impl = s;
+    b->model = *m;
+    b->real_size = sizeof(REAL);
+    snprintf(b->name, sizeof(b->name), "cuda");
+    s->n = m->n;
+    s->ncells = (size_t)m->ncell[0] * m->ncell[1] * m->ncell[2];
+    s->nchunks = (s->n + SL_CHUNK - 1) / SL_CHUNK;
+    const char *sync = getenv("SLUICE_CUDA_SYNC");
+    s->sync_each = sync && strcmp(sync, "0") != 0;
+    int rc = open_device(s, b, m, device, err, errlen);
+    if (rc == 0) rc = alloc_buffers(s, m, err, errlen);
+    if (rc == 0) pick_blocks(s);
+    if (rc != 0) {
+        if (s->stream || s->params) cu_destroy(b);
+        else {
+            free(s);
+            free(b);
+        }
+        return -1;
+    }
+    *out = b;
+    return 0;
+}

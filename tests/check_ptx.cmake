@@ -1,0 +1,30 @@
+# check_ptx.cmake: cmake -DPTX="a.ptx;b.ptx" -DREAL=f32 -P check_ptx.cmake
+# The CUDA kernels must reach the GPU with IEEE-exact arithmetic only (kernels/portable.h):
+# no floating-point fma/mad (contraction), no approximate or flush-to-zero division, square
+# root or reciprocal. Division and square root must be there, correctly rounded (.rn).
+foreach(f ${PTX})
+  if(NOT EXISTS "${f}")
+    message(FATAL_ERROR "PTX file ${f} was not built")
+  endif()
+  file(READ "${f}" text)
+  string(REGEX MATCH "[^\n]*\\.entry[ ]+_Z[0-9]+fluid_forces" entry "${text}")
+  if(NOT entry)
+    message(FATAL_ERROR "${f}: no fluid_forces kernel in the PTX")
+  endif()
+  foreach(bad "fma\\.[a-z.]*f(32|64)" "mad\\.[a-z.]*f(32|64)" "\\.approx\\." "\\.full\\.f32"
+              "\\.ftz\\.")
+    string(REGEX MATCH "[^\n]*${bad}[^\n]*" hit "${text}")
+    if(hit)
+      message(FATAL_ERROR "${f}: inexact instruction in the kernels: ${hit}")
+    endif()
+  endforeach()
+  foreach(good "div\\.rn\\.f(32|64)" "sqrt\\.rn\\.f(32|64)")
+    string(REGEX MATCH "${good}" hit "${text}")
+    if(NOT hit)
+      message(FATAL_ERROR "${f}: no ${good}: the exact division/square root flags did not apply")
+    endif()
+  endforeach()
+  string(REGEX MATCHALL "\\.entry[ ]+_Z" entries "${text}")
+  list(LENGTH entries n)
+  message(STATUS "${f}: ${n} kernels, IEEE-exact arithmetic only")
+endforeach()
