@@ -1,7 +1,9 @@
 /* bench.c: first kernel benchmark. For one scene and each backend: median wall time of the cell
  * sort, the interaction (EOS + forces), the integration kernels and the whole step, with
  * particle-steps/s and neighbour interactions/s. A benchmark, not a test: numbers only.
- *   build/sluice_bench SCENE [--steps N] [--backend c|opencl|all] [--set k=v ...] [--csv FILE] */
+ *   build/sluice_bench SCENE [--steps N] [--backend c|opencl|cuda|all] [--device N] [--set k=v ...]
+ *                      [--csv FILE]
+ * 'all' runs C, OpenCL (when built) and CUDA (when built and a device exists). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,6 +33,7 @@ static int bench_backend(const sl_scene *sc, int kind, int steps, FILE *csv)
     sl_sim s;
     char err[1024];
     sl_backend_request req = {kind, sc->platform, sc->device};
+    if (kind == SL_BACKEND_CUDA && req.device < 0) req.device = 0;
     if (sl_sim_create(&s, sc, &req, err, sizeof(err)) != 0) {
         fprintf(stderr, "bench: %s\n", err);
         return -1;
@@ -85,13 +88,13 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--set") && i + 1 < argc && nov < SL_MAX_OVERRIDES) ov[nov++] = argv[++i];
         else if (!scene && argv[i][0] != '-') scene = argv[i];
         else {
-            fprintf(stderr, "usage: sluice_bench SCENE [--steps N] [--backend c|opencl|all] "
+            fprintf(stderr, "usage: sluice_bench SCENE [--steps N] [--backend c|opencl|cuda|all] "
                             "[--set k=v ...] [--csv FILE]\n");
             return 2;
         }
     }
     if (!scene || steps < 1) {
-        fprintf(stderr, "usage: sluice_bench SCENE [--steps N] [--backend c|opencl|all] [--csv FILE]\n");
+        fprintf(stderr, "usage: sluice_bench SCENE [--steps N] [--backend c|opencl|cuda|all] [--csv FILE]\n");
         return 2;
     }
     sl_scene sc;
@@ -115,6 +118,13 @@ int main(int argc, char **argv)
 #ifdef SLUICE_HAVE_OPENCL
     if (!strcmp(which, "all") || !strcmp(which, "opencl"))
         rc |= bench_backend(&sc, SL_BACKEND_OPENCL, steps, csv);
+#endif
+#ifdef SLUICE_HAVE_CUDA
+    char why[256];
+    if (!strcmp(which, "cuda") || (!strcmp(which, "all") && sl_cuda_device_count(why, sizeof(why)) > 0))
+        rc |= bench_backend(&sc, SL_BACKEND_CUDA, steps, csv);
+    else if (!strcmp(which, "all"))
+        printf("cuda     skipped: no CUDA device (%s)\n", why);
 #endif
     if (csv) fclose(csv);
     return rc ? 1 : 0;

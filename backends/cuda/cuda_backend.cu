@@ -511,13 +511,11 @@ static int alloc_buffers(custate *s, const sl_model *m, char *err, size_t errlen
 static int open_device(custate *s, sl_backend *b, const sl_model *m, int device, char *err,
                        size_t errlen)
 {
-    int count = 0;
-    cudaError_t e = cudaGetDeviceCount(&count);
-    if (e != cudaSuccess || count == 0) {
-        snprintf(err, errlen, "CUDA: no device (%s: %s): run on a machine with an NVIDIA GPU and "
-                 "driver, or use --backend opencl or c",
-                 e == cudaSuccess ? "cudaGetDeviceCount" : cudaGetErrorName(e),
-                 e == cudaSuccess ? "0 devices" : cudaGetErrorString(e));
+    char why[256];
+    int count = sl_cuda_device_count(why, sizeof(why));
+    if (count == 0) {
+        snprintf(err, errlen, "CUDA: no device (%s): run on a machine with an NVIDIA GPU and "
+                 "driver, or use --backend opencl or c", why);
         return -1;
     }
     s->device = device >= 0 ? device : 0;

@@ -21,10 +21,15 @@ extern "C" int sl_backend_cuda_create(const sl_model *m, int device, sl_backend 
 
 extern "C" int sl_cuda_device_count(char *why, size_t whylen)
 {
-    int count = 0;
+    int count = 0, driver = 0;
     cudaError_t e = cudaGetDeviceCount(&count);
     if (e != cudaSuccess) {
-        snprintf(why, whylen, "%s: %s", cudaGetErrorName(e), cudaGetErrorString(e));
+        cudaDriverGetVersion(&driver);
+        if (driver == 0)
+            snprintf(why, whylen, "no NVIDIA driver on this machine: libcuda.so.1 not found (%s)",
+                     cudaGetErrorName(e));
+        else
+            snprintf(why, whylen, "%s: %s", cudaGetErrorName(e), cudaGetErrorString(e));
         return 0;
     }
     if (count == 0) snprintf(why, whylen, "the driver reports 0 devices");

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# bench/gpu.sh: the GPU check, on an NVIDIA machine without network, in under 10 minutes.
+# Needs .gpu/ from bench/gpu-prepare.sh (run on a machine with network). Writes to $OUT (the
+# device tool's folder) or to the folder given as $1 (default bench/results/gpu):
+#   env.txt                the card, driver, and what 'sluice devices' sees
+#   bitequal_cuda.txt      C vs CUDA: every kernel flavour and 200 steps of every shipped scene
+#   bitequal_opencl.txt    C vs the NVIDIA OpenCL driver, the same comparisons
+#   sanitizer.txt          compute-sanitizer memcheck of a short CUDA run
+#   gpu.csv, bench.txt     sluice_bench rows: C (host CPU), OpenCL and CUDA on the same GPU
+# The NVIDIA OpenCL ICD is found through ldconfig or the driver folders and registered for
+# this run only (OCL_ICD_VENDORS); the ICD loader comes in .gpu/lib.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+out=${OUT:-${1:-bench/results/gpu}}
+mkdir -p "$out"
+G=$PWD/.gpu
+if [ ! -x "$G/sluice" ]; then
+  echo "gpu.sh: .gpu/sluice missing: run bench/gpu-prepare.sh first and carry .gpu" >&2
+  exit 2
+fi
+export LD_LIBRARY_PATH=$G/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
+# the tests find cases/ under the checkout path gpu-prepare recorded
+src=$(cat "$G/source_dir")
+if [ "$src" != "$PWD" ] && [ ! -e "$src" ]; then
+  mkdir -p "$(dirname "$src")" && ln -s "$PWD" "$src"
+fi
+
+icd=$(ldconfig -p 2>/dev/null | awk '/libnvidia-opencl\.so\.1/ {print $NF; exit}')
+if [ -z "$icd" ]; then
+  for d in /usr/lib/x86_64-linux-gnu /usr/local/nvidia/lib64 /usr/local/nvidia/lib /usr/lib64; do
+    if [ -e "$d/libnvidia-opencl.so.1" ]; then icd=$d/libnvidia-opencl.so.1; break; fi
+  done
+fi
+if [ -n "$icd" ]; then
+  mkdir -p "$G/icd" && echo "$icd" > "$G/icd/nvidia.icd"
+  export OCL_ICD_VENDORS=$G/icd
+fi
+
+{
+  echo "date: $(date -u +%FT%TZ)  commit: $(cat "$G/commit")  host: $(hostname)"
+  echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2-)  cores: $(nproc)"
+  nvidia-smi --query-gpu=name,driver_version,memory.total,clocks.max.sm,clocks.max.mem --format=csv 2>&1
+  echo "NVIDIA OpenCL ICD: ${icd:-not found}"
+  "$G/sluice" devices 2>&1
+} | tee "$out/env.txt"
+
+step() {   # step NAME SECONDS COMMAND...: run with a time limit, log to $out/NAME.txt
+  local name=$1 limit=$2
+  shift 2
+  echo "=== $name (limit ${limit} s): $*"
+  local t0=$SECONDS
+  timeout "$limit" "$@" > "$out/$name.txt" 2>&1
+  local rc=$?
+  echo "=== $name: exit $rc after $((SECONDS - t0)) s"
+  grep -E '^# |PASSED|FAILED|ERROR|differs|SKIP' "$out/$name.txt" | tail -40
+  return 0
+}
+
+step bitequal_cuda 240 "$G/test_bitequal" cuda
+if [ -n "$icd" ]; then
+  SLUICE_BITEQUAL_ALL_SCENES=1 step bitequal_opencl 150 "$G/test_bitequal" opencl
+fi
+if command -v compute-sanitizer > /dev/null; then
+  step sanitizer 90 compute-sanitizer --tool memcheck --error-exitcode 3 "$G/sluice" run \
+    cases/channel_hb_2d.yaml --backend cuda --max-steps 20 --quiet --out /tmp/sluice_sanitizer --force
+fi
+
+: > "$out/bench.txt"
+bench() {   # bench SCENE STEPS [--set ...]: one row per backend
+  timeout 120 "$G/sluice_bench" "$@" --csv "$out/gpu.csv" 2>&1 | tee -a "$out/bench.txt"
+}
+bench cases/dam_break_2d.yaml --steps 20
+bench cases/dam_break_3d.yaml --steps 20
+bench cases/pipe_cmc_3d.yaml --steps 20
+# about 1.1 million particles: where a GPU is meant to be used
+bench cases/dam_break_3d.yaml --steps 10 --set numerics.dp=0.0066667
+echo "gpu.sh: done; results in $out"
