@@ -72,6 +72,6 @@ bench() {   # bench SCENE STEPS [--set ...]: one row per backend
 bench cases/dam_break_2d.yaml --steps 20
 bench cases/dam_break_3d.yaml --steps 20
 bench cases/pipe_cmc_3d.yaml --steps 20
-# about 1.1 million particles: where a GPU is meant to be used
-bench cases/dam_break_3d.yaml --steps 10 --set numerics.dp=0.0066667
+# about 1.1 million particles (dp = 5 mm): the size a GPU is for
+bench cases/dam_break_3d.yaml --steps 10 --set numerics.dp=0.005
 echo "gpu.sh: done; results in $out"
