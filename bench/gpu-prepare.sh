@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # bench/gpu-prepare.sh: run HERE (with network and Debian's -dev packages) before bench/gpu.sh.
 # The GPU machine has nvcc but no network and none of libyaml/HDF5/cmocka/ocl-icd, so this builds
-# sluice with the CUDA and OpenCL backends (build-gpu/) and packs into .gpu/ the executables,
-# every shared library they load except glibc's own (the GPU machine's newer glibc runs them),
-# and the path of this checkout (the tests read cases/ from it).
+# sluice with the CUDA and OpenCL backends (build-gpu/) and packs into .gpu/ the executables and
+# every shared library they load except glibc's and the compiler runtime's (libstdc++ and
+# libgcc_s here need glibc 2.36; the binaries themselves need at most 2.35 and the GPU
+# machine's own libstdc++ serves them).
 # Then: device run with command "bash bench/gpu.sh" and carry [".gpu"].
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,10 +20,14 @@ for b in "${bins[@]}"; do
 done | sort -u | while read -r lib; do
   case "$(basename "$lib")" in
     libc.so*|libm.so*|libdl.so*|librt.so*|libpthread.so*|libresolv.so*|ld-linux*) ;;
+    libstdc++.so*|libgcc_s.so*) ;;
     *) cp -L "$lib" .gpu/lib/ ;;
   esac
 done
-pwd > .gpu/source_dir
+for f in .gpu/* .gpu/lib/*; do
+  [ -f "$f" ] && objdump -T "$f" 2>/dev/null | grep -o 'GLIBC_2\.[0-9]*'
+done | sort -t. -k2 -n -u | tail -1 > .gpu/glibc_needed
 git rev-parse --short HEAD > .gpu/commit 2>/dev/null || echo unknown > .gpu/commit
 du -sh .gpu
+echo "gpu-prepare: the packed files need glibc $(cut -d_ -f2 .gpu/glibc_needed) or newer"
 echo "gpu-prepare: .gpu/ ready (commit $(cat .gpu/commit)); carry it to the GPU machine"

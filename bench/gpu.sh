@@ -11,21 +11,18 @@
 # this run only (OCL_ICD_VENDORS); the ICD loader comes in .gpu/lib.
 set -uo pipefail
 cd "$(dirname "$0")/.."
-out=${OUT:-${1:-bench/results/gpu}}
+out=${OUT:-${1:-bench/results/gpu}}   # a relative OUTDIR is taken from the repository root
 mkdir -p "$out"
 G=$PWD/.gpu
 if [ ! -x "$G/sluice" ]; then
   echo "gpu.sh: .gpu/sluice missing: run bench/gpu-prepare.sh first and carry .gpu" >&2
   exit 2
 fi
-export LD_LIBRARY_PATH=$G/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
-# the tests find cases/ under the checkout path gpu-prepare recorded
-src=$(cat "$G/source_dir")
-if [ "$src" != "$PWD" ] && [ ! -e "$src" ]; then
-  mkdir -p "$(dirname "$src")" && ln -s "$PWD" "$src"
-fi
+# the packed libraries serve sluice's binaries only (nvidia-smi, the sanitizer and the driver
+# keep the machine's own); the tests read cases/ from this checkout
+SL_ENV=(env LD_LIBRARY_PATH="$G/lib" SLUICE_SOURCE_DIR="$PWD")
 
-icd=$(ldconfig -p 2>/dev/null | awk '/libnvidia-opencl\.so\.1/ {print $NF; exit}')
+icd=$(ldconfig -p 2>/dev/null | awk '/libnvidia-opencl\.so\.1/ && /x86-64/ {print $NF; exit}')
 if [ -z "$icd" ]; then
   for d in /usr/lib/x86_64-linux-gnu /usr/local/nvidia/lib64 /usr/local/nvidia/lib /usr/lib64; do
     if [ -e "$d/libnvidia-opencl.so.1" ]; then icd=$d/libnvidia-opencl.so.1; break; fi
@@ -35,14 +32,21 @@ if [ -n "$icd" ]; then
   mkdir -p "$G/icd" && echo "$icd" > "$G/icd/nvidia.icd"
   export OCL_ICD_VENDORS=$G/icd
 fi
+sanitizer=$(command -v compute-sanitizer || echo /usr/local/cuda/bin/compute-sanitizer)
 
 {
   echo "date: $(date -u +%FT%TZ)  commit: $(cat "$G/commit")  host: $(hostname)"
   echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2-)  cores: $(nproc)"
   nvidia-smi --query-gpu=name,driver_version,memory.total,clocks.max.sm,clocks.max.mem --format=csv 2>&1
   echo "NVIDIA OpenCL ICD: ${icd:-not found}"
-  "$G/sluice" devices 2>&1
+  "${SL_ENV[@]}" "$G/sluice" devices 2>&1
 } | tee "$out/env.txt"
+# SLUICE_GPU_CHECK_ANYWAY=1 goes on without one (to try this script on a CPU machine)
+if ! grep -q "^  device 0: .*sm_" "$out/env.txt" && [ "${SLUICE_GPU_CHECK_ANYWAY:-0}" = 0 ]; then
+  echo "gpu.sh: no CUDA device usable by this build (see env.txt: the CUDA 13 runtime needs" \
+       "driver 580 or newer); stopping before spending device time" >&2
+  exit 3
+fi
 
 step() {   # step NAME SECONDS COMMAND...: run with a time limit, log to $out/NAME.txt
   local name=$1 limit=$2
@@ -56,22 +60,32 @@ step() {   # step NAME SECONDS COMMAND...: run with a time limit, log to $out/NA
   return 0
 }
 
-step bitequal_cuda 240 "$G/test_bitequal" cuda
+# time limits add up to about 540 s, inside one 10-minute device call; the bit-identity
+# results come first so that a cut later still leaves them
+step bitequal_cuda 200 "${SL_ENV[@]}" "$G/test_bitequal" cuda
 if [ -n "$icd" ]; then
-  SLUICE_BITEQUAL_ALL_SCENES=1 step bitequal_opencl 150 "$G/test_bitequal" opencl
+  step bitequal_opencl 120 "${SL_ENV[@]}" SLUICE_BITEQUAL_ALL_SCENES=1 "$G/test_bitequal" opencl
+else
+  echo "=== bitequal_opencl skipped: no libnvidia-opencl.so.1 on this machine"
 fi
-if command -v compute-sanitizer > /dev/null; then
-  step sanitizer 90 compute-sanitizer --tool memcheck --error-exitcode 3 "$G/sluice" run \
-    cases/channel_hb_2d.yaml --backend cuda --max-steps 20 --quiet --out /tmp/sluice_sanitizer --force
+if [ -x "$sanitizer" ]; then
+  step sanitizer 60 "$sanitizer" --tool memcheck --target-processes all --error-exitcode 3 \
+    "${SL_ENV[@]}" "$G/sluice" run cases/channel_hb_2d.yaml --backend cuda \
+    --max-steps 20 --quiet --out /tmp/sluice_sanitizer --force
+else
+  echo "=== sanitizer skipped: compute-sanitizer not found"
 fi
 
 : > "$out/bench.txt"
-bench() {   # bench SCENE STEPS [--set ...]: one row per backend
-  timeout 120 "$G/sluice_bench" "$@" --csv "$out/gpu.csv" 2>&1 | tee -a "$out/bench.txt"
+bench() {   # bench SECONDS SCENE [options]: one row per backend (C on the host CPU, OpenCL, CUDA)
+  local limit=$1
+  shift
+  timeout "$limit" "${SL_ENV[@]}" "$G/sluice_bench" "$@" --csv "$out/gpu.csv" 2>&1 |
+    tee -a "$out/bench.txt"
 }
-bench cases/dam_break_2d.yaml --steps 20
-bench cases/dam_break_3d.yaml --steps 20
-bench cases/pipe_cmc_3d.yaml --steps 20
+bench 30 cases/dam_break_2d.yaml --steps 20
+bench 30 cases/dam_break_3d.yaml --steps 20
+bench 40 cases/pipe_cmc_3d.yaml --steps 20
 # about 1.1 million particles (dp = 5 mm): the size a GPU is for
-bench cases/dam_break_3d.yaml --steps 10 --set numerics.dp=0.005
+bench 60 cases/dam_break_3d.yaml --steps 10 --set numerics.dp=0.005
 echo "gpu.sh: done; results in $out"

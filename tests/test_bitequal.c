@@ -209,7 +209,7 @@ static void run_steps(const char *scene, int kind, long steps, sl_sim *s)
 {
     char path[1024], err[2048];
     sl_scene sc;
-    snprintf(path, sizeof(path), "%s/cases/%s", SL_TEST_SOURCE_DIR, scene);
+    snprintf(path, sizeof(path), "%s/cases/%s", tu_source_dir(), scene);
     if (sl_scene_load(path, NULL, 0, &sc, err, sizeof(err)) != 0) fail_msg("%s", err);
     sl_backend_request req = {kind, -1, -1};
     if (sl_sim_create(s, &sc, &req, err, sizeof(err)) != 0) fail_msg("%s", err);
@@ -267,7 +267,7 @@ static int by_name(const void *a, const void *b)
 static int list_scenes(char **names, int max)
 {
     char dir[1024];
-    snprintf(dir, sizeof(dir), "%s/cases", SL_TEST_SOURCE_DIR);
+    snprintf(dir, sizeof(dir), "%s/cases", tu_source_dir());
     DIR *d = opendir(dir);
     int n = 0;
     struct dirent *e;
@@ -335,6 +335,11 @@ int main(int argc, char **argv)
     int nscenes;
     if (candidate == SL_BACKEND_CUDA || (all && strcmp(all, "0"))) {
         nscenes = list_scenes(scenes, 64);
+        if (nscenes == 0) {
+            fprintf(stderr, "test_bitequal: no scene in %s/cases (set SLUICE_SOURCE_DIR to the "
+                    "checkout)\n", tu_source_dir());
+            return 1;
+        }
     } else {
         nscenes = (int)(sizeof(ci_scenes) / sizeof(ci_scenes[0]));
         for (int k = 0; k < nscenes; k++) scenes[k] = strdup(ci_scenes[k]);

@@ -11,6 +11,14 @@
 #include "params.h"
 #include "sph_kernel.h"
 
+/* the checkout whose cases/ the tests read: SLUICE_SOURCE_DIR when set (a build run from
+ * another path, as on the GPU machine), else the source folder of this build */
+static inline const char *tu_source_dir(void)
+{
+    const char *d = getenv("SLUICE_SOURCE_DIR");
+    return d && d[0] ? d : SL_TEST_SOURCE_DIR;
+}
+
 /* xorshift64*: reproducible random numbers, independent of libc */
 static inline double tu_rand(uint64_t *s)
 {

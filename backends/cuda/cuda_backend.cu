@@ -43,6 +43,7 @@ typedef struct custate {
     int block[K_COUNT];       /* threads per block, from the occupancy query of each kernel */
     int sync_each;            /* SLUICE_CUDA_SYNC=1: wait after every launch (exact fault site) */
     const char *last;         /* the kernel launched last, named by errors found at a sync */
+    char since[96];           /* "the stream (last kernel launched: ...)" for those errors */
     sl_params *params;
     REAL *f[SL_F_COUNT], *backup[SL_F_SORTED_COUNT];
     sl_u32 *u[SL_U_COUNT], *ubackup[SL_U_COUNT];
@@ -56,7 +57,14 @@ typedef struct custate {
     int sort_end_bit;         /* keys are (cell << 32 | id): 32 + bits of the cell count */
 } custate;
 
-static custate *S(sl_backend *b) { return (custate *)b->impl; }
+/* every operation first makes the backend's device current (another backend in the process,
+ * or another thread, may have changed it); a no-op when it already is */
+static custate *S(sl_backend *b)
+{
+    custate *s = (custate *)b->impl;
+    cudaSetDevice(s->device);
+    return s;
+}
 
 template <typename K> static int pick_block(K kernel)
 {
@@ -107,9 +115,9 @@ static int after_launch(custate *s, int kid, char *err, size_t errlen)
 /* errors of earlier asynchronous work surface at the next synchronising call */
 static const char *since(custate *s)
 {
-    static char what[96];
-    snprintf(what, sizeof(what), "the stream (last kernel launched: %s)", s->last ? s->last : "none");
-    return what;
+    snprintf(s->since, sizeof(s->since), "the stream (last kernel launched: %s)",
+             s->last ? s->last : "none");
+    return s->since;
 }
 
 static int to_host(custate *s, void *dst, const void *src, size_t bytes, char *err, size_t errlen)
@@ -393,9 +401,10 @@ static int cu_count_neighbours(sl_backend *b, uint32_t *count, uint32_t *idsum, 
     REAL **f = s->f;
     SL_LAUNCH(s, K_COUNT_NB, count_neighbours, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
               s->u[SL_U_ID], s->cbeg, s->cend, s->nb_count, s->nb_sum, s->nb_sq);
-    if (to_host(s, count, s->nb_count, n * 4, err, errlen)) return -1;
-    if (to_host(s, idsum, s->nb_sum, n * 4, err, errlen)) return -1;
-    return to_host(s, idsq, s->nb_sq, n * 4, err, errlen);
+    size_t bytes = (size_t)n * 4;
+    if (to_host(s, count, s->nb_count, bytes, err, errlen)) return -1;
+    if (to_host(s, idsum, s->nb_sum, bytes, err, errlen)) return -1;
+    return to_host(s, idsq, s->nb_sq, bytes, err, errlen);
 }
 
 static int cu_finish(sl_backend *b, char *err, size_t errlen)
@@ -413,7 +422,7 @@ static void release(void *p)
 static void cu_destroy(sl_backend *b)
 {
     if (!b) return;
-    custate *s = S(b);
+    custate *s = (custate *)b->impl;
     if (s) {
         cudaSetDevice(s->device);
         if (s->stream) cudaStreamSynchronize(s->stream);
@@ -440,13 +449,15 @@ static const sl_backend_ops cu_ops = {
     cu_finish, cu_destroy,
 };
 
-/* device memory the buffers below take, in bytes (the sort's scratch comes on top) */
+/* device memory the buffers below take, in bytes, with about 16 bytes per particle for the
+ * radix sort's scratch */
 static double bytes_needed(const custate *s, const sl_model *m)
 {
     double fields = 0;
     for (int a = 0; a < SL_F_COUNT; a++)
         if (sl_field_present(m, (sl_field)a)) fields += a < SL_F_SORTED_COUNT ? 2 : 1;
-    return (double)s->n * sizeof(REAL) * (fields + 2) + (double)s->n * (4 * SL_U_COUNT * 2 + 16 + 8 + 4 + 12) +
+    return (double)s->n * sizeof(REAL) * (fields + 2) +
+           (double)s->n * (4 * SL_U_COUNT * 2 + 16 + 8 + 4 + 12 + 16) +
            (double)s->ncells * 8 + (double)s->nchunks * (sizeof(REAL) + 8) + sizeof(sl_params);
 }
 
@@ -569,6 +580,9 @@ extern "C" int SL_CNAME(sl_backend_cuda_create)(const sl_model *m, int device, s
     int rc = open_device(s, b, m, device, err, errlen);
     if (rc == 0) rc = alloc_buffers(s, m, err, errlen);
     if (rc == 0) pick_blocks(s);
+    /* a failed query (or a failed create above) leaves a sticky last error that the next
+     * launch would otherwise report as its own */
+    cudaGetLastError();
     if (rc != 0) {
         if (s->stream || s->params) cu_destroy(b);
         else {
