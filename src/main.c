@@ -2,9 +2,13 @@
  *   sluice run SCENE [options]     run a scene, writing snapshots to a run folder
  *   sluice check SCENE [--set k=v] validate a scene and print what a run would use
  *   sluice devices                 list OpenCL platforms and devices, and CUDA devices
+ *   sluice resume RUN [options]    continue a run from its checkpoint
  *   sluice analyze profile RUN     steady velocity profile of a run against the analytic one
- * Exit status: 0 success, 1 the run failed (health check, I/O), 2 bad command line or scene. */
+ * Exit status: 0 success, 1 the run failed (health check, I/O, device), 2 bad command line or
+ * scene, 128 + N stopped by signal N (SIGINT 130, SIGTERM 143) with a checkpoint written. */
 #include <math.h>
+#include <signal.h>
+#include <unistd.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,7 +31,9 @@ static void usage(FILE *f)
     fprintf(f,
             "usage: sluice run SCENE [--backend c|opencl|cuda] [--platform N] [--device N]\n"
             "                        [--out DIR] [--until T] [--max-steps N] [--force] [--quiet]\n"
-            "                        [--set section.key=value ...]\n"
+            "                        [--checkpoint-every T] [--set section.key=value ...]\n"
+            "       sluice resume RUN [--backend ...] [--until T] [--max-steps N] [--checkpoint-every T]\n"
+            "                         [--quiet]\n"
             "       sluice check SCENE [--backend ...] [--set section.key=value ...]\n"
             "       sluice devices\n"
             "       sluice analyze profile RUN [--from T] [--to T] [--bins N] [--semi] [--force]\n"
@@ -71,6 +77,13 @@ static int parse_option(cli *c, int argc, char **argv, int *i)
             fprintf(stderr, "sluice: --backend: '%s' is not one of c, opencl, cuda\n", b);
             return -1;
         }
+    } else if (!strcmp(a, "--checkpoint-every")) {
+        if (need_value(*i, argc, a) || parse_number(a, argv[++*i], &v)) return -1;
+        if (!(v > 0)) {
+            fprintf(stderr, "sluice: --checkpoint-every: '%s' must be a time > 0 in seconds\n", argv[*i]);
+            return -1;
+        }
+        c->run.checkpoint_every = v;
     } else if (!strcmp(a, "--platform") || !strcmp(a, "--device") || !strcmp(a, "--until") ||
                !strcmp(a, "--max-steps")) {
         if (need_value(*i, argc, a) || parse_number(a, argv[++*i], &v)) return -1;
@@ -219,6 +232,36 @@ static void join_args(char *buf, size_t len, int argc, char **argv)
     }
 }
 
+/* The first SIGINT/SIGTERM asks the time loop to stop after its step (checkpoint, snapshot);
+ * a second one ends the process at once. Every file is written to a temporary name and renamed,
+ * so what is on disk stays whole either way. */
+static volatile int g_stop_signal;
+
+static void on_signal(int signo)
+{
+    if (g_stop_signal) _exit(128 + signo);
+    g_stop_signal = signo;
+    static const char msg[] = "\nsluice: stopping after this step (a second signal stops at once)\n";
+    ssize_t w = write(STDERR_FILENO, msg, sizeof(msg) - 1);
+    (void)w;
+}
+
+static void catch_stop_signals(sl_run_options *o)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof(sa));
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    o->stop = &g_stop_signal;
+}
+
+static int run_status(int rc)
+{
+    return rc == SL_RUN_STOPPED ? 128 + g_stop_signal : rc;
+}
+
 static int cmd_run(cli *c, int argc, char **argv)
 {
     sl_scene sc;
@@ -229,9 +272,31 @@ static int cmd_run(cli *c, int argc, char **argv)
     c->run.argv_line = line;
     c->run.overrides = c->overrides;
     c->run.n_overrides = c->n_overrides;
+    catch_stop_signals(&c->run);
     int rc = sl_run(&sc, &c->run, &sum, err, sizeof(err));
-    if (rc != 0) fprintf(stderr, "sluice run: %s\n", err);
-    return rc;
+    if (rc != 0 && rc != SL_RUN_STOPPED) fprintf(stderr, "sluice run: %s\n", err);
+    return run_status(rc);
+}
+
+static int cmd_resume(cli *c, int argc, char **argv)
+{
+    sl_run_summary sum;
+    char err[2048], line[2048];
+    if (!c->scene) {
+        fprintf(stderr, "sluice resume: no run folder given\n");
+        return 2;
+    }
+    if (c->n_overrides || c->run.out_dir || c->run.force) {
+        fprintf(stderr, "sluice resume: --set, --out and --force do not apply: a run continues "
+                "with the scene and folder it started with\n");
+        return 2;
+    }
+    join_args(line, sizeof(line), argc, argv);
+    c->run.argv_line = line;
+    catch_stop_signals(&c->run);
+    int rc = sl_resume(c->scene, &c->run, &sum, err, sizeof(err));
+    if (rc != 0 && rc != SL_RUN_STOPPED) fprintf(stderr, "sluice resume: %s\n", err);
+    return run_status(rc);
 }
 
 /* OpenCL platforms and devices, then CUDA devices; exit 0 when at least one device exists */
@@ -269,6 +334,7 @@ int main(int argc, char **argv)
     }
     if (!strcmp(c.command, "run")) return cmd_run(&c, argc, argv);
     if (!strcmp(c.command, "check")) return cmd_check(&c);
+    if (!strcmp(c.command, "resume")) return cmd_resume(&c, argc, argv);
     if (!strcmp(c.command, "devices")) return cmd_devices();
     fprintf(stderr, "sluice: unknown command '%s'\n", c.command);
     usage(stderr);

@@ -109,6 +109,19 @@ static int sync_path(const char *path)
     return rc;
 }
 
+/* SLUICE_FAULT=write:N makes the N-th file this process writes (1 = the first) fail as a full
+ * disk would, after its temporary file was written: the tests of the failure path use it. */
+static int simulated_write_fault(void)
+{
+    static long count;
+    const char *f = getenv("SLUICE_FAULT");
+    long n;
+    if (!f || sscanf(f, "write:%ld", &n) != 1) return 0;
+    return ++count == n;
+}
+
+#define SL_SIMULATED_ENOSPC "No space left on device (simulated by SLUICE_FAULT)"
+
 typedef int (*fill_fn)(FILE *out, const void *arg, const char *dst, char *err, size_t errlen);
 
 /* Writes dst through fill() into its temporary name, syncs it and renames it into place. */
@@ -122,6 +135,7 @@ static int atomic_file(const char *dst, fill_fn fill, const void *arg, char *err
     if (rc == 0 && (fflush(f) != 0 || fsync(fileno(f)) != 0))
         rc = fail(err, errlen, "%s: cannot write: %s", dst, strerror(errno));
     if (fclose(f) != 0 && rc == 0) rc = fail(err, errlen, "%s: cannot write: %s", dst, strerror(errno));
+    if (rc == 0 && simulated_write_fault()) rc = fail(err, errlen, "%s: cannot write: %s", dst, SL_SIMULATED_ENOSPC);
     if (rc == 0 && rename(tmp, dst) != 0)
         rc = fail(err, errlen, "%s: cannot write: rename from %s: %s", dst, tmp, strerror(errno));
     if (rc != 0) unlink(tmp);
@@ -358,6 +372,7 @@ static int write_h5_atomic(const char *path, const sl_particles *pt, double time
     h5ctx c = { path, err, errlen, "" };
     if (temp_name(path, tmp, sizeof tmp) != 0) return fail(err, errlen, "%s: cannot write: path too long", path);
     int rc = write_h5_file(tmp, &c, pt, time, step, float64);
+    if (rc == 0 && simulated_write_fault()) rc = fail(err, errlen, "%s: cannot write: %s", path, SL_SIMULATED_ENOSPC);
     if (rc == 0 && rename(tmp, path) != 0)
         rc = fail(err, errlen, "%s: cannot write: rename from %s: %s", path, tmp, strerror(errno));
     if (rc != 0) unlink(tmp);
@@ -611,4 +626,236 @@ int sl_snapshot_read(const char *file, sl_particles *pt, double *time, long *ste
     H5Fclose(f);
     if (rc != 0) sl_particles_free(pt);
     return rc;
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* checkpoint                                                                                 */
+
+#define CKPT_FORMAT "sluice checkpoint 1"
+
+static hid_t ckpt_real_type(size_t rs) { return rs == 8 ? H5T_IEEE_F64LE : H5T_IEEE_F32LE; }
+static hid_t ckpt_mem_type(size_t rs) { return rs == 8 ? H5T_NATIVE_DOUBLE : H5T_NATIVE_FLOAT; }
+
+static int ckpt_write_scalars(hid_t f, const sl_checkpoint *k, h5ctx *c)
+{
+    const char *dn[6] = {"time", "dt", "next_output", "next_checkpoint", "checkpoint_every", "max_rho_dev"};
+    const double dv[6] = {k->time, k->dt, k->next_output, k->next_checkpoint, k->checkpoint_every, k->max_rho_dev};
+    for (int i = 0; i < 6; i++)
+        if (write_attr(f, dn[i], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &dv[i], c) != 0) return -1;
+    int64_t step = k->step;
+    int32_t dim = k->dim;
+    uint64_t n = k->n, rs = k->real_size;
+    char names[SL_CKPT_MAX_FIELDS * 16] = "";
+    for (int i = 0; i < k->nfields; i++) {
+        strcat(names, k->field_name[i]);
+        if (i + 1 < k->nfields) strcat(names, ",");
+    }
+    if (write_attr(f, "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &step, c) != 0 ||
+        write_attr(f, "dim", H5T_STD_I32LE, H5T_NATIVE_INT32, &dim, c) != 0 ||
+        write_attr(f, "n", H5T_STD_U64LE, H5T_NATIVE_UINT64, &n, c) != 0 ||
+        write_attr(f, "real_size", H5T_STD_U64LE, H5T_NATIVE_UINT64, &rs, c) != 0 ||
+        write_str_attr(f, "format", CKPT_FORMAT, c) != 0 ||
+        write_str_attr(f, "backend", k->backend, c) != 0 ||
+        write_str_attr(f, "scene", k->scene, c) != 0 ||
+        write_str_attr(f, "fields", names, c) != 0)
+        return -1;
+    return 0;
+}
+
+static int ckpt_write_series(hid_t f, const sl_output *o, h5ctx *c)
+{
+    size_t ns = (size_t)o->n_snaps;
+    uint64_t *counts = malloc((ns ? ns : 1) * sizeof(*counts));
+    hid_t st = chk(H5Tcopy(H5T_C_S1), c);
+    int rc = (!counts || st < 0 || chk(H5Tset_size(st, 64), c) < 0) ? -1 : 0;
+    for (size_t i = 0; rc == 0 && i < ns; i++) counts[i] = o->snap_n[i];
+    if (rc == 0)
+        rc = write_dataset(f, "series_time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, o->snap_time, ns,
+                           "units", "s", c);
+    if (rc == 0)
+        rc = write_dataset(f, "series_n", H5T_STD_U64LE, H5T_NATIVE_UINT64, counts, ns, "meaning",
+                           "particles", c);
+    if (rc == 0)
+        rc = write_dataset(f, "series_file", st, st, o->snap_file, ns, "meaning",
+                           "snapshot files listed in sluice.xdmf", c);
+    if (st >= 0) H5Tclose(st);
+    free(counts);
+    return rc == 0 ? 0 : (c->err[0] ? -1 : fail(c->err, c->errlen, "%s: cannot write the series", c->path));
+}
+
+static int ckpt_write_contents(hid_t f, const sl_output *o, const sl_checkpoint *k, h5ctx *c)
+{
+    if (ckpt_write_scalars(f, k, c) != 0) return -1;
+    for (int i = 0; i < k->nfields; i++) {
+        char name[32];
+        snprintf(name, sizeof name, "f_%s", k->field_name[i]);
+        if (write_dataset(f, name, ckpt_real_type(k->real_size), ckpt_mem_type(k->real_size),
+                          k->field[i], k->n, "meaning", "working-precision backend array", c) != 0)
+            return -1;
+    }
+    if (write_dataset(f, "id", H5T_STD_U32LE, H5T_NATIVE_UINT32, k->id, k->n, "meaning",
+                      "persistent particle id", c) != 0 ||
+        write_dataset(f, "kind", H5T_STD_U32LE, H5T_NATIVE_UINT32, k->kind, k->n, "meaning",
+                      KIND_MEANING, c) != 0)
+        return -1;
+    return ckpt_write_series(f, o, c);
+}
+
+int sl_checkpoint_write(const sl_output *o, const sl_checkpoint *k, char *err, size_t errlen)
+{
+    char path[SL_PATH_MAX], tmp[SL_PATH_MAX];
+    h5_quiet();
+    if (err && errlen) err[0] = '\0';
+    snprintf(path, sizeof path, "%s/%s", o->dir, SL_CHECKPOINT_FILE);
+    if (temp_name(path, tmp, sizeof tmp) != 0) return fail(err, errlen, "%s: cannot write: path too long", path);
+    h5ctx c = { path, err, errlen, "" };
+    hid_t f = chk(H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), &c);
+    int rc = f < 0 ? h5_fail(&c, "cannot write", "creating", tmp) : ckpt_write_contents(f, o, k, &c);
+    if (f >= 0 && chk(H5Fclose(f), &c) < 0 && rc == 0) rc = h5_fail(&c, "cannot write", "closing", tmp);
+    if (rc == 0 && sync_path(tmp) != 0)
+        rc = fail(err, errlen, "%s: cannot write: fsync: %s", path, strerror(errno));
+    if (rc == 0 && simulated_write_fault()) rc = fail(err, errlen, "%s: cannot write: %s", path, SL_SIMULATED_ENOSPC);
+    if (rc == 0 && rename(tmp, path) != 0)
+        rc = fail(err, errlen, "%s: cannot write: rename from %s: %s", path, tmp, strerror(errno));
+    if (rc != 0) unlink(tmp);
+    else sync_parent(path);
+    return rc;
+}
+
+static int read_str_attr(hid_t f, const char *name, char *out, size_t len, h5ctx *c)
+{
+    if (H5Aexists(f, name) <= 0) return fail(c->err, c->errlen, "%s: missing attribute '%s'", c->path, name);
+    hid_t a = chk(H5Aopen(f, name, H5P_DEFAULT), c);
+    hid_t t = chk(H5Tcopy(H5T_C_S1), c);
+    char *val = NULL;
+    int ok = a >= 0 && t >= 0 && chk(H5Tset_size(t, H5T_VARIABLE), c) >= 0 &&
+             chk(H5Tset_cset(t, H5T_CSET_UTF8), c) >= 0 && chk(H5Aread(a, t, &val), c) >= 0;
+    if (ok) snprintf(out, len, "%s", val ? val : "");
+    if (val) H5free_memory(val);
+    if (t >= 0) H5Tclose(t);
+    if (a >= 0) H5Aclose(a);
+    return ok ? 0 : h5_fail(c, "cannot read", "attribute", name);
+}
+
+static int ckpt_read_scalars(hid_t f, sl_checkpoint *k, char *names, size_t nlen, h5ctx *c)
+{
+    char format[64];
+    if (read_str_attr(f, "format", format, sizeof format, c) != 0) return -1;
+    if (strcmp(format, CKPT_FORMAT) != 0)
+        return fail(c->err, c->errlen, "%s: not a sluice checkpoint of this version (format '%s', "
+                    "expected '%s')", c->path, format, CKPT_FORMAT);
+    const char *dn[6] = {"time", "dt", "next_output", "next_checkpoint", "checkpoint_every", "max_rho_dev"};
+    double *dv[6] = {&k->time, &k->dt, &k->next_output, &k->next_checkpoint, &k->checkpoint_every, &k->max_rho_dev};
+    for (int i = 0; i < 6; i++)
+        if (read_attr(f, dn[i], H5T_NATIVE_DOUBLE, dv[i], c) != 0) return -1;
+    int64_t step;
+    int32_t dim;
+    uint64_t n, rs;
+    if (read_attr(f, "step", H5T_NATIVE_INT64, &step, c) || read_attr(f, "dim", H5T_NATIVE_INT32, &dim, c) ||
+        read_attr(f, "n", H5T_NATIVE_UINT64, &n, c) || read_attr(f, "real_size", H5T_NATIVE_UINT64, &rs, c) ||
+        read_str_attr(f, "backend", k->backend, sizeof k->backend, c) ||
+        read_str_attr(f, "scene", k->scene, sizeof k->scene, c) ||
+        read_str_attr(f, "fields", names, nlen, c))
+        return -1;
+    if ((rs != 4 && rs != 8) || (dim != 2 && dim != 3) || n == 0 || n > ((uint64_t)1 << 40))
+        return fail(c->err, c->errlen, "%s: inconsistent header (dim %d, n %llu, real_size %llu)",
+                    c->path, (int)dim, (unsigned long long)n, (unsigned long long)rs);
+    k->step = (long)step;
+    k->dim = dim;
+    k->n = (size_t)n;
+    k->real_size = (size_t)rs;
+    return 0;
+}
+
+static int ckpt_read_fields(hid_t f, sl_checkpoint *k, char *names, h5ctx *c)
+{
+    for (char *tok = strtok(names, ","); tok; tok = strtok(NULL, ",")) {
+        if (k->nfields == SL_CKPT_MAX_FIELDS || strlen(tok) >= sizeof k->field_name[0])
+            return fail(c->err, c->errlen, "%s: bad field list", c->path);
+        char ds[32];
+        snprintf(ds, sizeof ds, "f_%s", tok);
+        int i = k->nfields;
+        snprintf(k->field_name[i], sizeof k->field_name[i], "%s", tok);
+        k->field[i] = malloc(k->n * k->real_size);
+        k->nfields++;
+        if (!k->field[i]) return fail(c->err, c->errlen, "%s: out of memory", c->path);
+        if (read_dataset(f, ds, ckpt_mem_type(k->real_size), k->field[i], k->n, c) != 0) return -1;
+    }
+    k->id = malloc(k->n * sizeof(uint32_t));
+    k->kind = malloc(k->n * sizeof(uint32_t));
+    if (!k->id || !k->kind) return fail(c->err, c->errlen, "%s: out of memory", c->path);
+    if (read_dataset(f, "id", H5T_NATIVE_UINT32, k->id, k->n, c) != 0) return -1;
+    return read_dataset(f, "kind", H5T_NATIVE_UINT32, k->kind, k->n, c);
+}
+
+static int ckpt_read_series(hid_t f, sl_output *o, h5ctx *c)
+{
+    hid_t d = chk(H5Dopen2(f, "series_time", H5P_DEFAULT), c);
+    hid_t sp = d < 0 ? -1 : chk(H5Dget_space(d), c);
+    hsize_t ns = 0;
+    if (sp >= 0) H5Sget_simple_extent_dims(sp, &ns, NULL);
+    if (sp >= 0) H5Sclose(sp);
+    if (d >= 0) H5Dclose(d);
+    if (d < 0 || ns > SL_OUTPUT_MAX_SNAPS) return h5_fail(c, "cannot read", "dataset", "series_time");
+    size_t n = (size_t)ns;
+    o->snap_time = malloc((n ? n : 1) * sizeof(double));
+    o->snap_file = malloc((n ? n : 1) * sizeof(*o->snap_file));
+    o->snap_n = malloc((n ? n : 1) * sizeof(size_t));
+    uint64_t *counts = malloc((n ? n : 1) * sizeof(uint64_t));
+    hid_t st = chk(H5Tcopy(H5T_C_S1), c);
+    int rc = (!o->snap_time || !o->snap_file || !o->snap_n || !counts || st < 0 ||
+              chk(H5Tset_size(st, 64), c) < 0) ? fail(c->err, c->errlen, "%s: out of memory", c->path) : 0;
+    if (rc == 0) rc = read_dataset(f, "series_time", H5T_NATIVE_DOUBLE, o->snap_time, n, c);
+    if (rc == 0) rc = read_dataset(f, "series_n", H5T_NATIVE_UINT64, counts, n, c);
+    if (rc == 0) rc = read_dataset(f, "series_file", st, o->snap_file, n, c);
+    for (size_t i = 0; rc == 0 && i < n; i++) {
+        o->snap_n[i] = (size_t)counts[i];
+        o->snap_file[i][63] = '\0';
+        if (!valid_name(o->snap_file[i])) rc = fail(c->err, c->errlen, "%s: bad snapshot name in the series", c->path);
+    }
+    if (rc == 0) o->n_snaps = (int)n;
+    if (st >= 0) H5Tclose(st);
+    free(counts);
+    return rc;
+}
+
+void sl_checkpoint_free(sl_checkpoint *k)
+{
+    for (int i = 0; i < k->nfields; i++) free(k->field[i]);
+    free(k->id);
+    free(k->kind);
+    memset(k, 0, sizeof(*k));
+}
+
+int sl_checkpoint_read(const char *path, sl_checkpoint *k, sl_output *series, char *err, size_t errlen)
+{
+    h5ctx c = { path, err, errlen, "" };
+    memset(k, 0, sizeof(*k));
+    h5_quiet();
+    hid_t f = chk(H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT), &c);
+    if (f < 0) return fail(err, errlen, "%s: cannot read: %s", path, c.reason);
+    char names[SL_CKPT_MAX_FIELDS * 16 + 64];
+    int rc = ckpt_read_scalars(f, k, names, sizeof names, &c);
+    if (rc == 0) rc = ckpt_read_fields(f, k, names, &c);
+    if (rc == 0 && series) rc = ckpt_read_series(f, series, &c);
+    H5Fclose(f);
+    if (rc != 0) sl_checkpoint_free(k);
+    return rc;
+}
+
+int sl_output_remove_stale_temps(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d) return 0;
+    int removed = 0;
+    struct dirent *e;
+    while ((e = readdir(d)) != NULL) {
+        size_t len = strlen(e->d_name);
+        if (e->d_name[0] != '.' || len < 6 || strcmp(e->d_name + len - 4, ".tmp") != 0) continue;
+        char p[SL_PATH_MAX];
+        snprintf(p, sizeof p, "%s/%s", dir, e->d_name);
+        if (unlink(p) == 0) removed++;
+    }
+    closedir(d);
+    return removed;
 }

@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 #include "sluice/sim.h"
 #include "sluice/output.h"
@@ -156,13 +157,18 @@ int sl_sim_restore_last_good(sl_sim *s, char *err, size_t errlen)
 
 /* ---- a whole run ---- */
 
+#ifndef SLUICE_BUILD_INFO
+#define SLUICE_BUILD_INFO "(build options not recorded)"
+#endif
+
 static double sl_min_d(double a, double b) { return a < b ? a : b; }
 
 typedef struct run_ctx {
     sl_sim sim;
     sl_output out;
     FILE *log;
-    double t_stop, next_out, wall0, last_progress;
+    double t_stop, next_out, wall0, last_progress, t0;
+    double ckpt_every, next_ckpt, ckpt_t;   /* ckpt_t: time of the last checkpoint written, -1 none */
     long steps0;
 } run_ctx;
 
@@ -173,16 +179,116 @@ static int write_snapshot(run_ctx *c, const char *name, int in_series, char *err
                                     in_series, err, errlen);
 }
 
+/* the backend's arrays, as they are, with the loop state */
+static int write_checkpoint(run_ctx *c, char *err, size_t errlen)
+{
+    sl_sim *s = &c->sim;
+    sl_backend *b = s->b;
+    sl_checkpoint k;
+    memset(&k, 0, sizeof(k));
+    k.time = s->t;
+    k.dt = s->dt;
+    k.step = s->step;
+    k.next_output = c->next_out;
+    k.next_checkpoint = c->next_ckpt;
+    k.checkpoint_every = c->ckpt_every;
+    k.max_rho_dev = s->max_rho_dev;
+    k.dim = s->model.dim;
+    k.n = s->model.n;
+    k.real_size = b->real_size;
+    snprintf(k.backend, sizeof(k.backend), "%s", b->name);
+    snprintf(k.scene, sizeof(k.scene), "%s", s->scene.name);
+    int rc = 0;
+    for (int f = 0; f < SL_F_COUNT && rc == 0; f++) {
+        if (!sl_field_present(&s->model, (sl_field)f)) continue;
+        int i = k.nfields++;
+        snprintf(k.field_name[i], sizeof(k.field_name[i]), "%s", sl_field_name((sl_field)f));
+        k.field[i] = malloc(k.n * k.real_size + 8);
+        rc = k.field[i] ? b->ops->read_field(b, (sl_field)f, k.field[i], err, errlen) : -1;
+    }
+    k.id = malloc(k.n * 4 + 4);
+    k.kind = malloc(k.n * 4 + 4);
+    if (rc == 0 && (!k.id || !k.kind)) rc = -1;
+    if (rc == 0) rc = b->ops->read_ufield(b, SL_U_ID, k.id, err, errlen);
+    if (rc == 0) rc = b->ops->read_ufield(b, SL_U_KIND, k.kind, err, errlen);
+    if (rc == 0) rc = sl_checkpoint_write(&c->out, &k, err, errlen);
+    else if (!err[0]) snprintf(err, errlen, "checkpoint: out of memory");
+    if (rc == 0) c->ckpt_t = s->t;
+    sl_checkpoint_free(&k);
+    return rc;
+}
+
+/* puts a checkpoint's arrays into the freshly built simulation, after checking they fit it */
+static int load_checkpoint(run_ctx *c, const sl_checkpoint *k, const char *path, char *err,
+                           size_t errlen)
+{
+    sl_sim *s = &c->sim;
+    sl_backend *b = s->b;
+    if (k->n != s->model.n || k->dim != s->model.dim || k->real_size != b->real_size) {
+        snprintf(err, errlen, "%s: holds %zu particles, %dD, %zu-byte reals, but the scene builds "
+                 "%zu, %dD, %zu-byte: scene.yaml or overrides.txt changed since it was written",
+                 path, k->n, k->dim, k->real_size, s->model.n, s->model.dim, b->real_size);
+        return -1;
+    }
+    int expected = 0;
+    for (int f = 0; f < SL_F_COUNT; f++) {
+        if (!sl_field_present(&s->model, (sl_field)f)) continue;
+        expected++;
+        int i = 0;
+        while (i < k->nfields && strcmp(k->field_name[i], sl_field_name((sl_field)f)) != 0) i++;
+        if (i == k->nfields) {
+            snprintf(err, errlen, "%s: has no field '%s', which this scene's modules need",
+                     path, sl_field_name((sl_field)f));
+            return -1;
+        }
+        if (b->ops->write_field(b, (sl_field)f, k->field[i], err, errlen) != 0) return -1;
+    }
+    if (expected != k->nfields) {
+        snprintf(err, errlen, "%s: has %d fields, this scene's modules use %d", path, k->nfields,
+                 expected);
+        return -1;
+    }
+    if (b->ops->write_ufield(b, SL_U_ID, k->id, err, errlen) != 0 ||
+        b->ops->write_ufield(b, SL_U_KIND, k->kind, err, errlen) != 0 ||
+        b->ops->backup(b, err, errlen) != 0 || b->ops->health(b, &s->health, err, errlen) != 0)
+        return -1;
+    s->t = k->time;
+    s->dt = k->dt;
+    s->step = k->step;
+    s->max_rho_dev = k->max_rho_dev;
+    c->next_out = k->next_output;
+    c->ckpt_t = k->time;
+    return 0;
+}
+
 static void progress(run_ctx *c, int force)
 {
     double now = sl_wall_time();
     if (!force && now - c->last_progress < 2.0) return;
     c->last_progress = now;
-    double el = now - c->wall0, rate = el > 0 ? c->sim.step / el : 0.0;
-    double sim_rate = el > 0 ? c->sim.t / el : 0.0;
+    double el = now - c->wall0, rate = el > 0 ? (c->sim.step - c->steps0) / el : 0.0;
+    double sim_rate = el > 0 ? (c->sim.t - c->t0) / el : 0.0;
     double eta = sim_rate > 0 ? (c->t_stop - c->sim.t) / sim_rate : 0.0;
     sl_log("  t = %.5g / %.5g s  step %ld  dt %.3g s  %.1f steps/s  max|rho/rho0-1| %.2e  ETA %.0f s\n",
            c->sim.t, c->t_stop, c->sim.step, c->sim.dt, rate, c->sim.health.max_rho_dev, eta);
+}
+
+/* what a user needs to know about version, build and device to rerun this */
+static int write_run_info(run_ctx *c, const sl_run_options *o, const char *dir, char *err,
+                          size_t errlen)
+{
+    char path[1200], text[4096], host[256] = "unknown";
+    gethostname(host, sizeof(host) - 1);
+    time_t now = time(NULL);
+    char when[64];
+    strftime(when, sizeof(when), "%Y-%m-%dT%H:%M:%SZ", gmtime(&now));
+    snprintf(text, sizeof(text),
+             "started: %s\nsluice: %s\nbuild: %s\nbackend: %s\ndevice: %s\nhost: %s\ncommand: %s\n"
+             "scene: scene.yaml with overrides.txt (%zu particles)\n", when, SLUICE_VERSION,
+             SLUICE_BUILD_INFO, c->sim.b->name, c->sim.b->device, host,
+             o->argv_line ? o->argv_line : "(library call)", c->sim.model.n);
+    snprintf(path, sizeof(path), "%s/run_info.txt", dir);
+    return sl_output_write_text(path, text, err, errlen);
 }
 
 static int open_run_folder(run_ctx *c, const sl_scene *sc, const sl_run_options *o,
@@ -206,7 +312,7 @@ static int open_run_folder(run_ctx *c, const sl_scene *sc, const sl_run_options 
     snprintf(path, sizeof(path), "%s/overrides.txt", dir);
     int rc = sl_output_write_text(path, text, err, errlen);
     free(text);
-    if (rc != 0) return -1;
+    if (rc != 0 || write_run_info(c, o, dir, err, errlen) != 0) return -1;
     snprintf(path, sizeof(path), "%s/log.txt", dir);
     c->log = fopen(path, "w");
     if (!c->log) {
@@ -221,13 +327,29 @@ static void log_header(run_ctx *c, const sl_run_options *o)
 {
     const sl_sim *s = &c->sim;
     sl_log("sluice %s  %s\n", SLUICE_VERSION, o->argv_line ? o->argv_line : "");
+    sl_log("build: %s\n", SLUICE_BUILD_INFO);
     sl_log("scene %s (%s): %zu particles (%zu fluid), %dD, dp %.4g m, h %.4g m\n", s->scene.name,
            s->scene.path, s->model.n, sl_particles_count_kind(&s->host, SL_KIND_FLUID),
            s->model.dim, s->scene.dp, s->model.h);
     sl_log("backend %s: %s\n", s->b->name, s->b->device);
+    if (c->ckpt_every > 0)
+        sl_log("checkpoint every %.6g s of simulated time to %s/%s\n", c->ckpt_every, c->out.dir,
+               SL_CHECKPOINT_FILE);
     if (s->scene.integrator == SL_INTEG_VERLET && s->dt_visc < s->model.cfl * s->model.h / s->model.c0)
         sl_log("warning: the viscous limit C h^2/nu sets dt; Verlet's leapfrog is unstable for such "
                "viscosity-dominated flow (docs/physics.md): use numerics.integrator: symplectic\n");
+}
+
+/* appended to the message of a run that stops on an error: what survived */
+static void note_kept(run_ctx *c, char *err, size_t errlen)
+{
+    size_t used = strlen(err);
+    if (c->out.n_snaps > 0)
+        used += (size_t)snprintf(err + used, errlen - used, "; kept: %s/%s (t = %.6g s)", c->out.dir,
+                                 c->out.snap_file[c->out.n_snaps - 1], c->out.snap_time[c->out.n_snaps - 1]);
+    if (c->ckpt_t >= 0 && used < errlen)
+        snprintf(err + used, errlen - used, " and %s/%s (t = %.6g s, resume with 'sluice resume %s')",
+                 c->out.dir, SL_CHECKPOINT_FILE, c->ckpt_t, c->out.dir);
 }
 
 /* advanced: the bad state is one step past the last good one (else nothing moved yet) */
@@ -247,14 +369,47 @@ static int fail_health(run_ctx *c, const char *why, int advanced, char *err, siz
                         c->out.dir, bad_step, c->out.dir, c->sim.step);
     }
     snprintf(err, errlen, "health check failed at %s", why);
-    return 1;
+    return SL_RUN_FAILED;
+}
+
+static int fail_run(run_ctx *c, char *err, size_t errlen)
+{
+    note_kept(c, err, errlen);
+    return SL_RUN_FAILED;
+}
+
+/* a signal: the step is done; the state is written so that 'sluice resume' continues it */
+static int stop_run(run_ctx *c, int signo, char *err, size_t errlen)
+{
+    sl_sim *s = &c->sim;
+    sl_log_err("signal %d: stopping after step %ld (t = %.6g s)\n", signo, s->step, s->t);
+    if (write_snapshot(c, NULL, 1, err, errlen) != 0 || write_checkpoint(c, err, errlen) != 0)
+        return fail_run(c, err, errlen);
+    snprintf(err, errlen, "stopped by signal %d at t = %.6g s, step %ld: wrote %s/%s and %s/%s; "
+             "continue with: sluice resume %s", signo, s->t, s->step, c->out.dir,
+             c->out.snap_file[c->out.n_snaps - 1], c->out.dir, SL_CHECKPOINT_FILE, c->out.dir);
+    sl_log("%s\n", err);
+    return SL_RUN_STOPPED;
+}
+
+static int after_step_output(run_ctx *c, char *err, size_t errlen)
+{
+    sl_sim *s = &c->sim;
+    double interval = s->scene.output_interval;
+    if (s->t >= c->next_out * (1.0 - 1e-9)) {
+        if (write_snapshot(c, NULL, 1, err, errlen) != 0) return -1;
+        while (c->next_out <= s->t * (1.0 + 1e-9)) c->next_out += interval;
+    }
+    if (c->ckpt_every > 0 && s->t >= c->next_ckpt * (1.0 - 1e-9)) {
+        while (c->next_ckpt <= s->t * (1.0 + 1e-9)) c->next_ckpt += c->ckpt_every;
+        if (write_checkpoint(c, err, errlen) != 0) return -1;
+    }
+    return 0;
 }
 
 static int time_loop(run_ctx *c, const sl_run_options *o, char *err, size_t errlen)
 {
     sl_sim *s = &c->sim;
-    double interval = s->scene.output_interval;
-    c->next_out = interval;
     while (s->t < c->t_stop * (1.0 - 1e-12) && (o->max_steps <= 0 || s->step < o->max_steps)) {
         char why[1024];
         double cap = sl_min_d(c->t_stop, c->next_out) - s->t;   /* land on output times */
@@ -263,17 +418,17 @@ static int time_loop(run_ctx *c, const sl_run_options *o, char *err, size_t errl
             return fail_health(c, why, rc == SL_STEP_UNHEALTHY, err, errlen);
         if (rc != SL_STEP_OK) {
             snprintf(err, errlen, "%s", why);
-            return 1;
+            return fail_run(c, err, errlen);
         }
-        if (s->t >= c->next_out * (1.0 - 1e-9)) {
-            if (write_snapshot(c, NULL, 1, err, errlen) != 0) return 1;
-            while (c->next_out <= s->t * (1.0 + 1e-9)) c->next_out += interval;
-        }
+        if (after_step_output(c, err, errlen) != 0) return fail_run(c, err, errlen);
+        if (o->stop && *o->stop) return stop_run(c, *o->stop, err, errlen);
         if (!o->quiet) progress(c, 0);
     }
     if (c->out.n_snaps == 0 || c->out.snap_time[c->out.n_snaps - 1] < s->t)
-        if (write_snapshot(c, NULL, 1, err, errlen) != 0) return 1;
-    return 0;
+        if (write_snapshot(c, NULL, 1, err, errlen) != 0) return fail_run(c, err, errlen);
+    if (c->ckpt_every > 0 && c->ckpt_t < s->t && write_checkpoint(c, err, errlen) != 0)
+        return fail_run(c, err, errlen);
+    return SL_RUN_OK;
 }
 
 static void summarise(run_ctx *c, sl_run_summary *sum)
@@ -283,7 +438,7 @@ static void summarise(run_ctx *c, sl_run_summary *sum)
     sum->t_end = c->sim.t;
     sum->wall_s = sl_wall_time() - c->wall0;
     sum->n = c->sim.model.n;
-    sum->particle_steps_per_s = sum->wall_s > 0 ? (double)sum->n * sum->steps / sum->wall_s : 0;
+    sum->particle_steps_per_s = sum->wall_s > 0 ? (double)sum->n * (sum->steps - c->steps0) / sum->wall_s : 0;
     sum->max_rho_dev = c->sim.max_rho_dev;
     sum->snapshots = c->out.n_snaps;
     snprintf(sum->out_dir, sizeof(sum->out_dir), "%s", c->out.dir);
@@ -292,30 +447,138 @@ static void summarise(run_ctx *c, sl_run_summary *sum)
            sum->n, sum->particle_steps_per_s, sum->max_rho_dev, sum->snapshots, sum->out_dir);
 }
 
+static int run_and_close(run_ctx *c, const sl_run_options *o, int first_snapshot,
+                         sl_run_summary *sum, char *err, size_t errlen)
+{
+    c->wall0 = c->last_progress = sl_wall_time();
+    c->steps0 = c->sim.step;
+    c->t0 = c->sim.t;
+    int rc = first_snapshot && write_snapshot(c, NULL, 1, err, errlen) != 0
+                 ? fail_run(c, err, errlen) : time_loop(c, o, err, errlen);
+    if (!o->quiet && rc == SL_RUN_OK) progress(c, 1);
+    summarise(c, sum);
+    sl_output_close(&c->out);
+    sl_sim_destroy(&c->sim);
+    sl_log_to_file(NULL);
+    fclose(c->log);
+    return rc;
+}
+
 int sl_run(const sl_scene *sc, const sl_run_options *o, sl_run_summary *sum, char *err,
            size_t errlen)
 {
     run_ctx c;
     memset(&c, 0, sizeof(c));
+    c.ckpt_t = -1.0;
     char dir[1024];
     if (o->out_dir) snprintf(dir, sizeof(dir), "%s", o->out_dir);
     else snprintf(dir, sizeof(dir), "runs/%s", sc->name);
-    if (sl_sim_create(&c.sim, sc, &o->backend, err, errlen) != 0) return 2;
+    if (sl_sim_create(&c.sim, sc, &o->backend, err, errlen) != 0) return SL_RUN_SETUP;
     if (open_run_folder(&c, sc, o, dir, err, errlen) != 0) {
         sl_sim_destroy(&c.sim);
         if (c.log) fclose(c.log);
         sl_log_to_file(NULL);
-        return c.log ? 1 : 2;
+        return c.log ? SL_RUN_FAILED : SL_RUN_SETUP;
     }
-    log_header(&c, o);
     c.t_stop = o->until > 0.0 ? o->until : sc->t_end;
-    c.wall0 = c.last_progress = sl_wall_time();
-    int rc = write_snapshot(&c, NULL, 1, err, errlen) != 0 ? 1 : time_loop(&c, o, err, errlen);
-    if (!o->quiet && rc == 0) progress(&c, 1);
-    summarise(&c, sum);
-    sl_output_close(&c.out);
-    sl_sim_destroy(&c.sim);
-    sl_log_to_file(NULL);
-    fclose(c.log);
-    return rc;
+    c.next_out = sc->output_interval;
+    c.ckpt_every = o->checkpoint_every > 0 ? o->checkpoint_every : 0.0;
+    c.next_ckpt = c.ckpt_every;
+    log_header(&c, o);
+    return run_and_close(&c, o, 1, sum, err, errlen);
+}
+
+/* ---- resume ---- */
+
+/* RUN/overrides.txt, one override per line, into lines[] (text keeps the storage) */
+static int read_overrides(const char *dir, char **text, const char **lines, int *n, char *err,
+                          size_t errlen)
+{
+    char path[1200];
+    snprintf(path, sizeof(path), "%s/overrides.txt", dir);
+    *n = 0;
+    *text = NULL;
+    FILE *f = fopen(path, "rb");
+    if (!f) return 0;   /* a run folder from before overrides were recorded: none */
+    fseek(f, 0, SEEK_END);
+    long len = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    *text = calloc((size_t)(len > 0 ? len : 0) + 1, 1);
+    if (!*text || (len > 0 && fread(*text, 1, (size_t)len, f) != (size_t)len)) {
+        fclose(f);
+        snprintf(err, errlen, "%s: cannot read", path);
+        return -1;
+    }
+    fclose(f);
+    for (char *line = strtok(*text, "\n"); line && *n < SL_MAX_OVERRIDES; line = strtok(NULL, "\n"))
+        if (line[0]) lines[(*n)++] = line;
+    return 0;
+}
+
+static int backend_kind_named(const char *name)
+{
+    if (!strcmp(name, "opencl")) return SL_BACKEND_OPENCL;
+    if (!strcmp(name, "cuda")) return SL_BACKEND_CUDA;
+    return SL_BACKEND_C;
+}
+
+static int reopen_log(run_ctx *c, const char *dir, char *err, size_t errlen)
+{
+    char path[1200];
+    snprintf(path, sizeof(path), "%s/log.txt", dir);
+    c->log = fopen(path, "a");
+    if (!c->log) {
+        snprintf(err, errlen, "%s: cannot append to the log", path);
+        return -1;
+    }
+    sl_log_to_file(c->log);
+    return 0;
+}
+
+int sl_resume(const char *dir, const sl_run_options *o, sl_run_summary *sum, char *err,
+              size_t errlen)
+{
+    run_ctx c;
+    memset(&c, 0, sizeof(c));
+    char scene_path[1200], ckpt_path[1200], *ov_text = NULL;
+    const char *ov[SL_MAX_OVERRIDES];
+    int nov = 0;
+    snprintf(scene_path, sizeof(scene_path), "%s/scene.yaml", dir);
+    snprintf(ckpt_path, sizeof(ckpt_path), "%s/%s", dir, SL_CHECKPOINT_FILE);
+    if (access(ckpt_path, R_OK) != 0) {
+        snprintf(err, errlen, "%s: no checkpoint to resume from (runs write one with "
+                 "--checkpoint-every T, and when stopped by SIGINT or SIGTERM)", ckpt_path);
+        return SL_RUN_SETUP;
+    }
+    sl_scene sc;
+    sl_checkpoint k;
+    if (read_overrides(dir, &ov_text, ov, &nov, err, errlen) != 0) return SL_RUN_SETUP;
+    int rc = sl_scene_load(scene_path, ov, nov, &sc, err, errlen);
+    free(ov_text);
+    if (rc != 0) return SL_RUN_SETUP;
+    if (sl_output_open(&c.out, dir, sc.dim, sc.float64, err, errlen) != 0) return SL_RUN_SETUP;
+    if (sl_checkpoint_read(ckpt_path, &k, &c.out, err, errlen) != 0) {
+        sl_output_close(&c.out);
+        return SL_RUN_SETUP;
+    }
+    sl_backend_request req = o->backend;
+    if (req.kind == SL_BACKEND_DEFAULT) req.kind = backend_kind_named(k.backend);
+    rc = sl_sim_create(&c.sim, &sc, &req, err, errlen) != 0 ? -1
+         : load_checkpoint(&c, &k, ckpt_path, err, errlen);
+    double every = k.checkpoint_every, next = k.next_checkpoint;
+    sl_checkpoint_free(&k);
+    if (rc == 0) rc = reopen_log(&c, dir, err, errlen);
+    if (rc != 0) {
+        if (c.sim.b) sl_sim_destroy(&c.sim);
+        sl_output_close(&c.out);
+        return SL_RUN_SETUP;
+    }
+    int stale = sl_output_remove_stale_temps(dir);
+    c.t_stop = o->until > 0.0 ? o->until : sc.t_end;
+    c.ckpt_every = o->checkpoint_every > 0 ? o->checkpoint_every : every;
+    c.next_ckpt = o->checkpoint_every > 0 ? c.sim.t + o->checkpoint_every : next;
+    sl_log("resumed from %s at t = %.6g s, step %ld%s\n", ckpt_path, c.sim.t, c.sim.step,
+           stale ? " (removed temporary files an interrupted writer left)" : "");
+    log_header(&c, o);
+    return run_and_close(&c, o, 0, sum, err, errlen);
 }

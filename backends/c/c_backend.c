@@ -164,6 +164,12 @@ static int c_read_ufield(sl_backend *b, sl_ufield f, uint32_t *dst, char *err, s
     return 0;
 }
 
+static int c_write_ufield(sl_backend *b, sl_ufield f, const uint32_t *src, char *err, size_t errlen)
+{
+    memcpy(S(b)->u[f], src, S(b)->n * sizeof(sl_u32));
+    return 0;
+}
+
 static void swap_real(REAL **a, REAL **b) { REAL *t = *a; *a = *b; *b = t; }
 static void swap_u32(sl_u32 **a, sl_u32 **b) { sl_u32 *t = *a; *a = *b; *b = t; }
 
@@ -392,7 +398,7 @@ static void c_destroy(sl_backend *b)
 }
 
 static const sl_backend_ops c_ops = {
-    c_upload, c_download, c_read_field, c_write_field, c_read_ufield,
+    c_upload, c_download, c_read_field, c_write_field, c_read_ufield, c_write_ufield,
     c_sort, c_walls, c_eos, c_rheology, c_forces, c_min_dtp, c_sym_predict, c_sym_correct, c_verlet, c_health,
     c_backup, c_restore, c_count_neighbours, c_finish, c_destroy,
 };

@@ -220,6 +220,13 @@ static int cu_read_ufield(sl_backend *b, sl_ufield f, uint32_t *dst, char *err, 
     return to_host(s, dst, s->u[f], s->n * 4, err, errlen);
 }
 
+static int cu_write_ufield(sl_backend *b, sl_ufield f, const uint32_t *src, char *err,
+                          size_t errlen)
+{
+    custate *s = S(b);
+    return to_device(s, s->u[f], src, s->n * 4, err, errlen);
+}
+
 template <typename T> static void swap_ptr(T **a, T **b)
 {
     T *t = *a;
@@ -443,7 +450,7 @@ static void cu_destroy(sl_backend *b)
 }
 
 static const sl_backend_ops cu_ops = {
-    cu_upload, cu_download, cu_read_field, cu_write_field, cu_read_ufield,
+    cu_upload, cu_download, cu_read_field, cu_write_field, cu_read_ufield, cu_write_ufield,
     cu_sort, cu_walls, cu_eos, cu_rheology, cu_forces, cu_min_dtp, cu_sym_predict,
     cu_sym_correct, cu_verlet, cu_health, cu_backup, cu_restore, cu_count_neighbours,
     cu_finish, cu_destroy,

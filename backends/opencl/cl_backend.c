@@ -325,6 +325,12 @@ static int cl_read_ufield(sl_backend *b, sl_ufield f, uint32_t *dst, char *err, 
     return read_buf(s, s->u[f], s->n * 4, dst, f == SL_U_ID ? "id" : "kind", err, errlen);
 }
 
+static int cl_write_ufield(sl_backend *b, sl_ufield f, const uint32_t *src, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    return write_buf(s, s->u[f], s->n * 4, src, f == SL_U_ID ? "id" : "kind", err, errlen);
+}
+
 static void swap_mem(cl_mem *a, cl_mem *b) { cl_mem t = *a; *a = *b; *b = t; }
 
 static int cl_sort(sl_backend *b, char *err, size_t errlen)
@@ -548,7 +554,7 @@ static void cl_destroy(sl_backend *b)
 }
 
 static const sl_backend_ops cl_ops = {
-    cl_upload, cl_download, cl_read_field, cl_write_field, cl_read_ufield,
+    cl_upload, cl_download, cl_read_field, cl_write_field, cl_read_ufield, cl_write_ufield,
     cl_sort, cl_walls, cl_eos, cl_rheology, cl_forces, cl_min_dtp, cl_sym_predict, cl_sym_correct, cl_verlet, cl_health,
     cl_backup, cl_restore, cl_count_neighbours, cl_finish, cl_destroy,
 };

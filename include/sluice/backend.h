@@ -40,6 +40,8 @@ typedef struct sl_backend_ops {
     int  (*read_field)(sl_backend *b, sl_field f, void *dst, char *err, size_t errlen);
     int  (*write_field)(sl_backend *b, sl_field f, const void *src, char *err, size_t errlen);
     int  (*read_ufield)(sl_backend *b, sl_ufield f, uint32_t *dst, char *err, size_t errlen);
+    /* restart: the integer fields back in, in the same (sorted) order as the real ones */
+    int  (*write_ufield)(sl_backend *b, sl_ufield f, const uint32_t *src, char *err, size_t errlen);
     /* stages */
     int  (*sort)(sl_backend *b, char *err, size_t errlen);       /* keys, sort, reorder, cells */
     int  (*walls)(sl_backend *b, char *err, size_t errlen);      /* mDBC: wall rho and velocity */

@@ -6,6 +6,7 @@
 #ifndef SLUICE_OUTPUT_H
 #define SLUICE_OUTPUT_H
 #include <stddef.h>
+#include <stdint.h>
 #include "sluice/particles.h"
 
 #define SL_OUTPUT_MAX_SNAPS 100000
@@ -29,6 +30,34 @@ int sl_output_open(sl_output *o, const char *dir, int dim, int float64, char *er
 int sl_output_write_snapshot(sl_output *o, const sl_particles *pt, double time, long step,
                              const char *name, int in_series, char *err, size_t errlen);
 void sl_output_close(sl_output *o);
+
+/* A restart state: the backend's arrays in working precision and sorted order, exactly as
+ * they were (field_name[k] is sl_field_name of the field), and the time-loop state. Written
+ * atomically to <dir>/checkpoint.h5 with the output series of o, so a resumed run continues
+ * the same snapshot numbering. Layout: docs/output.md. */
+#define SL_CKPT_MAX_FIELDS 32
+#define SL_CHECKPOINT_FILE "checkpoint.h5"
+typedef struct sl_checkpoint {
+    double time, dt, next_output, next_checkpoint, checkpoint_every, max_rho_dev;
+    long step;
+    int dim;
+    size_t n, real_size;               /* particles; 4 or 8 bytes per value */
+    char backend[32], scene[128];      /* who wrote it (resume's default backend), scene name */
+    int nfields;
+    char field_name[SL_CKPT_MAX_FIELDS][16];
+    void *field[SL_CKPT_MAX_FIELDS];   /* n * real_size bytes each */
+    uint32_t *id, *kind;
+} sl_checkpoint;
+
+int sl_checkpoint_write(const sl_output *o, const sl_checkpoint *c, char *err, size_t errlen);
+/* Reads path into c (arrays allocated; free with sl_checkpoint_free) and, when series is not
+ * NULL, the snapshot series into series (opened on the checkpoint's folder first). */
+int sl_checkpoint_read(const char *path, sl_checkpoint *c, sl_output *series, char *err,
+                       size_t errlen);
+void sl_checkpoint_free(sl_checkpoint *c);
+/* Removes the temporary files (".<name>.tmp") an interrupted writer left in dir; returns how
+ * many. */
+int sl_output_remove_stale_temps(const char *dir);
 
 /* Copies a file atomically (temp + rename), e.g. the scene into the run folder. */
 int sl_output_copy_file(const char *src, const char *dst, char *err, size_t errlen);

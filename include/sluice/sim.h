@@ -43,7 +43,14 @@ typedef struct sl_run_options {
     const char *const *overrides; /* the scene overrides, recorded in RUN/overrides.txt */
     int n_overrides;
     sl_backend_request backend;
+    double checkpoint_every;  /* > 0: write RUN/checkpoint.h5 every this much simulated time
+                               * and at the end; a resume keeps the interval it finds */
+    volatile const int *stop; /* when *stop becomes non-zero (a signal), the run finishes the
+                               * step, writes a checkpoint and a final snapshot and returns
+                               * SL_RUN_STOPPED */
 } sl_run_options;
+
+enum { SL_RUN_OK = 0, SL_RUN_FAILED = 1, SL_RUN_SETUP = 2, SL_RUN_STOPPED = 3 };
 
 typedef struct sl_run_summary {
     long steps;
@@ -53,9 +60,16 @@ typedef struct sl_run_summary {
     char out_dir[1024];
 } sl_run_summary;
 
-/* a whole run with output: returns 0, 1 (health failure or I/O error), or 2 (set-up error
- * before anything was written) */
+/* a whole run with output: returns SL_RUN_OK, SL_RUN_FAILED (health failure, I/O or device
+ * error: earlier snapshots and the last checkpoint are kept), SL_RUN_SETUP (set-up error before
+ * anything was written) or SL_RUN_STOPPED (*o->stop was raised) */
 int sl_run(const sl_scene *sc, const sl_run_options *o, sl_run_summary *sum, char *err,
            size_t errlen);
+/* continues the run in run_dir from its checkpoint.h5 (scene.yaml and overrides.txt of the
+ * folder; o->out_dir, o->overrides and o->force are ignored; o->backend.kind DEFAULT means the
+ * backend that wrote the checkpoint). The continued run is byte-identical to one done in one go
+ * on the same backend. Same return values as sl_run. */
+int sl_resume(const char *run_dir, const sl_run_options *o, sl_run_summary *sum, char *err,
+              size_t errlen);
 
 #endif
