@@ -157,9 +157,7 @@ int sl_sim_restore_last_good(sl_sim *s, char *err, size_t errlen)
 
 /* ---- a whole run ---- */
 
-#ifndef SLUICE_BUILD_INFO
-#define SLUICE_BUILD_INFO "(build options not recorded)"
-#endif
+#include "sluice_build_info.h"   /* SLUICE_BUILD_INFO: compiler, build type, backends */
 
 static double sl_min_d(double a, double b) { return a < b ? a : b; }
 

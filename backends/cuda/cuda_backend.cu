@@ -15,6 +15,7 @@
 extern "C" {
 #include "sluice/backend.h"
 #include "staging.h"
+#include "fault.h"
 }
 #include "cuda_check.h"
 #include "cells.cl"
@@ -98,6 +99,12 @@ static int after_launch(custate *s, int kid, char *err, size_t errlen)
 {
     s->last = kernel_names[kid];
     SL_CU(cudaGetLastError(), kernel_names[kid]);
+    if (sl_fault_launch(kernel_names[kid])) {
+        sl_cufail(err, errlen, cudaErrorLaunchFailure, "kernel launch", kernel_names[kid]);
+        size_t used = strlen(err);
+        snprintf(err + used, errlen - used, "%s", SL_FAULT_NOTE);
+        return -1;
+    }
     if (s->sync_each) SL_CU(cudaStreamSynchronize(s->stream), kernel_names[kid]);
     return 0;
 }

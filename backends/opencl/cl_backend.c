@@ -12,6 +12,7 @@
 #include "sluice/backend.h"
 #include "params.h"
 #include "staging.h"
+#include "fault.h"
 
 #define SL_CHUNK 256u
 
@@ -218,6 +219,12 @@ static int launch(clstate *s, int kid, size_t n, const karg *args, int nargs, ch
     size_t l = s->local[kid];
     size_t g = (n + l - 1) / l * l;
     cl_int e = clEnqueueNDRangeKernel(s->q, s->k[kid], 1, NULL, &g, &l, 0, NULL, NULL);
+    if (e == CL_SUCCESS && sl_fault_launch(kernel_table[kid].name)) {
+        clfail(err, errlen, CL_OUT_OF_RESOURCES, "clEnqueueNDRangeKernel", kernel_table[kid].name);
+        size_t used = strlen(err);
+        snprintf(err + used, errlen - used, "%s", SL_FAULT_NOTE);
+        return -1;
+    }
     if (e != CL_SUCCESS) return clfail(err, errlen, e, "clEnqueueNDRangeKernel", kernel_table[kid].name);
     return 0;
 }

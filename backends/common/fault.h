@@ -1,0 +1,12 @@
+/* fault.h: simulated device faults, for the tests of the failure paths.
+ * SLUICE_FAULT=launch:KERNEL:N makes the N-th launch of KERNEL (1 = the first) report a device
+ * error as if the driver had returned it; unset, nothing ever fails. */
+#ifndef SL_FAULT_H
+#define SL_FAULT_H
+
+/* 1 when this launch of kernel is the one to fail */
+int sl_fault_launch(const char *kernel);
+
+#define SL_FAULT_NOTE " (simulated by SLUICE_FAULT)"
+
+#endif
