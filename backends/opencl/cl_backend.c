@@ -166,23 +166,27 @@ static int build_program(clstate *s, int p, const char *options, char *err, size
 }
 
 /* work-group size: the device's preferred multiple, grown up to 256 within the kernel's limit */
-static size_t pick_local(clstate *s, cl_kernel k)
+static int pick_local(clstate *s, int kid, char *err, size_t errlen)
 {
     size_t maxwg = 1, mult = 1;
-    clGetKernelWorkGroupInfo(k, s->dev, CL_KERNEL_WORK_GROUP_SIZE, sizeof(maxwg), &maxwg, NULL);
-    clGetKernelWorkGroupInfo(k, s->dev, CL_KERNEL_PREFERRED_WORK_GROUP_SIZE_MULTIPLE,
-                             sizeof(mult), &mult, NULL);
+    cl_kernel k = s->k[kid];
+    CLCHECK(clGetKernelWorkGroupInfo(k, s->dev, CL_KERNEL_WORK_GROUP_SIZE, sizeof(maxwg), &maxwg,
+                                     NULL), kernel_table[kid].name);
+    CLCHECK(clGetKernelWorkGroupInfo(k, s->dev, CL_KERNEL_PREFERRED_WORK_GROUP_SIZE_MULTIPLE,
+                                     sizeof(mult), &mult, NULL), kernel_table[kid].name);
     if (mult == 0 || mult > maxwg) mult = 1;
     size_t l = mult;
     while (l * 2 <= maxwg && l * 2 <= 256) l *= 2;
-    return l;
+    s->local[kid] = l;
+    return 0;
 }
 
 static int build_all(clstate *s, const sl_model *m, char *err, size_t errlen)
 {
     char defines[512], options[768];
     cl_device_fp_config fp = 0;
-    clGetDeviceInfo(s->dev, CL_DEVICE_SINGLE_FP_CONFIG, sizeof(fp), &fp, NULL);
+    CLCHECK(clGetDeviceInfo(s->dev, CL_DEVICE_SINGLE_FP_CONFIG, sizeof(fp), &fp, NULL),
+            "the device's float32 rounding");
     s->exact_div_sqrt = (fp & CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT) != 0;
     sl_model_defines(m, defines, sizeof(defines));
     /* SLUICE_CL_OPTIONS: extra build options for experiments (and the build-error test) */
@@ -196,7 +200,7 @@ static int build_all(clstate *s, const sl_model *m, char *err, size_t errlen)
         cl_int e;
         s->k[k] = clCreateKernel(s->prog[kernel_table[k].program], kernel_table[k].name, &e);
         if (e != CL_SUCCESS) return clfail(err, errlen, e, "clCreateKernel", kernel_table[k].name);
-        s->local[k] = pick_local(s, s->k[k]);
+        if (pick_local(s, k, err, errlen) != 0) return -1;
     }
     return 0;
 }
@@ -579,7 +583,12 @@ static int get_devices(cl_platform_id **plats, cl_uint *nplat, char *err, size_t
     }
     *plats = calloc(*nplat, sizeof(cl_platform_id));
     if (!*plats) return -1;
-    clGetPlatformIDs(*nplat, *plats, NULL);
+    e = clGetPlatformIDs(*nplat, *plats, NULL);
+    if (e != CL_SUCCESS) {
+        free(*plats);
+        *plats = NULL;
+        return clfail(err, errlen, e, "clGetPlatformIDs", "the platform list");
+    }
     return 0;
 }
 
@@ -713,9 +722,10 @@ static int check_device(clstate *s, const sl_model *m, char *err, size_t errlen)
 {
     char ext[8192] = "";
     cl_ulong mem = 0, maxalloc = 0;
-    clGetDeviceInfo(s->dev, CL_DEVICE_EXTENSIONS, sizeof(ext), ext, NULL);
-    clGetDeviceInfo(s->dev, CL_DEVICE_GLOBAL_MEM_SIZE, sizeof(mem), &mem, NULL);
-    clGetDeviceInfo(s->dev, CL_DEVICE_MAX_MEM_ALLOC_SIZE, sizeof(maxalloc), &maxalloc, NULL);
+    CLCHECK(clGetDeviceInfo(s->dev, CL_DEVICE_EXTENSIONS, sizeof(ext), ext, NULL), "the device extensions");
+    CLCHECK(clGetDeviceInfo(s->dev, CL_DEVICE_GLOBAL_MEM_SIZE, sizeof(mem), &mem, NULL), "the device memory");
+    CLCHECK(clGetDeviceInfo(s->dev, CL_DEVICE_MAX_MEM_ALLOC_SIZE, sizeof(maxalloc), &maxalloc, NULL),
+            "the device's largest buffer");
     if (m->float64 && !strstr(ext, "cl_khr_fp64")) {
         snprintf(err, errlen, "OpenCL: the device has no cl_khr_fp64, so numerics.precision: "
                  "float64 cannot run on it (use float32 or --backend c)");
