@@ -355,6 +355,25 @@ static void test_device_error(void **s)
     free(dir);
 }
 
+static void test_device_too_small(void **s)
+{
+    if (!have_cl) skip();
+    char *dir = tu_make_tmpdir("sl_devmem"), scene[1024];
+    scene_path(scene, sizeof(scene), "dam_break_3d.yaml");
+    const char *args[] = {"run", scene, "--backend", "opencl", "--out", dir, "--force", "--quiet", NULL};
+    child c = spawn(dir, "device_memory:1048576", args);
+    assert_int_equal(wait_status(&c), 2);
+    char *err = child_text(c.err);
+    assert_non_null(strstr(err, "of device memory, the device has 1.0 MiB"));
+    assert_non_null(strstr(err, "use --backend c or a coarser numerics.dp"));
+    printf("# %s", err);
+    int has = 0;
+    assert_int_equal(count_readable(dir, &has), 0);
+    free(err);
+    tu_rm_rf(dir);
+    free(dir);
+}
+
 static void test_resume_refusals(void **s)
 {
     char *dir = tu_make_tmpdir("sl_refuse"), scene[1024], path[1200];
@@ -414,6 +433,7 @@ int main(void)
         cmocka_unit_test(test_second_signal_never_partial),
         cmocka_unit_test(test_disk_full),
         cmocka_unit_test(test_device_error),
+        cmocka_unit_test(test_device_too_small),
         cmocka_unit_test(test_resume_refusals),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -13,3 +13,11 @@ int sl_fault_launch(const char *kernel)
     if (!f || sscanf(f, "launch:%63[^:]:%ld", name, &n) != 2 || strcmp(name, kernel) != 0) return 0;
     return ++count == n;
 }
+
+double sl_fault_device_memory(double actual)
+{
+    const char *f = getenv("SLUICE_FAULT");
+    double bytes;
+    if (!f || sscanf(f, "device_memory:%lf", &bytes) != 1) return actual;
+    return bytes;
+}

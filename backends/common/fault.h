@@ -6,6 +6,9 @@
 
 /* 1 when this launch of kernel is the one to fail */
 int sl_fault_launch(const char *kernel);
+/* SLUICE_FAULT=device_memory:BYTES: the device memory a backend believes it has (else
+ * `actual`), to test the too-big-for-the-device message */
+double sl_fault_device_memory(double actual);
 
 #define SL_FAULT_NOTE " (simulated by SLUICE_FAULT)"
 

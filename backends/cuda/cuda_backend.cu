@@ -560,6 +560,7 @@ static int open_device(custate *s, sl_backend *b, const sl_model *m, int device,
     size_t free_b = 0, total_b = 0;
     SL_CU(cudaMemGetInfo(&free_b, &total_b), "the free device memory");
     double need = bytes_needed(s, m);
+    free_b = (size_t)sl_fault_device_memory((double)free_b);
     if (need > (double)free_b) {
         snprintf(err, errlen, "CUDA: the scene needs about %.1f MiB of device memory, the device "
                  "has %.1f MiB free of %.1f MiB: use --backend c or a coarser numerics.dp",

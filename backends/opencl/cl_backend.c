@@ -733,6 +733,7 @@ static int check_device(clstate *s, const sl_model *m, char *err, size_t errlen)
     }
     double need = (double)s->n * (SL_F_COUNT + SL_F_SORTED_COUNT) * s->rs + (double)s->npad * 12 +
                   (double)s->ncells * 8 + (double)s->n * 40;
+    mem = (cl_ulong)sl_fault_device_memory((double)mem);
     if (need > (double)mem || (double)s->npad * 8 > (double)maxalloc) {
         snprintf(err, errlen, "OpenCL: the scene needs about %.1f MiB of device memory, the device "
                  "has %.1f MiB (largest buffer %.1f MiB): use --backend c or a coarser numerics.dp",
