@@ -654,6 +654,7 @@ static int ckpt_write_scalars(hid_t f, const sl_checkpoint *k, h5ctx *c)
         write_attr(f, "dim", H5T_STD_I32LE, H5T_NATIVE_INT32, &dim, c) != 0 ||
         write_attr(f, "n", H5T_STD_U64LE, H5T_NATIVE_UINT64, &n, c) != 0 ||
         write_attr(f, "real_size", H5T_STD_U64LE, H5T_NATIVE_UINT64, &rs, c) != 0 ||
+        write_attr(f, "scene_hash", H5T_STD_U64LE, H5T_NATIVE_UINT64, &k->scene_hash, c) != 0 ||
         write_str_attr(f, "format", CKPT_FORMAT, c) != 0 ||
         write_str_attr(f, "backend", k->backend, c) != 0 ||
         write_str_attr(f, "scene", k->scene, c) != 0 ||
@@ -753,6 +754,7 @@ static int ckpt_read_scalars(hid_t f, sl_checkpoint *k, char *names, size_t nlen
     uint64_t n, rs;
     if (read_attr(f, "step", H5T_NATIVE_INT64, &step, c) || read_attr(f, "dim", H5T_NATIVE_INT32, &dim, c) ||
         read_attr(f, "n", H5T_NATIVE_UINT64, &n, c) || read_attr(f, "real_size", H5T_NATIVE_UINT64, &rs, c) ||
+        read_attr(f, "scene_hash", H5T_NATIVE_UINT64, &k->scene_hash, c) ||
         read_str_attr(f, "backend", k->backend, sizeof k->backend, c) ||
         read_str_attr(f, "scene", k->scene, sizeof k->scene, c) ||
         read_str_attr(f, "fields", names, nlen, c))

@@ -162,6 +162,7 @@ int sl_sim_restore_last_good(sl_sim *s, char *err, size_t errlen)
 static double sl_min_d(double a, double b) { return a < b ? a : b; }
 
 typedef struct run_ctx {
+    uint64_t scene_hash;   /* of the scene file's bytes and the overrides */
     sl_sim sim;
     sl_output out;
     FILE *log;
@@ -196,6 +197,7 @@ static int write_checkpoint(run_ctx *c, char *err, size_t errlen)
     k.real_size = b->real_size;
     snprintf(k.backend, sizeof(k.backend), "%s", b->name);
     snprintf(k.scene, sizeof(k.scene), "%s", s->scene.name);
+    k.scene_hash = c->scene_hash;
     int rc = 0;
     for (int f = 0; f < SL_F_COUNT && rc == 0; f++) {
         if (!sl_field_present(&s->model, (sl_field)f)) continue;
@@ -216,12 +218,33 @@ static int write_checkpoint(run_ctx *c, char *err, size_t errlen)
     return rc;
 }
 
+/* FNV-1a over the scene file's bytes and each override with its newline: what a run ran */
+static uint64_t scene_hash(const char *path, const char *const *ov, int nov)
+{
+    uint64_t h = 1469598103934665603ull;
+    FILE *f = fopen(path, "rb");
+    int ch;
+    while (f && (ch = getc(f)) != EOF) h = (h ^ (uint64_t)(unsigned char)ch) * 1099511628211ull;
+    if (f) fclose(f);
+    for (int k = 0; k < nov; k++)
+        for (const char *p = ov[k];; p++) {
+            h = (h ^ (uint64_t)(unsigned char)(*p ? *p : '\n')) * 1099511628211ull;
+            if (!*p) break;
+        }
+    return h;
+}
+
 /* puts a checkpoint's arrays into the freshly built simulation, after checking they fit it */
 static int load_checkpoint(run_ctx *c, const sl_checkpoint *k, const char *path, char *err,
                            size_t errlen)
 {
     sl_sim *s = &c->sim;
     sl_backend *b = s->b;
+    if (k->scene_hash != c->scene_hash) {
+        snprintf(err, errlen, "%s: was written for another scene: scene.yaml or overrides.txt of "
+                 "the run folder changed since it was written", path);
+        return -1;
+    }
     if (k->n != s->model.n || k->dim != s->model.dim || k->real_size != b->real_size) {
         snprintf(err, errlen, "%s: holds %zu particles, %dD, %zu-byte reals, but the scene builds "
                  "%zu, %dD, %zu-byte: scene.yaml or overrides.txt changed since it was written",
@@ -294,6 +317,9 @@ static int open_run_folder(run_ctx *c, const sl_scene *sc, const sl_run_options 
 {
     char path[1200];
     if (sl_output_prepare_dir(dir, o->force, err, errlen) != 0) return -1;
+    /* a checkpoint of an earlier run in a --force'd folder is not this run's */
+    snprintf(path, sizeof(path), "%s/%s", dir, SL_CHECKPOINT_FILE);
+    if (unlink(path) == 0) sl_log("removed the earlier run's %s\n", path);
     snprintf(path, sizeof(path), "%s/scene.yaml", dir);
     if (sl_output_copy_file(sc->path, path, err, errlen) != 0) return -1;
     /* the overrides, one per line: scene.yaml plus these is the scene that ran */
@@ -482,6 +508,7 @@ int sl_run(const sl_scene *sc, const sl_run_options *o, sl_run_summary *sum, cha
     c.next_out = sc->output_interval;
     c.ckpt_every = o->checkpoint_every > 0 ? o->checkpoint_every : 0.0;
     c.next_ckpt = c.ckpt_every;
+    c.scene_hash = scene_hash(sc->path, o->overrides, o->n_overrides);
     log_header(&c, o);
     return run_and_close(&c, o, 1, sum, err, errlen);
 }
@@ -552,6 +579,7 @@ int sl_resume(const char *dir, const sl_run_options *o, sl_run_summary *sum, cha
     sl_checkpoint k;
     if (read_overrides(dir, &ov_text, ov, &nov, err, errlen) != 0) return SL_RUN_SETUP;
     int rc = sl_scene_load(scene_path, ov, nov, &sc, err, errlen);
+    c.scene_hash = scene_hash(scene_path, ov, nov);
     free(ov_text);
     if (rc != 0) return SL_RUN_SETUP;
     if (sl_output_open(&c.out, dir, sc.dim, sc.float64, err, errlen) != 0) return SL_RUN_SETUP;

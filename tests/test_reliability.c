@@ -407,6 +407,11 @@ static void test_resume_refusals(void **s)
     err = child_text(c.err);
     assert_non_null(strstr(err, "changed since it was written"));
     free(err);
+    /* a new run in the folder (--force) without checkpoints leaves none of the old run's */
+    c = spawn(dir, NULL, nock);
+    assert_int_equal(wait_status(&c), 0);
+    snprintf(path, sizeof(path), "%s/%s", dir, SL_CHECKPOINT_FILE);
+    assert_int_equal(access(path, F_OK), -1);
     snprintf(path, sizeof(path), "%s/run_info.txt", dir);
     char *info = tu_slurp(path);
     assert_non_null(info);

@@ -43,6 +43,7 @@ typedef struct sl_checkpoint {
     int dim;
     size_t n, real_size;               /* particles; 4 or 8 bytes per value */
     char backend[32], scene[128];      /* who wrote it (resume's default backend), scene name */
+    uint64_t scene_hash;               /* of scene.yaml and the overrides (sl_scene_hash) */
     int nfields;
     char field_name[SL_CKPT_MAX_FIELDS][16];
     void *field[SL_CKPT_MAX_FIELDS];   /* n * real_size bytes each */
