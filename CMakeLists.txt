@@ -6,6 +6,8 @@ set(SLUICE_CUDA AUTO CACHE STRING "Build the CUDA backend: AUTO (when nvcc is fo
 set_property(CACHE SLUICE_CUDA PROPERTY STRINGS AUTO ON OFF)
 option(SLUICE_MPI "Build with MPI (not implemented yet)" OFF)
 option(SLUICE_TESTS "Build the test suite" ON)
+option(SLUICE_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (docs/hardening.md)" OFF)
+option(SLUICE_FUZZ "Build the libFuzzer target fuzz_scene, sanitized (needs CMAKE_C_COMPILER=clang)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
@@ -19,6 +21,20 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|i686")
   add_compile_options(-mfpmath=sse -msse2)
 endif()
 add_compile_definitions(_POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
+
+# Hardening builds (docs/hardening.md): ASan + UBSan on every C file, UB fatal; GCC leaves
+# float-cast-overflow out of "undefined", so it is named. The fuzzer adds coverage hooks.
+if(SLUICE_SANITIZE OR SLUICE_FUZZ)
+  set(SL_SANITIZERS address,undefined,float-cast-overflow)
+  add_compile_options("$<$<COMPILE_LANGUAGE:C>:-fsanitize=${SL_SANITIZERS};-fno-omit-frame-pointer;-fno-sanitize-recover=undefined,float-cast-overflow;-g>")
+  add_link_options(-fsanitize=${SL_SANITIZERS})
+endif()
+if(SLUICE_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SLUICE_FUZZ needs clang (libFuzzer): configure with -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options("$<$<COMPILE_LANGUAGE:C>:-fsanitize=fuzzer-no-link>")
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
@@ -75,7 +91,7 @@ add_custom_command(
 # The C backend runs the kernel bodies in float32 and in float64: one object each.
 foreach(prec f32 f64)
   add_library(sluice_cbackend_${prec} OBJECT backends/c/c_backend.c)
-  target_include_directories(sluice_cbackend_${prec} PRIVATE include kernels)
+  target_include_directories(sluice_cbackend_${prec} PRIVATE include kernels backends/common)
   if(prec STREQUAL f64)
     target_compile_definitions(sluice_cbackend_${prec} PRIVATE SL_DOUBLE SL_CNAME_SUFFIX=f64)
   else()
@@ -90,7 +106,7 @@ endforeach()
 set(SL_CORE_SOURCES
   src/scene.c src/output.c src/particles.c src/setup.c src/sim.c src/log.c
   src/analytic.c src/analyze.c
-  backends/c/c_select.c backends/common/staging.c
+  backends/c/c_select.c backends/common/staging.c backends/common/fault.c
   ${CMAKE_BINARY_DIR}/kernel_sources.c)
 if(SLUICE_OPENCL)
   list(APPEND SL_CORE_SOURCES backends/opencl/cl_backend.c)
@@ -103,8 +119,20 @@ if(SL_WITH_CUDA)
 endif()
 add_library(sluice_core STATIC ${SL_CORE_SOURCES} ${SL_CORE_OBJECTS})
 target_include_directories(sluice_core PUBLIC include PRIVATE kernels src backends/common)
+# what a run folder's run_info.txt and log say this binary is
+set(SL_BUILD_INFO "${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}, ${CMAKE_BUILD_TYPE}, OpenCL ${SLUICE_OPENCL}, CUDA ${SL_WITH_CUDA}")
+if(SL_WITH_CUDA)
+  string(REPLACE ";" " " SL_ARCHS "${CMAKE_CUDA_ARCHITECTURES}")
+  string(APPEND SL_BUILD_INFO " (nvcc ${CMAKE_CUDA_COMPILER_VERSION}, ${SL_ARCHS})")
+endif()
+if(SLUICE_SANITIZE OR SLUICE_FUZZ)
+  string(APPEND SL_BUILD_INFO ", sanitizers")
+endif()
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/sluice_build_info.h
+     CONTENT "#define SLUICE_BUILD_INFO \"@SL_BUILD_INFO@\"\n" @ONLY)
 target_compile_definitions(sluice_core PUBLIC SLUICE_VERSION="${PROJECT_VERSION}"
   SLUICE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_include_directories(sluice_core PRIVATE ${CMAKE_BINARY_DIR})
 target_link_libraries(sluice_core PUBLIC PkgConfig::YAML ${HDF5_C_LIBRARIES} m)
 target_include_directories(sluice_core PUBLIC ${HDF5_C_INCLUDE_DIRS})
 if(OpenMP_C_FOUND)
@@ -135,4 +163,7 @@ if(SLUICE_TESTS)
   endif()
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SLUICE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

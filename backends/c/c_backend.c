@@ -11,6 +11,7 @@
 #include "rheology.h"
 #include "integrate.h"
 #include "reduce.h"
+#include "staging.h"
 
 #define SL_CAT2(a, b) a##_##b
 #define SL_CAT(a, b) SL_CAT2(a, b)
@@ -335,16 +336,8 @@ static int c_health(sl_backend *b, sl_health *h, char *err, size_t errlen)
     SL_LOOP_HEAVY(nch, k_health_chunk(i, P, n, SL_CHUNK, s->u[SL_U_KIND], f[SL_F_X], f[SL_F_Y],
                                 f[SL_F_Z], f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ], f[SL_F_RHO],
                                 first, code, dev));
-    h->first_bad = -1;
-    h->code = SL_HEALTH_OK;
-    h->max_rho_dev = 0.0;
-    for (uint c = 0; c < nch; c++) {
-        if (h->first_bad < 0 && first[c] >= 0) {
-            h->first_bad = first[c];
-            h->code = code[c];
-        }
-        if ((double)dev[c] > h->max_rho_dev) h->max_rho_dev = (double)dev[c];
-    }
+    for (uint c = 0; c < nch; c++) s->chunk_double[c] = (double)dev[c];
+    sl_stage_health(h, first, code, s->chunk_double, nch);
     return 0;
 }
 
