@@ -7,7 +7,12 @@
  * Verlet (3.21-3.23), with a plain Euler step every verlet_steps steps to bind the even and odd
  * sequences (Verlet 1967; DualSPHysics VerletSteps).
  * Fluid particles move; fixed boundary particles keep position and zero velocity and their
- * density never drops below rho0. Periodic axes wrap positions into [lo, lo + len). */
+ * density never drops below rho0. Periodic axes wrap positions into [lo, lo + len).
+ * Positions are advanced with compensated (Kahan) summation: c holds the part of each
+ * displacement the working-precision position could not take, and it is added back on the next
+ * step. Without it a float32 position 4 cm from the origin drops any half-step displacement
+ * below 1.9e-9 m, so slow particles freeze while others move (a Newtonian channel's lattice
+ * broke after 6e4 steps, bench/README.md "Long-run stability"). */
 #ifndef SL_INTEGRATE_H
 #define SL_INTEGRATE_H
 #include "params.h"
@@ -24,12 +29,27 @@ static INLINE REAL sl_wall_density(CONST sl_params *P, REAL rho)
     return rho < P->rho0 ? P->rho0 : rho;
 }
 
-static INLINE void sl_store_position(uint i, CONST sl_params *P, GLOBAL REAL *x, GLOBAL REAL *y,
-                                     GLOBAL REAL *z, REAL nx, REAL ny, REAL nz)
+/* x + d, with c the running compensation of x (Kahan): only + and -, so every backend agrees */
+static INLINE REAL sl_add_compensated(REAL x, REAL d, GLOBAL REAL *c, uint i)
 {
+    REAL y = d - c[i];
+    REAL t = x + y;
+    c[i] = (t - x) - y;
+    return t;
+}
+
+/* moves particle i by (dx, dy, dz) and wraps it into the periodic axes */
+static INLINE void sl_move(uint i, CONST sl_params *P, GLOBAL REAL *x, GLOBAL REAL *y,
+                           GLOBAL REAL *z, GLOBAL REAL *cx, GLOBAL REAL *cy, GLOBAL REAL *cz,
+                           REAL dx, REAL dy, REAL dz)
+{
+    REAL nx = sl_add_compensated(x[i], dx, cx, i), ny = sl_add_compensated(y[i], dy, cy, i);
     x[i] = CFG(periodic_x) ? sl_wrap(nx, P->lo[0], P->len[0]) : nx;
     y[i] = CFG(periodic_y) ? sl_wrap(ny, P->lo[1], P->len[1]) : ny;
-    if (CFG(dim) == 3) z[i] = CFG(periodic_z) ? sl_wrap(nz, P->lo[2], P->len[2]) : nz;
+    if (CFG(dim) == 3) {
+        REAL nz = sl_add_compensated(z[i], dz, cz, i);
+        z[i] = CFG(periodic_z) ? sl_wrap(nz, P->lo[2], P->len[2]) : nz;
+    }
 }
 
 static INLINE void k_sym_predict(uint i, CONST sl_params *P, REAL dt,
@@ -39,7 +59,8 @@ static INLINE void k_sym_predict(uint i, CONST sl_params *P, REAL dt,
                                  GLOBAL const REAL *ax, GLOBAL const REAL *ay, GLOBAL const REAL *az,
                                  GLOBAL const REAL *drho,
                                  GLOBAL REAL *vx0, GLOBAL REAL *vy0, GLOBAL REAL *vz0,
-                                 GLOBAL REAL *rho_n)
+                                 GLOBAL REAL *rho_n,
+                                 GLOBAL REAL *cx, GLOBAL REAL *cy, GLOBAL REAL *cz)
 {
     const int three = CFG(dim) == 3;
     const REAL hdt = R(0.5) * dt;
@@ -59,8 +80,7 @@ static INLINE void k_sym_predict(uint i, CONST sl_params *P, REAL dt,
     vx[i] = ux + hdt * ax[i];
     vy[i] = uy + hdt * ay[i];
     if (three) vz[i] = uz + hdt * az[i];
-    sl_store_position(i, P, x, y, z, x[i] + hdt * ux, y[i] + hdt * uy,
-                      three ? z[i] + hdt * uz : R(0.0));
+    sl_move(i, P, x, y, z, cx, cy, cz, hdt * ux, hdt * uy, hdt * uz);
 }
 
 static INLINE void k_sym_correct(uint i, CONST sl_params *P, REAL dt,
@@ -70,7 +90,8 @@ static INLINE void k_sym_correct(uint i, CONST sl_params *P, REAL dt,
                                  GLOBAL const REAL *ax, GLOBAL const REAL *ay, GLOBAL const REAL *az,
                                  GLOBAL const REAL *drho,
                                  GLOBAL const REAL *vx0, GLOBAL const REAL *vy0,
-                                 GLOBAL const REAL *vz0, GLOBAL const REAL *rho_n)
+                                 GLOBAL const REAL *vz0, GLOBAL const REAL *rho_n,
+                                 GLOBAL REAL *cx, GLOBAL REAL *cy, GLOBAL REAL *cz)
 {
     const int three = CFG(dim) == 3;
     const REAL e = -(drho[i] / rho[i]) * dt;
@@ -86,8 +107,7 @@ static INLINE void k_sym_correct(uint i, CONST sl_params *P, REAL dt,
     vx[i] = ux;
     vy[i] = uy;
     if (three) vz[i] = uz;
-    sl_store_position(i, P, x, y, z, x[i] + hdt * ux, y[i] + hdt * uy,
-                      three ? z[i] + hdt * uz : R(0.0));
+    sl_move(i, P, x, y, z, cx, cy, cz, hdt * ux, hdt * uy, hdt * uz);
 }
 
 /* Verlet: v_prev/rho_prev hold the values at step n-1 on entry and at step n on exit */
@@ -98,7 +118,8 @@ static INLINE void k_verlet(uint i, CONST sl_params *P, REAL dt, int euler,
                             GLOBAL const REAL *ax, GLOBAL const REAL *ay, GLOBAL const REAL *az,
                             GLOBAL const REAL *drho,
                             GLOBAL REAL *vxp, GLOBAL REAL *vyp, GLOBAL REAL *vzp,
-                            GLOBAL REAL *rhop)
+                            GLOBAL REAL *rhop,
+                            GLOBAL REAL *cx, GLOBAL REAL *cy, GLOBAL REAL *cz)
 {
     const int three = CFG(dim) == 3;
     const REAL r = rho[i];
@@ -118,8 +139,8 @@ static INLINE void k_verlet(uint i, CONST sl_params *P, REAL dt, int euler,
     vxp[i] = ux;
     vyp[i] = uy;
     if (three) vzp[i] = uz;
-    sl_store_position(i, P, x, y, z, x[i] + dt * ux + hdt2 * fx, y[i] + dt * uy + hdt2 * fy,
-                      three ? z[i] + dt * uz + hdt2 * fz : R(0.0));
+    sl_move(i, P, x, y, z, cx, cy, cz, dt * ux + hdt2 * fx, dt * uy + hdt2 * fy,
+            dt * uz + hdt2 * fz);
 }
 
 #endif

@@ -113,8 +113,8 @@ static int c_upload(sl_backend *b, const sl_particles *pt, char *err, size_t err
 {
     cstate *s = S(b);
     if (pt->n != s->n) return fail(err, errlen, "upload: particle count differs from the model");
-    const double *src[SL_F_SORTED_COUNT] = {pt->x, pt->y, pt->z, pt->vx, pt->vy, pt->vz, pt->rho,
-                                            NULL, NULL, NULL, NULL, pt->gox, pt->goy, pt->goz};
+    const double *src[SL_F_SORTED_COUNT];
+    sl_stage_upload_sources(pt, src);
     for (int f = 0; f < SL_F_SORTED_COUNT; f++) {
         if (!s->f[f] || !src[f]) continue;
         for (size_t i = 0; i < s->n; i++) s->f[f][i] = (REAL)src[f][i];
@@ -296,7 +296,7 @@ static int c_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
 #define SL_INTEGRATION_FIELDS(s, f)                                                             \
     (s)->u[SL_U_KIND], f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ],     \
         f[SL_F_RHO], f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_VX0], f[SL_F_VY0], \
-        f[SL_F_VZ0], f[SL_F_RHO0]
+        f[SL_F_VZ0], f[SL_F_RHO0], f[SL_F_CX], f[SL_F_CY], f[SL_F_CZ]
 
 static int c_sym_predict(sl_backend *b, double dt, char *err, size_t errlen)
 {

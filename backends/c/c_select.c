@@ -76,7 +76,7 @@ void sl_model_defines(const sl_model *m, char *buf, size_t len)
 int sl_field_present(const sl_model *m, sl_field f)
 {
     if (m->dim == 2 && (f == SL_F_Z || f == SL_F_VZ || f == SL_F_VZ0 || f == SL_F_AZ ||
-                        f == SL_F_GOZ || f == SL_F_WVZ))
+                        f == SL_F_CZ || f == SL_F_GOZ || f == SL_F_WVZ))
         return 0;
     if (f == SL_F_MU || f == SL_F_GDOT) return m->rheology;
     if (f == SL_F_GOX || f == SL_F_GOY || f == SL_F_GOZ || f == SL_F_WVX || f == SL_F_WVY ||
@@ -88,7 +88,8 @@ int sl_field_present(const sl_model *m, sl_field f)
 const char *sl_field_name(sl_field f)
 {
     static const char *names[SL_F_COUNT] = {"x", "y", "z", "vx", "vy", "vz", "rho", "vx0", "vy0",
-                                            "vz0", "rho0", "gox", "goy", "goz", "p", "ax", "ay",
+                                            "vz0", "rho0", "cx", "cy", "cz", "gox", "goy", "goz",
+                                            "p", "ax", "ay",
                                             "az", "drho", "dtp", "mu", "gdot", "wvx", "wvy",
                                             "wvz"};
     return (unsigned)f < SL_F_COUNT ? names[f] : "?";

@@ -5,7 +5,8 @@
 void sl_stage_upload_sources(const sl_particles *pt, const double *src[SL_F_SORTED_COUNT])
 {
     const double *s[SL_F_SORTED_COUNT] = {pt->x, pt->y, pt->z, pt->vx, pt->vy, pt->vz, pt->rho,
-                                          NULL, NULL, NULL, NULL, pt->gox, pt->goy, pt->goz};
+                                          NULL, NULL, NULL, NULL, NULL, NULL, NULL,
+                                          pt->gox, pt->goy, pt->goz};
     for (int f = 0; f < SL_F_SORTED_COUNT; f++) src[f] = s[f];
 }
 

@@ -334,7 +334,7 @@ static int cu_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
 #define SL_INTEGRATION_FIELDS(s, f)                                                             \
     (s)->u[SL_U_KIND], f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ],     \
         f[SL_F_RHO], f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_VX0], f[SL_F_VY0], \
-        f[SL_F_VZ0], f[SL_F_RHO0]
+        f[SL_F_VZ0], f[SL_F_RHO0], f[SL_F_CX], f[SL_F_CY], f[SL_F_CZ]
 
 static int cu_sym_predict(sl_backend *b, double dt, char *err, size_t errlen)
 {

@@ -451,14 +451,15 @@ static int integrate(sl_backend *b, int kid, double dt, int euler, char *err, si
     float dtf = (float)dt;
     karg rdt = s->rs == 8 ? (karg){sizeof(double), &dt} : (karg){sizeof(float), &dtf};
     cl_mem *f = s->f;
-    karg a[21] = {AMEM(s->params), AU32(n), rdt};
+    karg a[24] = {AMEM(s->params), AU32(n), rdt};
     int k = 3;
     if (kid == K_VERLET) a[k++] = AI32(eu);
     karg rest[] = {AMEM(s->u[SL_U_KIND]), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
                    AMEM(f[SL_F_VX]), AMEM(f[SL_F_VY]), AMEM(f[SL_F_VZ]), AMEM(f[SL_F_RHO]),
                    AMEM(f[SL_F_AX]), AMEM(f[SL_F_AY]), AMEM(f[SL_F_AZ]), AMEM(f[SL_F_DRHO]),
-                   AMEM(f[SL_F_VX0]), AMEM(f[SL_F_VY0]), AMEM(f[SL_F_VZ0]), AMEM(f[SL_F_RHO0])};
-    for (int r = 0; r < 16; r++) a[k++] = rest[r];
+                   AMEM(f[SL_F_VX0]), AMEM(f[SL_F_VY0]), AMEM(f[SL_F_VZ0]), AMEM(f[SL_F_RHO0]),
+                   AMEM(f[SL_F_CX]), AMEM(f[SL_F_CY]), AMEM(f[SL_F_CZ])};
+    for (int r = 0; r < 19; r++) a[k++] = rest[r];
     return launch(s, kid, n, a, k, err, errlen);
 }
 

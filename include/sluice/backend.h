@@ -13,13 +13,14 @@
 typedef enum {
     SL_F_X, SL_F_Y, SL_F_Z, SL_F_VX, SL_F_VY, SL_F_VZ, SL_F_RHO,     /* state */
     SL_F_VX0, SL_F_VY0, SL_F_VZ0, SL_F_RHO0,                         /* saved / previous step */
+    SL_F_CX, SL_F_CY, SL_F_CZ,                                       /* position compensation */
     SL_F_GOX, SL_F_GOY, SL_F_GOZ,                                    /* mDBC ghost offset (walls) */
     SL_F_P, SL_F_AX, SL_F_AY, SL_F_AZ, SL_F_DRHO, SL_F_DTP,          /* derived each stage */
     SL_F_MU, SL_F_GDOT,                                              /* rheology: mu_eff, shear rate */
     SL_F_WVX, SL_F_WVY, SL_F_WVZ,                                    /* mDBC: wall no-slip velocity */
     SL_F_COUNT
 } sl_field;
-#define SL_F_SORTED_COUNT 14   /* fields SL_F_X .. SL_F_GOZ move with their particle on a sort */
+#define SL_F_SORTED_COUNT 17   /* fields SL_F_X .. SL_F_GOZ move with their particle on a sort */
 
 typedef enum { SL_U_ID, SL_U_KIND, SL_U_COUNT } sl_ufield;
 
