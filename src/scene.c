@@ -10,6 +10,7 @@
 
 #include <yaml.h>
 #include <errno.h>
+#include <float.h>
 #include <limits.h>
 #include <math.h>
 #include <stdarg.h>
@@ -19,7 +20,11 @@
 #include <string.h>
 
 #define OVR_LINE SIZE_MAX          /* start_mark.line of nodes made by an override */
-#define MAX_PARTICLES 2e9
+#define MAX_PARTICLES 2147483647.0 /* 2^31-1: particle ids are uint32, kernel indices int */
+#define MAX_CELLS 1e9              /* cells of the neighbour grid (src/setup.c) */
+#define MAX_SNAPSHOTS 1e6          /* run.end_time / run.output_interval */
+#define MAX_SCENE_BYTES (1 << 20)  /* a scene file is a few KiB */
+#define MAX_DEPTH 16               /* nesting of lists and mappings (a scene needs 5) */
 #define AXES "xyz"
 #define PI 3.14159265358979323846
 
@@ -73,6 +78,8 @@ static const int V_REF[] = {SL_REF_NONE, SL_REF_NEWTONIAN, SL_REF_POWER_LAW, SL_
 /* ---- context, sections, fields ---- */
 typedef struct ctx {
     const char *path;
+    const unsigned char *text;     /* sl_scene_load_text: the document; NULL: read path */
+    size_t text_len;
     yaml_document_t *doc;
     char *err;
     size_t errlen;
@@ -110,11 +117,20 @@ static rng range(double lo, int lo_strict, double hi, int hi_strict)
 #define PRINTF_LIKE(f, a)
 #endif
 
+/* Every message is one line: control characters that came from the input (a quoted key
+ * "a\nb", an override or a path holding a newline) are shown as '?'. */
+static void one_line(char *s)
+{
+    for (; *s; s++)
+        if ((unsigned char)*s < 0x20 || *s == 0x7f) *s = '?';
+}
+
 static int vfail(const ctx *c, const char *prefix, const char *fmt, va_list ap)
 {
     if (!c->err || c->errlen == 0) return -1;
     int k = snprintf(c->err, c->errlen, "%s", prefix);
     if (k >= 0 && (size_t)k < c->errlen) vsnprintf(c->err + k, c->errlen - (size_t)k, fmt, ap);
+    one_line(c->err);
     return -1;
 }
 
@@ -213,6 +229,7 @@ static int syntax_error(const ctx *c, const yaml_parser_t *p)
     if (!c->err || c->errlen == 0) return -1;
     snprintf(c->err, c->errlen, "%s:%d: %s%s", c->path, (int)p->problem_mark.line + 1,
              p->problem ? p->problem : "YAML error", ctxt);
+    one_line(c->err);
     return -1;
 }
 
@@ -228,11 +245,54 @@ static int check_single_document(const ctx *c, yaml_parser_t *p)
     return 0;
 }
 
-static int parse_file(const ctx *c, FILE *f)
+/* "path: what": an error about the file as a whole */
+static int fail_file(const ctx *c, const char *fmt, ...) PRINTF_LIKE(2, 3);
+static int fail_file(const ctx *c, const char *fmt, ...)
+{
+    char prefix[1100];
+    va_list ap;
+    snprintf(prefix, sizeof prefix, "%s: ", c->path);
+    va_start(ap, fmt);
+    vfail(c, prefix, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+/* libyaml's scanner takes time quadratic in the nesting depth (200000 '[' take minutes): the
+ * event stream is checked for depth before the document is built (a scene nests 5 deep). */
+static int check_depth(const ctx *c, const unsigned char *text, size_t len)
 {
     yaml_parser_t p;
+    yaml_event_t e;
+    int depth = 0, rc = 0, done = 0;
     if (!yaml_parser_initialize(&p)) return fail(c, 0, "(top level)", "out of memory");
-    yaml_parser_set_input_file(&p, f);
+    yaml_parser_set_input_string(&p, text, len);
+    while (!done && rc == 0) {
+        if (!yaml_parser_parse(&p, &e)) {
+            rc = syntax_error(c, &p);
+            break;
+        }
+        if (e.type == YAML_SEQUENCE_START_EVENT || e.type == YAML_MAPPING_START_EVENT) depth++;
+        if (e.type == YAML_SEQUENCE_END_EVENT || e.type == YAML_MAPPING_END_EVENT) depth--;
+        if (depth > MAX_DEPTH)
+            rc = fail(c, (int)e.start_mark.line + 1, "(top level)", "lists and mappings nested "
+                      "more than %d deep (a scene needs 5)", MAX_DEPTH);
+        done = e.type == YAML_STREAM_END_EVENT;
+        yaml_event_delete(&e);
+    }
+    yaml_parser_delete(&p);
+    return rc;
+}
+
+/* Parses the document from the len bytes at text. */
+static int parse_doc(const ctx *c, const unsigned char *text, size_t len)
+{
+    yaml_parser_t p;
+    if (len > MAX_SCENE_BYTES)
+        return fail_file(c, "too large: more than %d bytes (a scene is a few KiB)", MAX_SCENE_BYTES);
+    if (check_depth(c, text, len)) return -1;
+    if (!yaml_parser_initialize(&p)) return fail(c, 0, "(top level)", "out of memory");
+    yaml_parser_set_input_string(&p, text, len);
     int rc = yaml_parser_load(&p, c->doc) ? 0 : syntax_error(c, &p);
     if (rc == 0 && yaml_document_get_root_node(c->doc) && check_single_document(c, &p) != 0) {
         yaml_document_delete(c->doc);
@@ -242,17 +302,27 @@ static int parse_file(const ctx *c, FILE *f)
     return rc;
 }
 
+/* the file c->path (read whole, up to one byte past the limit), or c->text when it is set */
+static int parse_source(const ctx *c)
+{
+    if (c->text) return parse_doc(c, c->text, c->text_len);
+    FILE *f = fopen(c->path, "rb");
+    if (!f) return fail_file(c, "cannot open: %s", strerror(errno));
+    unsigned char *buf = malloc(MAX_SCENE_BYTES + 1);
+    size_t n = buf ? fread(buf, 1, MAX_SCENE_BYTES + 1, f) : 0;
+    int bad = ferror(f), rc;
+    fclose(f);
+    if (!buf) rc = fail_file(c, "out of memory");
+    else if (bad) rc = fail_file(c, "cannot read: %s", strerror(errno));
+    else rc = parse_doc(c, buf, n);
+    free(buf);
+    return rc;
+}
+
 /* Loads c->doc; on success the root is a mapping and the caller must delete the document. */
 static int load_doc(const ctx *c)
 {
-    FILE *f = fopen(c->path, "rb");
-    if (!f) {
-        if (c->err && c->errlen) snprintf(c->err, c->errlen, "%s: cannot open: %s", c->path, strerror(errno));
-        return -1;
-    }
-    int rc = parse_file(c, f);
-    fclose(f);
-    if (rc) return -1;
+    if (parse_source(c)) return -1;
     const yaml_node_t *root = yaml_document_get_root_node(c->doc);
     if (root && root->type == YAML_MAPPING_NODE) return 0;
     if (!root) fail(c, 1, "(top level)", "the scene file is empty");
@@ -275,23 +345,26 @@ static void trim_copy(char *dst, const char *s, size_t n)
 #define OVR_DEPTH 4
 typedef struct ovr_path { int n; char seg[OVR_DEPTH][64]; } ovr_path;
 
-/* "sec.key=val", "sec.sub.key=val" or "key=val" -> parts; non-zero when malformed. */
-static int split_override(const char *t, ovr_path *path, char *val)
+/* "sec.key=val", "sec.sub.key=val" or "key=val" -> parts; NULL, or why it is malformed. */
+static const char *split_override(const char *t, ovr_path *path, char *val)
 {
     const char *eq = strchr(t, '=');
-    if (!eq || strlen(eq + 1) >= 512) return -1;
+    if (!eq) return "expected section.key=value (e.g. numerics.dp=0.02)";
+    if (strlen(eq + 1) >= 512) return "the value is longer than 511 characters";
     path->n = 0;
     for (const char *s = t;;) {
         const char *dot = memchr(s, '.', (size_t)(eq - s));
         const char *stop = dot ? dot : eq;
-        if (path->n == OVR_DEPTH || stop - s >= 64) return -1;
+        if (path->n == OVR_DEPTH) return "a path has at most 4 names (section.sub.key)";
+        if (stop - s >= 64) return "a name in the path is longer than 63 characters";
         trim_copy(path->seg[path->n], s, (size_t)(stop - s));
-        if (path->seg[path->n++][0] == '\0') return -1;
+        if (path->seg[path->n++][0] == '\0')
+            return "empty name in the path (expected section.key=value, e.g. numerics.dp=0.02)";
         if (!dot) break;
         s = dot + 1;
     }
     trim_copy(val, eq + 1, strlen(eq + 1));
-    return 0;
+    return NULL;
 }
 
 /* the first n names of the path joined by dots */
@@ -405,8 +478,8 @@ static int apply_override(const ctx *c, const char *text)
 {
     char val[512], name[300];
     ovr_path p;
-    if (!text || split_override(text, &p, val))
-        return fail_ovr(c, text ? text : "(null)", "expected section.key=value (e.g. numerics.dp=0.02)");
+    const char *why = text ? split_override(text, &p, val) : "expected section.key=value";
+    if (why) return fail_ovr(c, text ? text : "(null)", "%s", why);
     if (check_override_path(c, text, &p)) return -1;
     int map = 1; /* node 1 is the root mapping */
     for (int i = 0; i < p.n - 1 && map; i++) {
@@ -726,22 +799,20 @@ static int read_rheology(const ctx *c, const sect *fl, sl_rheology *r)
     return 0;
 }
 
-static int read_fluid(const ctx *c, const sect *root, sl_scene *s)
+static int read_fluid(const ctx *c, const sect *root, sl_scene *s, sect *f)
 {
-    sect f;
-    return open_section(c, root, "fluid", K_FLUID, 1, &f) ||
-           num_field(c, &f, "density", 1, 0.0, GT(0.0), &s->rho0) ||
-           num_field(c, &f, "viscosity", 0, 1.0e-6, GE(0.0), &s->nu) ||
-           num_field(c, &f, "sound_speed", 1, 0.0, GT(0.0), &s->c0) ||
-           read_rheology(c, &f, &s->rheology) ? -1 : 0;
+    return open_section(c, root, "fluid", K_FLUID, 1, f) ||
+           num_field(c, f, "density", 1, 0.0, GT(0.0), &s->rho0) ||
+           num_field(c, f, "viscosity", 0, 1.0e-6, GE(0.0), &s->nu) ||
+           num_field(c, f, "sound_speed", 1, 0.0, GT(0.0), &s->c0) ||
+           read_rheology(c, f, &s->rheology) ? -1 : 0;
 }
 
-static int read_forces(const ctx *c, const sect *root, sl_scene *s)
+static int read_forces(const ctx *c, const sect *root, sl_scene *s, sect *f)
 {
-    sect f;
-    return open_section(c, root, "forces", K_FORCES, 0, &f) ||
-           vec_field(c, &f, "gravity", 0, s->gravity) ||
-           vec_field(c, &f, "body_force", 0, s->body_force) ? -1 : 0;
+    return open_section(c, root, "forces", K_FORCES, 0, f) ||
+           vec_field(c, f, "gravity", 0, s->gravity) ||
+           vec_field(c, f, "body_force", 0, s->body_force) ? -1 : 0;
 }
 
 static int read_h_over_dp(const ctx *c, const sect *n, sl_scene *s)
@@ -811,6 +882,11 @@ static int read_run(const ctx *c, const sect *root, sl_scene *s)
     if (s->output_interval > s->t_end)
         return fail(c, line_of_key(c, &r, "output_interval"), "run.output_interval",
                     "must be <= run.end_time = %g (got %g)", s->t_end, s->output_interval);
+    if (s->t_end / s->output_interval > MAX_SNAPSHOTS)
+        return fail(c, line_of_key(c, &r, "output_interval"), "run.output_interval",
+                    "end_time / output_interval = %.3g snapshots (limit 1e6): raise "
+                    "run.output_interval (got %g)", s->t_end / s->output_interval,
+                    s->output_interval);
     return 0;
 }
 
@@ -1218,10 +1294,135 @@ static int check_count(const ctx *c, const sect *n, const sl_scene *s)
     for (int a = 0; a < s->dim; a++) cell *= s->dp;
     for (int i = 0; i < s->n_pieces; i++) count += piece_volume(s, &s->pieces[i]) / cell;
     if (count <= MAX_PARTICLES) return 0;
-    int line = line_of_key(c, n, "dp");
-    if (!isfinite(count))
-        return fail(c, line, "numerics.dp", "scene would have too many particles to count (limit 2e9)");
-    return fail(c, line, "numerics.dp", "scene would have ~%.3g particles (limit 2e9)", count);
+    return fail(c, line_of_key(c, n, "dp"), "numerics.dp", "the geometry pieces at dp = %g m "
+                "would make ~%.3g particles (limit 2147483647 = 2^31-1: particle ids are 32-bit): "
+                "coarsen numerics.dp or shrink the geometry", s->dp, count);
+}
+
+/* the neighbour grid: cells of edge >= 2h over the domain, counted before setup builds it */
+static int check_grid(const ctx *c, const sect *d, const sl_scene *s)
+{
+    double cells = 1.0, support = 2.0 * s->h_over_dp * s->dp;
+    for (int a = 0; a < s->dim; a++) {
+        double n = floor((s->domain_hi[a] - s->domain_lo[a]) / support);
+        cells *= n > 1.0 ? n : 1.0;
+    }
+    if (cells <= MAX_CELLS) return 0;
+    return fail(c, line_of_key(c, d, "max"), "domain.max", "the neighbour grid over the domain "
+                "would have ~%.3g cells of 2h = %g m (limit 1e9): shrink domain.min/max or "
+                "coarsen numerics.dp", cells, support);
+}
+
+/* ---- the working precision's range ---- */
+typedef struct num_limits { double lo, hi; const char *type; } num_limits;
+
+static num_limits working_limits(const sl_scene *s)
+{
+    num_limits l = {DBL_MIN, DBL_MAX, "float64"};
+    if (!s->float64) { l.lo = FLT_MIN; l.hi = FLT_MAX; l.type = "float32"; }
+    return l;
+}
+
+/* a derived constant the kernels divide by or multiply with: positive and normal */
+static int check_derived_one(const ctx *c, int line, const char *key, const char *what, double v,
+                             const num_limits *l)
+{
+    if (v >= l->lo && v <= l->hi) return 0; /* NaN fails */
+    return fail(c, line, key, "%s = %g is not a positive normal %s number (numerics.precision; "
+                "the values are too extreme to simulate)", what, v, l->type);
+}
+
+/* a value the kernels read: representable in the working precision (largest component of v) */
+static int check_input(const ctx *c, const sect *sec, const char *key, const double *v, int n,
+                       const num_limits *l)
+{
+    char name[96];
+    for (int i = 0; i < n; i++) {
+        if (fabs(v[i]) <= l->hi) continue;
+        join_key(name, sizeof name, sec->name, key);
+        return fail(c, line_of_key(c, sec, key), name, "%g is beyond the largest %s number %g "
+                    "(numerics.precision)", v[i], l->type, l->hi);
+    }
+    return 0;
+}
+
+static int check_inputs(const ctx *c, const sect *dom, const sect *fl, const sect *frc,
+                        const sl_scene *s, const num_limits *l)
+{
+    int d = s->dim;
+    return check_input(c, dom, "min", s->domain_lo, d, l) ||
+           check_input(c, dom, "max", s->domain_hi, d, l) ||
+           check_input(c, fl, "density", &s->rho0, 1, l) ||
+           check_input(c, fl, "sound_speed", &s->c0, 1, l) ||
+           check_input(c, fl, "viscosity", &s->nu, 1, l) ||
+           check_input(c, frc, "gravity", s->gravity, d, l) ||
+           check_input(c, frc, "body_force", s->body_force, d, l) ? -1 : 0;
+}
+
+static int check_rheology_range(const ctx *c, const sect *fl, const sl_scene *s, double h,
+                                const num_limits *l)
+{
+    sect rh;
+    const sl_rheology *r = &s->rheology;
+    if (!r->on || open_section(c, fl, "rheology", K_RHEOLOGY, 0, &rh)) return 0;
+    return check_input(c, &rh, "consistency", &r->k, 1, l) ||
+           check_input(c, &rh, "yield_stress", &r->tau_y, 1, l) ||
+           check_input(c, &rh, "papanastasiou", &r->m, 1, l) ||
+           check_derived_one(c, line_of_key(c, &rh, "max_viscosity"), "fluid.rheology.max_viscosity",
+                             "viscous_dt_coef h^2 density / max_viscosity (the smallest viscous "
+                             "time-step limit)", s->viscous_dt_coef * h * h * s->rho0 / r->mu_max, l);
+}
+
+/* gravity over the domain's diagonal D: the largest hydrostatic pressure rho0 g D and its ratio
+ * to the Tait stiffness, 7 g D / c0^2 (the kernels raise rho / rho0 = (1 + ratio)^(1/7) to 7) */
+static int check_hydrostatic(const ctx *c, const sect *frc, const sl_scene *s, const num_limits *l)
+{
+    double g = 0.0, d = 0.0;
+    for (int a = 0; a < s->dim; a++) {
+        double len = s->domain_hi[a] - s->domain_lo[a];
+        g = hypot(g, s->gravity[a]);
+        d = hypot(d, len);
+    }
+    if (g == 0.0) return 0;
+    int line = line_of_key(c, frc, "gravity");
+    return check_derived_one(c, line, "forces.gravity", "density x |gravity| x the domain's "
+                             "diagonal (the largest hydrostatic pressure)", s->rho0 * g * d, l) ||
+           check_derived_one(c, line, "forces.gravity", "1 + 7 |gravity| x the domain's diagonal "
+                             "/ sound_speed^2 (the largest hydrostatic density ratio^7)",
+                             1.0 + 7.0 * g * d / (s->c0 * s->c0), l);
+}
+
+/* constants setup.c and the backends derive (the kernel normalisations 1/h^dim and
+ * 1/h^(dim+2), the distance guard 0.01 h^2, the Tait stiffness, the particle mass, the viscous
+ * time-step limit) and the inputs the kernels read: values that each pass their range can still
+ * overflow or underflow together, or in float32 */
+static int check_derived(const ctx *c, const sect *dom, const sect *fl, const sect *frc,
+                         const sect *n, const sl_scene *s)
+{
+    num_limits l = working_limits(s);
+    double h = s->h_over_dp * s->dp, hd = s->dim == 3 ? h * h * h : h * h;
+    double mass = s->rho0 * (s->dim == 3 ? s->dp * s->dp * s->dp : s->dp * s->dp);
+    int ldp = line_of_key(c, n, "dp");
+    if (check_inputs(c, dom, fl, frc, s, &l) ||
+        check_derived_one(c, ldp, "numerics.dp", "h^dimensions", hd, &l) ||
+        check_derived_one(c, ldp, "numerics.dp", "0.01 h^2 (the kernels' distance guard eta^2)",
+                          0.01 * h * h, &l) ||
+        check_derived_one(c, ldp, "numerics.dp", "1 / h^dimensions (the kernel normalisation)",
+                          1.0 / hd, &l) ||
+        check_derived_one(c, ldp, "numerics.dp", "1 / h^(dimensions + 2) (the kernel gradient "
+                          "normalisation)", 1.0 / (hd * h * h), &l) ||
+        check_derived_one(c, line_of_key(c, fl, "sound_speed"), "fluid.sound_speed",
+                          "sound_speed^2 x density / 7 (the Tait stiffness)",
+                          s->c0 * s->c0 * s->rho0 / 7.0, &l) ||
+        check_derived_one(c, line_of_key(c, fl, "density"), "fluid.density",
+                          "density x dp^dimensions (the particle mass)", mass, &l) ||
+        check_hydrostatic(c, frc, s, &l) || check_rheology_range(c, fl, s, h, &l))
+        return -1;
+    if (s->visc == SL_VISC_LAMINAR && !s->rheology.on && s->nu > 0.0)
+        return check_derived_one(c, line_of_key(c, fl, "viscosity"), "fluid.viscosity",
+                                 "viscous_dt_coef h^2 / viscosity (the viscous time-step limit)",
+                                 s->viscous_dt_coef * h * h / s->nu, &l);
+    return 0;
 }
 
 /* analysis.reference: the scene must be the flow the analytic profile describes */
@@ -1280,35 +1481,57 @@ static int check_reference(const ctx *c, const sect *a, const sl_scene *s)
 /* ---- the whole scene ---- */
 static int read_scene(ctx *c, sl_scene *s)
 {
-    sect root, dom, num, ana;
+    sect root, dom, flu, frc, num, ana;
     root.map = yaml_document_get_root_node(c->doc);
     root.line = line_of(root.map);
     root.name[0] = '\0';
     return check_keys(c, root.map, "", K_TOP) || read_name(c, &root, s) ||
            read_dimensions(c, &root, s) || read_domain(c, &root, s, &dom) ||
-           read_fluid(c, &root, s) || read_forces(c, &root, s) ||
+           read_fluid(c, &root, s, &flu) || read_forces(c, &root, s, &frc) ||
            read_numerics(c, &root, s, &num) || read_run(c, &root, s) ||
            read_backend(c, &root, s) || read_analysis(c, &root, s, &ana) ||
-           read_geometry(c, &root, s) || check_axes(c, &dom, s) || check_pieces(c, s) ||
-           check_reference(c, &ana, s) || check_count(c, &num, s) ? -1 : 0;
+           read_geometry(c, &root, s) || check_derived(c, &dom, &flu, &frc, &num, s) ||
+           check_axes(c, &dom, s) || check_pieces(c, s) || check_reference(c, &ana, s) ||
+           check_count(c, &num, s) || check_grid(c, &dom, s) ? -1 : 0;
+}
+
+static int load_scene(ctx *c, const char *const *overrides, int n_overrides, sl_scene *s)
+{
+    yaml_document_t doc;
+    c->doc = &doc;
+    c->dim = 0;
+    if (c->err && c->errlen) c->err[0] = '\0';
+    if (!s || n_overrides < 0 || (n_overrides > 0 && !overrides))
+        return fail(c, 0, "(arguments)", "sl_scene_load called with invalid arguments");
+    memset(s, 0, sizeof *s);
+    if (load_doc(c)) return -1;
+    int rc = apply_overrides(c, overrides, n_overrides) || read_scene(c, s) ? -1 : 0;
+    yaml_document_delete(&doc);
+    return rc;
 }
 
 int sl_scene_load(const char *path, const char *const *overrides, int n_overrides,
                   sl_scene *s, char *err, size_t errlen)
 {
-    yaml_document_t doc;
     ctx c;
+    memset(&c, 0, sizeof c);
     c.path = path ? path : "(null)";
-    c.doc = &doc;
     c.err = err;
     c.errlen = errlen;
-    c.dim = 0;
-    if (err && errlen) err[0] = '\0';
-    if (!path || !s || n_overrides < 0 || (n_overrides > 0 && !overrides))
-        return fail(&c, 0, "(arguments)", "sl_scene_load called with invalid arguments");
-    memset(s, 0, sizeof *s);
-    if (load_doc(&c)) return -1;
-    int rc = apply_overrides(&c, overrides, n_overrides) || read_scene(&c, s) ? -1 : 0;
-    yaml_document_delete(&doc);
-    return rc;
+    if (!path) return fail(&c, 0, "(arguments)", "sl_scene_load called with invalid arguments");
+    return load_scene(&c, overrides, n_overrides, s);
+}
+
+int sl_scene_load_text(const char *name, const char *text, size_t len,
+                       const char *const *overrides, int n_overrides, sl_scene *s, char *err,
+                       size_t errlen)
+{
+    ctx c;
+    memset(&c, 0, sizeof c);
+    c.path = name ? name : "(text)";
+    c.text = (const unsigned char *)(text ? text : "");
+    c.text_len = text ? len : 0;
+    c.err = err;
+    c.errlen = errlen;
+    return load_scene(&c, overrides, n_overrides, s);
 }

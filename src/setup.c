@@ -4,17 +4,29 @@
  * Every wall particle also gets its mDBC ghost offset: twice the vector to the nearest point of
  * the interface (flat faces along the normal, box corners through the corner, the pipe radially). */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include "setup.h"
 #include "params.h"
 #include "sph_kernel.h"
+#include "sluice/backend.h"
 
-static long lattice_count(double len, double dp)
+/* lattice points along an extent len, in floating point (no overflow): the nearest integer when
+ * len is a multiple of dp within rounding, else floor(len / dp) */
+static double lattice_points(double len, double dp)
 {
     double q = len / dp;
     double r = floor(q + 0.5);
-    return fabs(q - r) < 1e-6 * (q > 1.0 ? q : 1.0) ? (long)r : (long)floor(q);
+    return fabs(q - r) < 1e-6 * (q > 1.0 ? q : 1.0) ? r : floor(q);
+}
+
+/* only called once sl_setup_check_size has bounded every extent by SL_SETUP_MAX_PARTICLES dp */
+static long lattice_count(double len, double dp)
+{
+    return (long)lattice_points(len, dp);
 }
 
 static void derive_model(const sl_scene *sc, sl_model *m)
@@ -32,8 +44,8 @@ static void derive_model(const sl_scene *sc, sl_model *m)
         m->periodic[a] = a < sc->dim ? sc->periodic[a] : 0;
         m->lo[a] = a < sc->dim ? sc->domain_lo[a] : 0.0;
         m->len[a] = a < sc->dim ? sc->domain_hi[a] - sc->domain_lo[a] : 1.0;
-        long nc = a < sc->dim ? (long)floor(m->len[a] / m->support) : 1;
-        m->ncell[a] = (int)(nc < 1 ? 1 : nc);
+        double nc = a < sc->dim ? floor(m->len[a] / m->support) : 1.0;
+        m->ncell[a] = nc >= 1.0 && nc <= SL_SETUP_MAX_CELLS ? (int)nc : 1; /* bounded by refuse_cells */
         m->cell_size[a] = m->len[a] / m->ncell[a];
         m->gravity[a] = sc->gravity[a];
         m->body_force[a] = sc->body_force[a];
@@ -73,6 +85,192 @@ double sl_setup_viscous_dt(const sl_model *m)
     return m->viscous_dt_coef * m->h * m->h / m->nu0;
 }
 
+/* ---- size estimate and refusal, before any allocation ---- */
+
+/* particles of a box's wall shell, slab by slab as add_box generates them */
+static double box_points(const sl_piece *p, double dp, int dim)
+{
+    double total = 0.0, layers = p->layers;
+    int top = dim - 1;
+    for (int a = 0; a < dim; a++)
+        for (int side = 0; side < 2; side++) {
+            if (side == 1 && a == top && p->open_top) continue;
+            double slab = 1.0;
+            for (int b = 0; b < dim; b++) {
+                double ni = lattice_points(p->hi[b] - p->lo[b], dp);
+                double outer = ni + layers + (b == top && p->open_top ? 0.0 : layers);
+                slab *= b == a ? layers : b < a ? ni : outer;
+            }
+            total += slab;
+        }
+    return total;
+}
+
+/* an upper bound of a pipe's particles: per x slice, rings of round(2 pi r / dp) particles and
+ * the lattice cells whose centres lie in the disc (each cell inside radius R + dp / sqrt 2) */
+static double pipe_points(const sl_piece *p, double dp)
+{
+    double ring = 0.0, nx = lattice_points(p->hi[0] - p->lo[0], dp);
+    double rd = p->radius / dp + M_SQRT1_2;
+    for (int k = 0; k < p->layers; k++)
+        ring += floor(2.0 * M_PI * (p->radius + (k + 0.5) * dp) / dp + 0.5);
+    return nx * (ring + (p->fill ? M_PI * rd * rd : 0.0));
+}
+
+static double channel_points(const sl_piece *p, double dp)
+{
+    double nx = lattice_points(p->hi[0] - p->lo[0], dp);
+    double walls = 2.0 * nx * lattice_points(p->layers * dp, dp);
+    return walls + (p->fill ? nx * lattice_points(p->hi[1] - p->lo[1], dp) : 0.0);
+}
+
+static double piece_points(const sl_scene *sc, const sl_piece *p)
+{
+    double n = 1.0;
+    if (p->kind == SL_PIECE_BOX) return box_points(p, sc->dp, sc->dim);
+    if (p->kind == SL_PIECE_PIPE) return pipe_points(p, sc->dp);
+    if (p->kind == SL_PIECE_CHANNEL) return channel_points(p, sc->dp);
+    for (int a = 0; a < sc->dim; a++) n *= lattice_points(p->hi[a] - p->lo[a], sc->dp);
+    return n;
+}
+
+double sl_setup_estimate(const sl_scene *sc)
+{
+    double n = 0.0;
+    for (int k = 0; k < sc->n_pieces; k++) n += piece_points(sc, &sc->pieces[k]);
+    return n;
+}
+
+/* the longest extent of a piece in units of dp (the generators count lattice points in long) */
+static double piece_span(const sl_scene *sc, const sl_piece *p)
+{
+    double span = p->kind == SL_PIECE_PIPE ? 2.0 * (p->radius / sc->dp + p->layers) : 0.0;
+    for (int a = 0; a < sc->dim && !isnan(span); a++) {
+        double l = (p->hi[a] - p->lo[a]) / sc->dp;
+        if (!(l <= span)) span = l; /* a NaN extent ends the loop as the span */
+    }
+    return span;
+}
+
+/* bytes per particle: the host arrays (every array of sl_particles counted at 8 B, an upper
+ * bound that follows the struct) and one backend's buffers in working precision, as `sluice
+ * check` lists them (sorted fields twice: their last-good copy; sort keys and scratch) */
+static double bytes_per_particle(const sl_model *m)
+{
+    size_t arrays = (sizeof(sl_particles) - offsetof(sl_particles, x)) / sizeof(double *);
+    double rs = m->float64 ? 8.0 : 4.0, b = 8.0 * (double)arrays;
+    for (int f = 0; f < SL_F_COUNT; f++)
+        if (sl_field_present(m, (sl_field)f)) b += rs * (f < SL_F_SORTED_COUNT ? 2.0 : 1.0);
+    return b + 2.0 * 4 * 2 + 2.0 * 12 + rs + 4.0 + 12.0;
+}
+
+static int refuse_scene(const sl_scene *sc, char *err, size_t errlen)
+{
+    if (sc->n_pieces < 0 || sc->n_pieces > SL_MAX_PIECES) {
+        snprintf(err, errlen, "%s: geometry: %d pieces (limit %d)", sc->path, sc->n_pieces,
+                 SL_MAX_PIECES);
+        return -1;
+    }
+    if (sc->dp > 0.0 && isfinite(sc->dp) && sc->dim >= 2 && sc->dim <= 3 &&
+        sc->h_over_dp >= 1.0 && sc->h_over_dp <= 3.0)
+        return 0;
+    snprintf(err, errlen, "%s: numerics.dp: needs a finite dp > 0, h_over_dp in [1, 3] and 2 or 3 "
+             "dimensions (got dp %g, h_over_dp %g, dimensions %d)", sc->path, sc->dp,
+             sc->h_over_dp, sc->dim);
+    return -1;
+}
+
+/* why the generators cannot walk piece p, or NULL: they need a known kind, 1 to 8 wall
+ * layers, max > min on every axis and a positive pipe radius */
+static const char *piece_problem(const sl_scene *sc, const sl_piece *p)
+{
+    if ((unsigned)p->kind > SL_PIECE_PIPE) return "unknown piece kind";
+    if (p->kind != SL_PIECE_FLUID_BLOCK && (p->layers < 1 || p->layers > 8))
+        return "layers must be 1 to 8";
+    for (int a = 0; a < sc->dim; a++)
+        if (!(p->hi[a] > p->lo[a])) return "max must be > min on every axis";
+    if (p->kind == SL_PIECE_PIPE && !(p->radius > 0.0)) return "the radius must be > 0";
+    return NULL;
+}
+
+/* a piece the generators can walk, at most 2^31-1 dp long along any axis */
+static int refuse_piece(const sl_scene *sc, int k, char *err, size_t errlen)
+{
+    static const char *const kinds[] = {"box", "fluid_block", "channel", "pipe"};
+    const sl_piece *p = &sc->pieces[k];
+    const char *why = piece_problem(sc, p);
+    if (why) {
+        snprintf(err, errlen, "%s:%d: geometry[%d]: %s (kind %d, layers %d)", sc->path, p->line, k,
+                 why, (int)p->kind, p->layers);
+        return -1;
+    }
+    double span = piece_span(sc, p);
+    if (span <= SL_SETUP_MAX_PARTICLES) return 0;
+    snprintf(err, errlen, "%s:%d: geometry[%d].%s: spans ~%.3g numerics.dp = %g m along an axis "
+             "(limit %.0f): shrink the piece or coarsen numerics.dp", sc->path, p->line, k,
+             kinds[p->kind], span, sc->dp, SL_SETUP_MAX_PARTICLES);
+    return -1;
+}
+
+/* the neighbour grid: cells of edge >= 2h over the domain, counted in floating point */
+static int refuse_cells(const sl_scene *sc, char *err, size_t errlen, double *cells)
+{
+    double support = 2.0 * sc->h_over_dp * sc->dp;
+    *cells = 1.0;
+    for (int a = 0; a < sc->dim; a++) {
+        double n = floor((sc->domain_hi[a] - sc->domain_lo[a]) / support);
+        *cells *= n > 1.0 ? n : 1.0; /* NaN: refused below */
+    }
+    if (*cells <= SL_SETUP_MAX_CELLS) return 0;
+    snprintf(err, errlen, "%s: domain: the neighbour grid would have ~%.3g cells of 2h = %g m "
+             "(limit 1e9): shrink domain.min/max or coarsen numerics.dp", sc->path, *cells, support);
+    return -1;
+}
+
+static int refuse_count(const sl_scene *sc, double n, char *err, size_t errlen)
+{
+    if (n <= SL_SETUP_MAX_PARTICLES) return 0;
+    snprintf(err, errlen, "%s: numerics.dp: the geometry pieces at dp = %g m would make ~%.3g "
+             "particles (limit %.0f = 2^31-1: particle ids and kernel indices are 32-bit): coarsen "
+             "numerics.dp or shrink the geometry", sc->path, sc->dp, n, SL_SETUP_MAX_PARTICLES);
+    return -1;
+}
+
+static int refuse_memory(const sl_scene *sc, double n, double cells, double ram_bytes, char *err,
+                         size_t errlen)
+{
+    sl_model m;
+    derive_model(sc, &m);
+    double per = bytes_per_particle(&m), need = n * per + 8.0 * cells;
+    if (ram_bytes <= 0.0 || need <= ram_bytes) return 0;
+    snprintf(err, errlen, "%s: numerics.dp: ~%.3g particles at dp = %g m need ~%.3g GiB (%.0f B "
+             "per particle: host arrays and one backend's buffers) but this machine has %.3g GiB "
+             "of physical memory: coarsen numerics.dp or shrink the geometry", sc->path, n, sc->dp,
+             need / 1073741824.0, per, ram_bytes / 1073741824.0);
+    return -1;
+}
+
+int sl_setup_check_size(const sl_scene *sc, double ram_bytes, double *count, char *err,
+                        size_t errlen)
+{
+    double cells, n = 0.0;
+    if (count) *count = 0.0;
+    if (refuse_scene(sc, err, errlen)) return -1;
+    for (int k = 0; k < sc->n_pieces; k++)
+        if (refuse_piece(sc, k, err, errlen)) return -1;
+    if (refuse_cells(sc, err, errlen, &cells)) return -1;
+    n = sl_setup_estimate(sc);
+    if (count) *count = n;
+    return refuse_count(sc, n, err, errlen) || refuse_memory(sc, n, cells, ram_bytes, err, errlen)
+           ? -1 : 0;
+}
+
+double sl_setup_physical_memory(void)
+{
+    long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+    return pages > 0 && size > 0 ? (double)pages * (double)size : 0.0;
+}
+
 /* every lattice point of [lo, hi] (spacing dp, offset dp/2) */
 static int fill_lattice(sl_particles *pt, const double lo[3], const double hi[3], double dp,
                         int dim, int32_t kind)
@@ -91,20 +289,17 @@ static int fill_lattice(sl_particles *pt, const double lo[3], const double hi[3]
 
 /* lattice coordinates of a box along one axis: the interior points from the lower face, and
  * the wall layers outward from each face, so that every wall keeps its layers whether or not
- * the extent is a multiple of dp */
-typedef struct { double v[4096]; int n; } coord_list;
+ * the extent is a multiple of dp; v holds lattice_count(hi - lo) + 2 layers entries */
+typedef struct { double *v; long n; } coord_list;
 
-static int axis_coords(coord_list *c, double lo, double hi, double dp, int layers, int low_layers,
-                       int interior, int high_layers)
+static void axis_coords(coord_list *c, double lo, double hi, double dp, int layers, int low_layers,
+                        int interior, int high_layers)
 {
-    c->n = 0;
     long ni = lattice_count(hi - lo, dp);
-    long total = (low_layers ? layers : 0) + (interior ? ni : 0) + (high_layers ? layers : 0);
-    if (total > 4096) return -1;
+    c->n = 0;
     for (int k = layers - 1; low_layers && k >= 0; k--) c->v[c->n++] = lo - (k + 0.5) * dp;
     for (long i = 0; interior && i < ni; i++) c->v[c->n++] = lo + (i + 0.5) * dp;
     for (int k = 0; high_layers && k < layers; k++) c->v[c->n++] = hi + (k + 0.5) * dp;
-    return 0;
 }
 
 /* ghost offset of the last particle pushed, a wall of box p: to its mirror image through the
@@ -122,33 +317,45 @@ static void box_ghost(sl_particles *pt, const sl_piece *p, int dim)
     pt->goz[i] = o[2];
 }
 
+/* push the points of one slab: the product of the coordinate lists of its axes */
+static int push_slab(sl_particles *pt, const sl_piece *p, const coord_list c[3], int dim)
+{
+    long nz = dim == 3 ? c[2].n : 1;
+    for (long k = 0; k < nz; k++)
+        for (long j = 0; j < c[1].n; j++)
+            for (long i = 0; i < c[0].n; i++) {
+                double r[3] = {c[0].v[i], c[1].v[j], dim == 3 ? c[2].v[k] : 0.0};
+                if (sl_particles_push(pt, r, 0.0, SL_KIND_BOUNDARY) != 0) return -1;
+                box_ghost(pt, p, dim);
+            }
+    return 0;
+}
+
 /* The wall shell is split into slabs without overlap: a point belongs to the slab of the first
  * axis along which it lies outside the interior. Slab (a, side): the layers of that side along
  * a, interior points along earlier axes, interior and both layer sets along later axes. */
 static int add_box(sl_particles *pt, const sl_piece *p, double dp, int dim)
 {
-    static coord_list c[3];
-    int top = dim - 1;
-    for (int a = 0; a < dim; a++)
-        for (int side = 0; side < 2; side++) {
+    coord_list c[3] = {{NULL, 0}, {NULL, 0}, {NULL, 0}};
+    int top = dim - 1, rc = 0;
+    for (int b = 0; b < dim && rc == 0; b++) {
+        size_t cap = (size_t)(lattice_count(p->hi[b] - p->lo[b], dp) + 2 * p->layers);
+        c[b].v = malloc(cap * sizeof(double));
+        rc = c[b].v ? 0 : -1;
+    }
+    for (int a = 0; a < dim && rc == 0; a++)
+        for (int side = 0; side < 2 && rc == 0; side++) {
             if (side == 1 && a == top && p->open_top) continue;
             for (int b = 0; b < dim; b++) {
                 int lowl = 0, inner = 1, highl = 0;
                 if (b == a) { inner = 0; lowl = side == 0; highl = side == 1; }
                 else if (b > a) { lowl = 1; highl = !(b == top && p->open_top); }
-                if (axis_coords(&c[b], p->lo[b], p->hi[b], dp, p->layers, lowl, inner, highl) != 0)
-                    return -1;
+                axis_coords(&c[b], p->lo[b], p->hi[b], dp, p->layers, lowl, inner, highl);
             }
-            int nz = dim == 3 ? c[2].n : 1;
-            for (int k = 0; k < nz; k++)
-                for (int j = 0; j < c[1].n; j++)
-                    for (int i = 0; i < c[0].n; i++) {
-                        double r[3] = {c[0].v[i], c[1].v[j], dim == 3 ? c[2].v[k] : 0.0};
-                        if (sl_particles_push(pt, r, 0.0, SL_KIND_BOUNDARY) != 0) return -1;
-                        box_ghost(pt, p, dim);
-                    }
+            rc = push_slab(pt, p, c, dim);
         }
-    return 0;
+    for (int b = 0; b < 3; b++) free(c[b].v);
+    return rc;
 }
 
 /* ghost offsets of particles first..n-1 of a plane wall whose interface is y = face */
@@ -267,15 +474,8 @@ static void hydrostatic_density(const sl_model *m, sl_particles *pt, const fluid
     }
 }
 
-static int check_cells(const sl_scene *sc, const sl_model *m, char *err, size_t errlen)
+static int check_periodic_cells(const sl_scene *sc, const sl_model *m, char *err, size_t errlen)
 {
-    double cells = (double)m->ncell[0] * m->ncell[1] * m->ncell[2];
-    if (cells > 1.0e9) {
-        snprintf(err, errlen, "%s: domain: the cell grid would have %.3g cells of 2h = %g m "
-                 "(limit 1e9): shrink domain.min/max or coarsen numerics.dp", sc->path, cells,
-                 m->support);
-        return -1;
-    }
     for (int a = 0; a < sc->dim; a++)
         if (m->periodic[a] && m->ncell[a] < 3) {
             snprintf(err, errlen, "%s: domain: periodic axis %c holds %d cells of 2h, needs 3",
@@ -289,9 +489,13 @@ int sl_setup_build(const sl_scene *sc, sl_model *m, sl_particles *pt, char *err,
 {
     fluid_region reg[SL_MAX_PIECES];
     int nreg = 0;
+    double estimate;
+    memset(pt, 0, sizeof(*pt));
+    if (sl_setup_check_size(sc, sl_setup_physical_memory(), &estimate, err, errlen) != 0) return -1;
     derive_model(sc, m);
-    if (check_cells(sc, m, err, errlen) != 0) return -1;
-    if (sl_particles_init(pt, sc->dim, 1024) != 0) goto oom;
+    if (check_periodic_cells(sc, m, err, errlen) != 0) return -1;
+    /* the estimate is an upper bound: the arrays are allocated once */
+    if (sl_particles_init(pt, sc->dim, (size_t)estimate + 1) != 0) goto oom;
     for (int k = 0; k < sc->n_pieces; k++) {
         const sl_piece *p = &sc->pieces[k];
         size_t first = pt->n;
@@ -324,8 +528,8 @@ int sl_setup_build(const sl_scene *sc, sl_model *m, sl_particles *pt, char *err,
     m->n = pt->n;
     return 0;
 oom:
-    snprintf(err, errlen, "%s: geometry: out of memory generating particles (or a box wider "
-             "than 4096 dp)", sc->path);
+    snprintf(err, errlen, "%s: geometry: out of memory generating ~%.3g particles", sc->path,
+             estimate);
     sl_particles_free(pt);
     return -1;
 }

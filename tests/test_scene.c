@@ -8,7 +8,9 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "sluice/scene.h"
 #include "params.h"
@@ -323,7 +325,7 @@ static const bad_case BAD[] = {
     {"bad_piece_kind", ":15: geometry[1].sphere: ", "allowed: box, fluid_block, channel"},
     {"bad_piece_two_kinds", ":15: geometry[1]: ", "exactly one key"},
     {"bad_output_interval", ":13: run.output_interval: ", "run.end_time"},
-    {"bad_too_many_particles", ":10: numerics.dp: ", "particles (limit 2e9)"},
+    {"bad_too_many_particles", ":10: numerics.dp: ", "would make ~1.6e+11 particles (limit 2147483647 = 2^31-1"},
     {"bad_dimensions", ":2: dimensions: ", "2 or 3"},
     {"bad_piece_max", ":15: geometry[1].fluid_block.max: ", "must be > min"},
     {"bad_empty_geometry", ":13: geometry: ", "at least one piece"},
@@ -353,6 +355,13 @@ static const bad_case BAD[] = {
     {"bad_reference_no_duct", ":9: analysis.reference: ", "exactly one channel or pipe piece"},
     {"bad_reference_body_force", ":17: analysis.reference: ", "forces.body_force along x only"},
     {"bad_average_from", ":19: analysis.average_from: ", "must be < run.end_time = 1 (got 1)"},
+    {"bad_mass_underflow", ":7: fluid.density: ",
+     "density x dp^dimensions (the particle mass) = 1e-315 is not a positive normal float64 number"},
+    {"bad_viscous_dt_underflow", ":8: fluid.viscosity: ",
+     "(the viscous time-step limit) = 8.45e-310 is not a positive normal float64 number"},
+    {"bad_float32_range", ":7: fluid.density: ", "1e+39 is beyond the largest float32 number 3.40282e+38"},
+    {"bad_dp_float32_underflow", ":6: numerics.dp: ",
+     "0.01 h^2 (the kernels' distance guard eta^2) = 1.69e-40 is not a positive normal float32 number"},
 };
 
 static void test_bad_scenes(void **state)
@@ -363,6 +372,137 @@ static void test_bad_scenes(void **state)
         snprintf(where, sizeof where, "%s.yaml%s", BAD[i].file, BAD[i].where);
         expect_error(rel, NULL, 0, (const char *[]){where, BAD[i].what, NULL});
     }
+}
+
+/* ---- regressions found by the fuzzer (tests/fuzz, docs/hardening.md) ---- */
+static const bad_case FUZZ[] = {
+    {"fuzz_tait_underflow", ":8: fluid.sound_speed: ",
+     "sound_speed^2 x density / 7 (the Tait stiffness) = 0 is not a positive normal float32 number"},
+    {"fuzz_hydrostatic_overflow", ":10: forces.gravity: ", "density x |gravity| x the domain's "
+     "diagonal (the largest hydrostatic pressure) = inf is not a positive normal float64 number"},
+};
+
+static void test_fuzz_scenes(void **state)
+{
+    for (size_t i = 0; i < sizeof FUZZ / sizeof FUZZ[0]; i++) {
+        char rel[256], where[256];
+        snprintf(rel, sizeof rel, "tests/scenes/%s.yaml", FUZZ[i].file);
+        snprintf(where, sizeof where, "%s.yaml%s", FUZZ[i].file, FUZZ[i].where);
+        expect_error(rel, NULL, 0, (const char *[]){where, FUZZ[i].what, NULL});
+    }
+}
+
+/* sl_scene_load_text fails naming where and why; err is one line */
+static void expect_text_error(const char *text, size_t len, const char *const *ov, int n,
+                              const char *const *subs)
+{
+    sl_scene s;
+    char err[ERRLEN];
+    assert_int_not_equal(sl_scene_load_text("t.yaml", text, len, ov, n, &s, err, sizeof err), 0);
+    assert_null(strchr(err, '\n'));
+    assert_null(strchr(err, '\r'));
+    for (int i = 0; subs[i]; i++) {
+        if (!strstr(err, subs[i])) print_error("message '%s' lacks '%s'\n", err, subs[i]);
+        assert_non_null(strstr(err, subs[i]));
+    }
+}
+
+/* a carriage return in an override, a newline in a quoted key: the message stays one line */
+static void test_fuzz_control_chars(void **state)
+{
+    char path[1024], text[2048];
+    FILE *f;
+    path_of(path, sizeof path, "tests/scenes/minimal.yaml");
+    assert_non_null(f = fopen(path, "rb"));
+    size_t n = fread(text, 1, sizeof text - 1, f);
+    fclose(f);
+    text[n] = '\0';
+    expect_text_error(text, n, (const char *[]){"numerics.d\rp=1"}, 1,
+                      (const char *[]){"override 'numerics.d?p=1': ", "unknown key", NULL});
+    expect_text_error(text, n, (const char *[]){"run.end_time=1\n2"}, 1,
+                      (const char *[]){"t.yaml:0: run.end_time: ", "must be a number (got '1?2')", NULL});
+    static const char key[] = "dimensions: 2\n\"a\\nb\": 1\n";
+    expect_text_error(key, strlen(key), NULL, 0, (const char *[]){"t.yaml:2: a?b: unknown key", NULL});
+}
+
+/* libyaml's scanner is quadratic in the nesting depth: 100000 '[' took ~45 s, now refused at once */
+static void test_fuzz_deep_nesting(void **state)
+{
+    size_t depth = 100000, len = 3 + 2 * depth + 1;
+    char *text = malloc(len + 1);
+    assert_non_null(text);
+    memcpy(text, "a: ", 3);
+    memset(text + 3, '[', depth);
+    memset(text + 3 + depth, ']', depth);
+    text[len - 1] = '\n';
+    text[len] = '\0';
+    expect_text_error(text, len, NULL, 0, (const char *[]){"t.yaml:1: (top level): ",
+                      "nested more than 16 deep", NULL});
+    free(text);
+    static const char ok_depth[] = "dimensions: 2\nx: [[[[[[[[[[[[[[1]]]]]]]]]]]]]]\n";
+    expect_text_error(ok_depth, strlen(ok_depth), NULL, 0, (const char *[]){"t.yaml:2: x: unknown key", NULL});
+}
+
+/* a scene larger than 1 MiB is refused before it is parsed, from text and from a file */
+static void test_too_large(void **state)
+{
+    size_t len = (1u << 20) + 1;
+    char *text = malloc(len);
+    char path[] = "/tmp/sluice_test_scene_XXXXXX";
+    assert_non_null(text);
+    memset(text, '#', len);
+    expect_text_error(text, len, NULL, 0, (const char *[]){"t.yaml: too large: more than 1048576 bytes", NULL});
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    FILE *f = fdopen(fd, "wb");
+    assert_non_null(f);
+    assert_int_equal(fwrite(text, 1, len, f), len);
+    fclose(f);
+    sl_scene s;
+    char err[ERRLEN];
+    assert_int_not_equal(sl_scene_load(path, NULL, 0, &s, err, sizeof err), 0);
+    assert_non_null(strstr(err, "too large: more than 1048576 bytes"));
+    assert_non_null(strstr(err, path));
+    remove(path);
+    free(text);
+}
+
+/* a malformed override says what is wrong with it */
+static void test_override_malformed(void **state)
+{
+    const char *f = "tests/scenes/minimal.yaml";
+    char longval[700], longname[120];
+    memset(longval, '1', sizeof longval);
+    memcpy(longval, "run.end_time=", 13);
+    longval[sizeof longval - 1] = '\0';
+    snprintf(longname, sizeof longname, "numerics.%070d=1", 0);
+    expect_error(f, (const char *[]){"a.b.c.d.e=1"}, 1, (const char *[]){"at most 4 names", NULL});
+    expect_error(f, (const char *[]){"numerics..dp=1"}, 1, (const char *[]){"empty name in the path", NULL});
+    expect_error(f, (const char *[]){longval}, 1, (const char *[]){"value is longer than 511 characters", NULL});
+    expect_error(f, (const char *[]){longname}, 1, (const char *[]){"longer than 63 characters", NULL});
+    expect_error(f, (const char *[]){"numerics.dp"}, 1, (const char *[]){"expected section.key=value", NULL});
+    expect_error(f, (const char *[]){NULL}, 1, (const char *[]){"override '(null)': expected", NULL});
+}
+
+/* the text entry point gives the same scene as the file one */
+static void test_load_text(void **state)
+{
+    char path[1024], text[4096], err[ERRLEN];
+    sl_scene a, b;
+    FILE *f;
+    path_of(path, sizeof path, "cases/dam_break_2d.yaml");
+    assert_non_null(f = fopen(path, "rb"));
+    size_t n = fread(text, 1, sizeof text, f);
+    fclose(f);
+    assert_true(n < sizeof text);
+    const char *ov[] = {"run.end_time=0.5"};
+    load_ok("cases/dam_break_2d.yaml", ov, 1, &a);
+    assert_int_equal(sl_scene_load_text(path, text, n, ov, 1, &b, err, sizeof err), 0);
+    assert_memory_equal(&a, &b, sizeof a);
+    assert_int_equal(sl_scene_load_text("x/dam.yaml", text, n, NULL, 0, &b, err, sizeof err), 0);
+    assert_string_equal(b.name, "dam_break_2d");
+    assert_string_equal(b.path, "x/dam.yaml");
+    expect_text_error("", 0, NULL, 0, (const char *[]){"t.yaml:1: (top level): the scene file is empty", NULL});
 }
 
 static void test_missing_file(void **state)
@@ -393,6 +533,9 @@ int main(void)
         cmocka_unit_test(test_override_nested),
         cmocka_unit_test(test_bad_scenes),      cmocka_unit_test(test_missing_file),
         cmocka_unit_test(test_small_err_buffer),
+        cmocka_unit_test(test_fuzz_scenes),     cmocka_unit_test(test_fuzz_control_chars),
+        cmocka_unit_test(test_fuzz_deep_nesting), cmocka_unit_test(test_too_large),
+        cmocka_unit_test(test_load_text),       cmocka_unit_test(test_override_malformed),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

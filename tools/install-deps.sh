@@ -4,7 +4,8 @@ set -euo pipefail
 pkgs=(build-essential cmake pkg-config
       ocl-icd-opencl-dev opencl-headers pocl-opencl-icd clinfo
       libhdf5-dev hdf5-tools libcmocka-dev libyaml-dev
-      python3 python3-numpy python3-matplotlib python3-h5py python3-yaml)
+      python3 python3-numpy python3-matplotlib python3-h5py python3-yaml
+      clang libclang-rt-14-dev valgrind)   # hardening: libFuzzer + sanitizer runtimes, memcheck
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

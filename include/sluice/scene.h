@@ -94,5 +94,10 @@ typedef struct sl_scene {
  * validation, so an override is checked exactly like a value written in the file. */
 int sl_scene_load(const char *path, const char *const *overrides, int n_overrides,
                   sl_scene *s, char *err, size_t errlen);
+/* The same from the len bytes at text (no NUL needed) instead of a file: name stands for the
+ * path in messages and in s->path, and gives the default scene name (its stem). */
+int sl_scene_load_text(const char *name, const char *text, size_t len,
+                       const char *const *overrides, int n_overrides, sl_scene *s, char *err,
+                       size_t errlen);
 
 #endif
