@@ -416,16 +416,23 @@ static int stop_run(run_ctx *c, int signo, char *err, size_t errlen)
     return SL_RUN_STOPPED;
 }
 
+/* the first multiple of interval after t (a loop adding interval would never end once
+ * interval falls below the spacing of the doubles near t) */
+static double next_multiple(double t, double interval)
+{
+    double next = interval * (floor(t * (1.0 + 1e-9) / interval) + 1.0);
+    return next > t ? next : t + interval;
+}
+
 static int after_step_output(run_ctx *c, char *err, size_t errlen)
 {
     sl_sim *s = &c->sim;
-    double interval = s->scene.output_interval;
     if (s->t >= c->next_out * (1.0 - 1e-9)) {
         if (write_snapshot(c, NULL, 1, err, errlen) != 0) return -1;
-        while (c->next_out <= s->t * (1.0 + 1e-9)) c->next_out += interval;
+        c->next_out = next_multiple(s->t, s->scene.output_interval);
     }
     if (c->ckpt_every > 0 && s->t >= c->next_ckpt * (1.0 - 1e-9)) {
-        while (c->next_ckpt <= s->t * (1.0 + 1e-9)) c->next_ckpt += c->ckpt_every;
+        c->next_ckpt = next_multiple(s->t, c->ckpt_every);
         if (write_checkpoint(c, err, errlen) != 0) return -1;
     }
     return 0;
