@@ -407,7 +407,9 @@ static int stop_run(run_ctx *c, int signo, char *err, size_t errlen)
 {
     sl_sim *s = &c->sim;
     sl_log_err("signal %d: stopping after step %ld (t = %.6g s)\n", signo, s->step, s->t);
-    if (write_snapshot(c, NULL, 1, err, errlen) != 0 || write_checkpoint(c, err, errlen) != 0)
+    int have_snapshot = c->out.n_snaps > 0 && c->out.snap_time[c->out.n_snaps - 1] >= s->t;
+    if ((!have_snapshot && write_snapshot(c, NULL, 1, err, errlen) != 0) ||
+        write_checkpoint(c, err, errlen) != 0)
         return fail_run(c, err, errlen);
     snprintf(err, errlen, "stopped by signal %d at t = %.6g s, step %ld: wrote %s/%s and %s/%s; "
              "continue with: sluice resume %s", signo, s->t, s->step, c->out.dir,
