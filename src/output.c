@@ -122,6 +122,18 @@ static int simulated_write_fault(void)
 
 #define SL_SIMULATED_ENOSPC "No space left on device (simulated by SLUICE_FAULT)"
 
+/* The end of every atomic write: rc is the result of writing and syncing tmp; on success tmp
+ * is renamed over path (and the rename made durable), on failure it is removed. */
+static int finish_atomic(const char *tmp, const char *path, int rc, char *err, size_t errlen)
+{
+    if (rc == 0 && simulated_write_fault()) rc = fail(err, errlen, "%s: cannot write: %s", path, SL_SIMULATED_ENOSPC);
+    if (rc == 0 && rename(tmp, path) != 0)
+        rc = fail(err, errlen, "%s: cannot write: rename from %s: %s", path, tmp, strerror(errno));
+    if (rc != 0) unlink(tmp);
+    else sync_parent(path);
+    return rc;
+}
+
 typedef int (*fill_fn)(FILE *out, const void *arg, const char *dst, char *err, size_t errlen);
 
 /* Writes dst through fill() into its temporary name, syncs it and renames it into place. */
@@ -135,12 +147,7 @@ static int atomic_file(const char *dst, fill_fn fill, const void *arg, char *err
     if (rc == 0 && (fflush(f) != 0 || fsync(fileno(f)) != 0))
         rc = fail(err, errlen, "%s: cannot write: %s", dst, strerror(errno));
     if (fclose(f) != 0 && rc == 0) rc = fail(err, errlen, "%s: cannot write: %s", dst, strerror(errno));
-    if (rc == 0 && simulated_write_fault()) rc = fail(err, errlen, "%s: cannot write: %s", dst, SL_SIMULATED_ENOSPC);
-    if (rc == 0 && rename(tmp, dst) != 0)
-        rc = fail(err, errlen, "%s: cannot write: rename from %s: %s", dst, tmp, strerror(errno));
-    if (rc != 0) unlink(tmp);
-    else sync_parent(dst);
-    return rc;
+    return finish_atomic(tmp, dst, rc, err, errlen);
 }
 
 static int fill_text(FILE *out, const void *arg, const char *dst, char *err, size_t errlen)
@@ -372,12 +379,7 @@ static int write_h5_atomic(const char *path, const sl_particles *pt, double time
     h5ctx c = { path, err, errlen, "" };
     if (temp_name(path, tmp, sizeof tmp) != 0) return fail(err, errlen, "%s: cannot write: path too long", path);
     int rc = write_h5_file(tmp, &c, pt, time, step, float64);
-    if (rc == 0 && simulated_write_fault()) rc = fail(err, errlen, "%s: cannot write: %s", path, SL_SIMULATED_ENOSPC);
-    if (rc == 0 && rename(tmp, path) != 0)
-        rc = fail(err, errlen, "%s: cannot write: rename from %s: %s", path, tmp, strerror(errno));
-    if (rc != 0) unlink(tmp);
-    else sync_parent(path);
-    return rc;
+    return finish_atomic(tmp, path, rc, err, errlen);
 }
 
 /* ------------------------------------------------------------------------------------------ */
@@ -715,12 +717,7 @@ int sl_checkpoint_write(const sl_output *o, const sl_checkpoint *k, char *err, s
     if (f >= 0 && chk(H5Fclose(f), &c) < 0 && rc == 0) rc = h5_fail(&c, "cannot write", "closing", tmp);
     if (rc == 0 && sync_path(tmp) != 0)
         rc = fail(err, errlen, "%s: cannot write: fsync: %s", path, strerror(errno));
-    if (rc == 0 && simulated_write_fault()) rc = fail(err, errlen, "%s: cannot write: %s", path, SL_SIMULATED_ENOSPC);
-    if (rc == 0 && rename(tmp, path) != 0)
-        rc = fail(err, errlen, "%s: cannot write: rename from %s: %s", path, tmp, strerror(errno));
-    if (rc != 0) unlink(tmp);
-    else sync_parent(path);
-    return rc;
+    return finish_atomic(tmp, path, rc, err, errlen);
 }
 
 static int read_str_attr(hid_t f, const char *name, char *out, size_t len, h5ctx *c)

@@ -1,6 +1,9 @@
 /* staging.c: see staging.h */
 #include "staging.h"
 #include "params.h"
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 void sl_stage_upload_sources(const sl_particles *pt, const double *src[SL_F_SORTED_COUNT])
 {
@@ -50,4 +53,60 @@ void sl_stage_health(sl_health *h, const int32_t *first, const int32_t *code,
         }
         if (maxdev[c] > h->max_rho_dev) h->max_rho_dev = maxdev[c];
     }
+}
+
+int sl_stage_upload(sl_backend *b, const sl_particles *pt, char *err, size_t errlen)
+{
+    size_t n = b->model.n, rs = b->real_size;
+    if (pt->n != n) {
+        snprintf(err, errlen, "%s backend: upload: particle count differs from the model", b->name);
+        return -1;
+    }
+    void *tmp = malloc(n * 8 + 8);
+    uint32_t *kind = malloc(n * 4 + 4);
+    int rc = (!tmp || !kind) ? -1 : 0;
+    if (rc) snprintf(err, errlen, "%s backend: upload: out of host memory", b->name);
+    const double *src[SL_F_SORTED_COUNT];
+    sl_stage_upload_sources(pt, src);
+    for (int f = 0; f < SL_F_SORTED_COUNT && rc == 0; f++) {
+        if (!src[f] || !sl_field_present(&b->model, (sl_field)f)) continue;
+        sl_stage_to_real(tmp, src[f], n, rs);
+        rc = b->ops->write_field(b, (sl_field)f, tmp, err, errlen);
+    }
+    for (size_t i = 0; rc == 0 && i < n; i++) kind[i] = (uint32_t)pt->kind[i];
+    if (rc == 0) rc = b->ops->write_ufield(b, SL_U_ID, pt->id, err, errlen);
+    if (rc == 0) rc = b->ops->write_ufield(b, SL_U_KIND, kind, err, errlen);
+    free(tmp);
+    free(kind);
+    return rc;
+}
+
+int sl_stage_download(sl_backend *b, sl_particles *pt, char *err, size_t errlen)
+{
+    size_t n = b->model.n, rs = b->real_size;
+    if (sl_particles_resize(pt, n) != 0) {
+        snprintf(err, errlen, "%s backend: download: out of host memory", b->name);
+        return -1;
+    }
+    void *tmp = malloc(n * 8 + 8);
+    uint32_t *kind = malloc(n * 4 + 4);
+    int rc = (!tmp || !kind) ? -1 : 0;
+    if (rc) snprintf(err, errlen, "%s backend: download: out of host memory", b->name);
+    double *dst[SL_STAGE_OUT_COUNT];
+    sl_field from[SL_STAGE_OUT_COUNT];
+    sl_stage_download_targets(pt, dst, from);
+    for (int k = 0; k < SL_STAGE_OUT_COUNT && rc == 0; k++) {
+        if (!sl_field_present(&b->model, from[k])) {
+            memset(dst[k], 0, n * sizeof(double));
+            continue;
+        }
+        rc = b->ops->read_field(b, from[k], tmp, err, errlen);
+        if (rc == 0) sl_stage_from_real(dst[k], tmp, n, rs);
+    }
+    if (rc == 0) rc = b->ops->read_ufield(b, SL_U_ID, pt->id, err, errlen);
+    if (rc == 0) rc = b->ops->read_ufield(b, SL_U_KIND, kind, err, errlen);
+    for (size_t i = 0; rc == 0 && i < n; i++) pt->kind[i] = (int32_t)kind[i];
+    free(tmp);
+    free(kind);
+    return rc;
 }

@@ -19,6 +19,10 @@ void sl_stage_download_targets(sl_particles *pt, double *dst[SL_STAGE_OUT_COUNT]
 /* double <-> working precision (rs = 4 or 8 bytes) */
 void sl_stage_to_real(void *dst, const double *src, size_t n, size_t rs);
 void sl_stage_from_real(double *dst, const void *src, size_t n, size_t rs);
+/* upload and download of a device backend written once, through its write_field/read_field
+ * and ufield ops (so a backend only moves raw arrays) */
+int sl_stage_upload(sl_backend *b, const sl_particles *pt, char *err, size_t errlen);
+int sl_stage_download(sl_backend *b, sl_particles *pt, char *err, size_t errlen);
 /* health from the per-chunk results of k_health_chunk, in chunk order */
 void sl_stage_health(sl_health *h, const int32_t *first, const int32_t *code,
                      const double *maxdev, size_t nchunks);

@@ -144,61 +144,12 @@ static int to_device(custate *s, void *dst, const void *src, size_t bytes, char 
 
 static int cu_upload(sl_backend *b, const sl_particles *pt, char *err, size_t errlen)
 {
-    custate *s = S(b);
-    if (pt->n != s->n) {
-        snprintf(err, errlen, "CUDA backend: upload: particle count differs from the model");
-        return -1;
-    }
-    REAL *tmp = (REAL *)malloc(s->n * sizeof(REAL) + 8);
-    sl_u32 *kind = (sl_u32 *)malloc(s->n * 4 + 4);
-    int rc = (!tmp || !kind) ? -1 : 0;
-    if (rc) snprintf(err, errlen, "CUDA backend: upload: out of host memory");
-    const double *src[SL_F_SORTED_COUNT];
-    sl_stage_upload_sources(pt, src);
-    for (int f = 0; f < SL_F_SORTED_COUNT && rc == 0; f++) {
-        if (!s->f[f] || !src[f]) continue;
-        sl_stage_to_real(tmp, src[f], s->n, sizeof(REAL));
-        rc = to_device(s, s->f[f], tmp, s->n * sizeof(REAL), err, errlen);
-    }
-    if (rc == 0) {
-        for (size_t i = 0; i < s->n; i++) kind[i] = (sl_u32)pt->kind[i];
-        rc = to_device(s, s->u[SL_U_ID], pt->id, s->n * 4, err, errlen);
-    }
-    if (rc == 0) rc = to_device(s, s->u[SL_U_KIND], kind, s->n * 4, err, errlen);
-    free(tmp);
-    free(kind);
-    return rc;
+    return sl_stage_upload(b, pt, err, errlen);
 }
 
 static int cu_download(sl_backend *b, sl_particles *pt, char *err, size_t errlen)
 {
-    custate *s = S(b);
-    if (sl_particles_resize(pt, s->n) != 0) {
-        snprintf(err, errlen, "CUDA backend: download: out of host memory");
-        return -1;
-    }
-    REAL *tmp = (REAL *)malloc(s->n * sizeof(REAL) + 8);
-    sl_u32 *kind = (sl_u32 *)malloc(s->n * 4 + 4);
-    int rc = (!tmp || !kind) ? -1 : 0;
-    if (rc) snprintf(err, errlen, "CUDA backend: download: out of host memory");
-    double *dst[SL_STAGE_OUT_COUNT];
-    sl_field from[SL_STAGE_OUT_COUNT];
-    sl_stage_download_targets(pt, dst, from);
-    for (int k = 0; k < SL_STAGE_OUT_COUNT && rc == 0; k++) {
-        if (!s->f[from[k]]) {
-            memset(dst[k], 0, s->n * sizeof(double));
-            continue;
-        }
-        rc = to_host(s, tmp, s->f[from[k]], s->n * sizeof(REAL), err, errlen);
-        if (rc == 0) sl_stage_from_real(dst[k], tmp, s->n, sizeof(REAL));
-    }
-    if (rc == 0) rc = to_host(s, pt->id, s->u[SL_U_ID], s->n * 4, err, errlen);
-    if (rc == 0) rc = to_host(s, kind, s->u[SL_U_KIND], s->n * 4, err, errlen);
-    if (rc == 0)
-        for (size_t i = 0; i < s->n; i++) pt->kind[i] = (int32_t)kind[i];
-    free(tmp);
-    free(kind);
-    return rc;
+    return sl_stage_download(b, pt, err, errlen);
 }
 
 static int cu_read_field(sl_backend *b, sl_field f, void *dst, char *err, size_t errlen)

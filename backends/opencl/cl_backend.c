@@ -251,63 +251,12 @@ static int write_buf(clstate *s, cl_mem m, size_t bytes, const void *src, const 
 
 static int cl_upload(sl_backend *b, const sl_particles *pt, char *err, size_t errlen)
 {
-    clstate *s = S(b);
-    if (pt->n != s->n) {
-        snprintf(err, errlen, "OpenCL backend: upload: particle count differs from the model");
-        return -1;
-    }
-    void *tmp = malloc(s->n * 8 + 8);
-    uint32_t *kind = malloc(s->n * 4 + 4);
-    if (!tmp || !kind) {
-        free(tmp); free(kind);
-        snprintf(err, errlen, "OpenCL backend: upload: out of host memory");
-        return -1;
-    }
-    const double *src[SL_F_SORTED_COUNT];
-    sl_stage_upload_sources(pt, src);
-    int rc = 0;
-    for (int f = 0; f < SL_F_SORTED_COUNT && rc == 0; f++) {
-        if (!s->f[f] || !src[f]) continue;
-        sl_stage_to_real(tmp, src[f], s->n, s->rs);
-        rc = write_buf(s, s->f[f], s->n * s->rs, tmp, sl_field_name((sl_field)f), err, errlen);
-    }
-    for (size_t i = 0; i < s->n; i++) kind[i] = (uint32_t)pt->kind[i];
-    if (rc == 0) rc = write_buf(s, s->u[SL_U_ID], s->n * 4, pt->id, "id", err, errlen);
-    if (rc == 0) rc = write_buf(s, s->u[SL_U_KIND], s->n * 4, kind, "kind", err, errlen);
-    free(tmp);
-    free(kind);
-    return rc;
+    return sl_stage_upload(b, pt, err, errlen);
 }
 
 static int cl_download(sl_backend *b, sl_particles *pt, char *err, size_t errlen)
 {
-    clstate *s = S(b);
-    if (sl_particles_resize(pt, s->n) != 0) {
-        snprintf(err, errlen, "OpenCL backend: download: out of host memory");
-        return -1;
-    }
-    void *tmp = malloc(s->n * 8 + 8);
-    uint32_t *kind = malloc(s->n * 4 + 4);
-    int rc = (!tmp || !kind) ? -1 : 0;
-    if (rc) snprintf(err, errlen, "OpenCL backend: download: out of host memory");
-    double *dst[SL_STAGE_OUT_COUNT];
-    sl_field from[SL_STAGE_OUT_COUNT];
-    sl_stage_download_targets(pt, dst, from);
-    for (int k = 0; k < SL_STAGE_OUT_COUNT && rc == 0; k++) {
-        if (!s->f[from[k]]) {
-            memset(dst[k], 0, s->n * sizeof(double));
-            continue;
-        }
-        rc = read_buf(s, s->f[from[k]], s->n * s->rs, tmp, sl_field_name(from[k]), err, errlen);
-        if (rc == 0) sl_stage_from_real(dst[k], tmp, s->n, s->rs);
-    }
-    if (rc == 0) rc = read_buf(s, s->u[SL_U_ID], s->n * 4, pt->id, "id", err, errlen);
-    if (rc == 0) rc = read_buf(s, s->u[SL_U_KIND], s->n * 4, kind, "kind", err, errlen);
-    if (rc == 0)
-        for (size_t i = 0; i < s->n; i++) pt->kind[i] = (int32_t)kind[i];
-    free(tmp);
-    free(kind);
-    return rc;
+    return sl_stage_download(b, pt, err, errlen);
 }
 
 static int cl_read_field(sl_backend *b, sl_field f, void *dst, char *err, size_t errlen)
