@@ -43,13 +43,15 @@ static const char *const K_NUMERICS[] = {"dp", "h_over_dp", "kernel", "viscosity
 static const char *const K_RUN[] = {"end_time", "output_interval", "density_tolerance", NULL};
 static const char *const K_BACKEND[] = {"type", "platform", "device", NULL};
 static const char *const K_ANALYSIS[] = {"reference", "average_from", "bins", NULL};
-static const char *const K_PIECES[] = {"box", "fluid_block", "channel", "pipe", NULL};
+static const char *const K_PIECES[] = {"box", "fluid_block", "channel", "pipe", "obstacle",
+                                       NULL};
 static const char *const K_BOX[] = {"min", "max", "layers", "open_top", NULL};
 static const char *const K_BLOCK[] = {"min", "max", NULL};
 static const char *const K_CHANNEL[] = {"y_min", "y_max", "layers", "fill", NULL};
 static const char *const K_PIPE[] = {"centre", "diameter", "layers", "fill", NULL};
+static const char *const K_OBSTACLE[] = {"min", "max", "layers", NULL};
 /* keys of each piece kind, in the order of K_PIECES (and of sl_piece_kind) */
-static const char *const *const K_PIECE_KEYS[] = {K_BOX, K_BLOCK, K_CHANNEL, K_PIPE};
+static const char *const *const K_PIECE_KEYS[] = {K_BOX, K_BLOCK, K_CHANNEL, K_PIPE, K_OBSTACLE};
 
 /* mappings an override may reach, by dotted path (the top level is K_TOP) */
 typedef struct section_keys { const char *name; const char *const *keys; } section_keys;
@@ -995,6 +997,15 @@ static int read_pipe(const ctx *c, const sect *ps, const sl_scene *s, sl_piece *
     return 0;
 }
 
+static int read_obstacle(const ctx *c, const sect *ps, sl_piece *p)
+{
+    p->kind = SL_PIECE_OBSTACLE;
+    if (vec_field(c, ps, "min", 1, p->lo) || vec_field(c, ps, "max", 1, p->hi) ||
+        int_field(c, ps, "layers", 3, range(1.0, 0, 8.0, 0), &p->layers))
+        return -1;
+    return check_corners(c, ps, p);
+}
+
 static int read_piece(const ctx *c, const yaml_node_t *item, int i, const sl_scene *s, sl_piece *p)
 {
     sect parent, ps;
@@ -1017,7 +1028,8 @@ static int read_piece(const ctx *c, const yaml_node_t *item, int i, const sl_sce
     case SL_PIECE_BOX: return read_box(c, &ps, p);
     case SL_PIECE_FLUID_BLOCK: return read_fluid_block(c, &ps, p);
     case SL_PIECE_CHANNEL: return read_channel(c, &ps, s, p);
-    default: return read_pipe(c, &ps, s, p);
+    case SL_PIECE_PIPE: return read_pipe(c, &ps, s, p);
+    default: return read_obstacle(c, &ps, p);
     }
 }
 
@@ -1089,12 +1101,14 @@ static int check_box(const ctx *c, const sl_scene *s, const sl_piece *p, const c
     return 0;
 }
 
-static int check_block(const ctx *c, const sl_scene *s, const sl_piece *p, const char *name)
+/* a fluid block or an obstacle (what) fills [min, max], which must lie inside the domain */
+static int check_in_domain(const ctx *c, const sl_scene *s, const sl_piece *p, const char *name,
+                           const char *what)
 {
     for (int a = 0; a < c->dim; a++)
         if (!inside(s, a, p->lo[a], p->hi[a]))
-            return fail(c, p->line, name, "fluid block outside the domain (%c in [%g, %g], domain "
-                        "[%g, %g])", AXES[a], p->lo[a], p->hi[a], s->domain_lo[a], s->domain_hi[a]);
+            return fail(c, p->line, name, "%s outside the domain (%c in [%g, %g], domain [%g, %g])",
+                        what, AXES[a], p->lo[a], p->hi[a], s->domain_lo[a], s->domain_hi[a]);
     return 0;
 }
 
@@ -1126,7 +1140,9 @@ static int check_pipe(const ctx *c, const sl_scene *s, const sl_piece *p, const 
  * bounding box of the inside of a filled pipe */
 static int fluid_extent(const sl_piece *p, double lo[3], double hi[3])
 {
-    if (p->kind == SL_PIECE_BOX || (p->kind != SL_PIECE_FLUID_BLOCK && !p->fill)) return 0;
+    if (p->kind == SL_PIECE_BOX || p->kind == SL_PIECE_OBSTACLE ||
+        (p->kind != SL_PIECE_FLUID_BLOCK && !p->fill))
+        return 0;
     memcpy(lo, p->lo, 3 * sizeof(double));
     memcpy(hi, p->hi, 3 * sizeof(double));
     if (p->kind == SL_PIECE_PIPE)
@@ -1153,6 +1169,16 @@ static void yz_distances(const double lo[3], const double hi[3], double y, doubl
     *dmax = sqrt(far2);
 }
 
+/* nearest and farthest distance in the (y, z) plane from the axis of pipe q to the box
+ * [lo, hi]; 0 when the box and the pipe share no x range */
+static int box_axis_distances(const double lo[3], const double hi[3], const sl_piece *q,
+                              double slack, double *dmin, double *dmax)
+{
+    if (hi[0] - lo[0] <= slack || q->hi[0] - lo[0] <= slack || hi[0] - q->lo[0] <= slack) return 0;
+    yz_distances(lo, hi, q->centre[1], q->centre[2], dmin, dmax);
+    return 1;
+}
+
 /* distance in the (y, z) plane between the axes of two pipes */
 static double axis_distance(const sl_piece *p, const sl_piece *q)
 {
@@ -1166,9 +1192,7 @@ static int fluid_hits_pipe_fluid(const sl_piece *p, const sl_piece *q, double sl
     double lo[3], hi[3], dmin, dmax;
     if (p->kind == SL_PIECE_PIPE) return axis_distance(p, q) < p->radius + q->radius - slack;
     fluid_extent(p, lo, hi);
-    if (hi[0] - lo[0] <= slack || q->hi[0] - lo[0] <= slack || hi[0] - q->lo[0] <= slack) return 0;
-    yz_distances(lo, hi, q->centre[1], q->centre[2], &dmin, &dmax);
-    return dmin < q->radius - slack;
+    return box_axis_distances(lo, hi, q, slack, &dmin, &dmax) && dmin < q->radius - slack;
 }
 
 /* Does the fluid of piece p reach into the wall ring of pipe q (radius R to R + layers dp)?
@@ -1182,8 +1206,7 @@ static int fluid_hits_pipe_wall(const sl_scene *s, const sl_piece *p, const sl_p
         dmax = d + p->radius;
     } else {
         fluid_extent(p, lo, hi);
-        if (hi[0] - lo[0] <= slack || q->hi[0] - lo[0] <= slack || hi[0] - q->lo[0] <= slack) return 0;
-        yz_distances(lo, hi, q->centre[1], q->centre[2], &dmin, &dmax);
+        if (!box_axis_distances(lo, hi, q, slack, &dmin, &dmax)) return 0;
     }
     return dmin < r_out - slack && dmax > r_in + slack;
 }
@@ -1197,6 +1220,16 @@ static int boxes_overlap(const double lo[3], const double hi[3], const double ql
         if (h - l <= slack) return 0;
     }
     return 1;
+}
+
+/* does the box [lo, hi] reach into the two plane walls of channel q (2D)? */
+static int box_hits_channel_walls(const sl_scene *s, const double lo[3], const double hi[3],
+                                  const sl_piece *q, double slack)
+{
+    double w = q->layers * s->dp;
+    double blo[3] = {q->lo[0], q->lo[1] - w, 0}, bhi[3] = {q->hi[0], q->lo[1], 0};
+    double tlo[3] = {q->lo[0], q->hi[1], 0}, thi[3] = {q->hi[0], q->hi[1] + w, 0};
+    return boxes_overlap(lo, hi, blo, bhi, 2, slack) || boxes_overlap(lo, hi, tlo, thi, 2, slack);
 }
 
 /* does the fluid of piece p (its box [lo, hi]) reach into the boundary particles of piece q? */
@@ -1215,10 +1248,7 @@ static int fluid_hits_walls(const sl_scene *s, const sl_piece *p, const double l
             if (lo[a] < q->lo[a] - slack || hi[a] > q->hi[a] + slack) return 1;
         return 0;
     }
-    if (q->kind != SL_PIECE_CHANNEL) return 0;
-    double blo[3] = {q->lo[0], q->lo[1] - w, 0}, bhi[3] = {q->hi[0], q->lo[1], 0};
-    double tlo[3] = {q->lo[0], q->hi[1], 0}, thi[3] = {q->hi[0], q->hi[1] + w, 0};
-    return boxes_overlap(lo, hi, blo, bhi, 2, slack) || boxes_overlap(lo, hi, tlo, thi, 2, slack);
+    return q->kind == SL_PIECE_CHANNEL && box_hits_channel_walls(s, lo, hi, q, slack);
 }
 
 /* does the fluid of piece p (its box [lo, hi]) share space with the fluid of piece q? */
@@ -1255,6 +1285,70 @@ static int check_overlaps(const ctx *c, const sl_scene *s)
     return 0;
 }
 
+/* does the box [lo, hi] share space with the walls of box q? The wall shell is the union of
+ * one slab per face (none on top when open_top), each spanning the walls of the other axes. */
+static int box_hits_box_walls(const sl_scene *s, const double lo[3], const double hi[3],
+                              const sl_piece *q, double slack)
+{
+    double w = q->layers * s->dp;
+    int top = s->dim - 1;
+    for (int a = 0; a < s->dim; a++)
+        for (int side = 0; side < 2; side++) {
+            double slo[3] = {0, 0, 0}, shi[3] = {0, 0, 0};
+            if (side == 1 && a == top && q->open_top) continue;
+            for (int b = 0; b < s->dim; b++) {
+                slo[b] = q->lo[b] - w;
+                shi[b] = q->hi[b] + (b == top && q->open_top ? 0.0 : w);
+            }
+            if (side == 0) shi[a] = q->lo[a];
+            else slo[a] = q->hi[a];
+            if (boxes_overlap(lo, hi, slo, shi, s->dim, slack)) return 1;
+        }
+    return 0;
+}
+
+/* does the box [lo, hi] reach into pipe q: its wall ring, or its disc when filled? */
+static int box_hits_pipe(const sl_scene *s, const double lo[3], const double hi[3],
+                         const sl_piece *q, double slack)
+{
+    double dmin, dmax, r_out = q->radius + q->layers * s->dp;
+    if (!box_axis_distances(lo, hi, q, slack, &dmin, &dmax)) return 0;
+    return dmin < r_out - slack && (q->fill || dmax > q->radius + slack);
+}
+
+/* does obstacle o share space with the fluid or the walls of piece q? The whole block counts,
+ * its hollow inside too: it stands for a solid. */
+static int obstacle_hits(const sl_scene *s, const sl_piece *o, const sl_piece *q, double slack)
+{
+    double lo[3], hi[3];
+    if (q->kind == SL_PIECE_BOX) return box_hits_box_walls(s, o->lo, o->hi, q, slack);
+    if (q->kind == SL_PIECE_PIPE) return box_hits_pipe(s, o->lo, o->hi, q, slack);
+    if (q->kind == SL_PIECE_OBSTACLE)
+        return boxes_overlap(o->lo, o->hi, q->lo, q->hi, s->dim, slack);
+    if (q->kind == SL_PIECE_CHANNEL && box_hits_channel_walls(s, o->lo, o->hi, q, slack)) return 1;
+    return fluid_extent(q, lo, hi) && boxes_overlap(o->lo, o->hi, lo, hi, s->dim, slack);
+}
+
+/* obstacles must not overlap fluid or other walls: coincident particles */
+static int check_obstacle_overlaps(const ctx *c, const sl_scene *s)
+{
+    char name[64], other[64];
+    double slack = 1e-9 * s->dp;
+    for (int i = 0; i < s->n_pieces; i++) {
+        const sl_piece *o = &s->pieces[i];
+        if (o->kind != SL_PIECE_OBSTACLE) continue;
+        piece_name(o, i, name, sizeof name);
+        for (int j = 0; j < s->n_pieces; j++) {
+            const sl_piece *q = &s->pieces[j];
+            if (j == i || !obstacle_hits(s, o, q, slack)) continue;
+            piece_name(q, j, other, sizeof other);
+            return fail(c, o->line, name, "overlaps %s (pieces must not share space: particles "
+                        "would coincide)", other);
+        }
+    }
+    return 0;
+}
+
 static int check_pieces(const ctx *c, const sl_scene *s)
 {
     char name[64];
@@ -1262,18 +1356,20 @@ static int check_pieces(const ctx *c, const sl_scene *s)
         const sl_piece *p = &s->pieces[i];
         piece_name(p, i, name, sizeof name);
         int rc = p->kind == SL_PIECE_BOX ? check_box(c, s, p, name)
-               : p->kind == SL_PIECE_FLUID_BLOCK ? check_block(c, s, p, name)
+               : p->kind == SL_PIECE_FLUID_BLOCK ? check_in_domain(c, s, p, name, "fluid block")
                : p->kind == SL_PIECE_CHANNEL ? check_channel(c, s, p, name)
-               : check_pipe(c, s, p, name);
+               : p->kind == SL_PIECE_PIPE ? check_pipe(c, s, p, name)
+               : check_in_domain(c, s, p, name, "obstacle");
         if (rc) return -1;
     }
-    return check_overlaps(c, s);
+    return check_overlaps(c, s) || check_obstacle_overlaps(c, s) ? -1 : 0;
 }
 
-/* Volume [m^dim] the piece fills with particles (a box: its wall shell). */
+/* Volume [m^dim] the piece fills with particles (a box: its wall shell; an obstacle: the shell
+ * of its block, layers deep). */
 static double piece_volume(const sl_scene *s, const sl_piece *p)
 {
-    double wall = p->layers * s->dp, inner = 1.0, outer = 1.0;
+    double wall = p->layers * s->dp, inner = 1.0, outer = 1.0, hollow = 1.0;
     if (p->kind == SL_PIECE_PIPE) {
         double r = p->radius, ro = p->radius + wall, disc = p->fill ? r * r : 0.0;
         return PI * (ro * ro - r * r + disc) * (p->hi[0] - p->lo[0]);
@@ -1284,7 +1380,9 @@ static double piece_volume(const sl_scene *s, const sl_piece *p)
         double len = p->hi[a] - p->lo[a];
         inner *= len;
         outer *= len + wall * (p->open_top && a == s->dim - 1 ? 1.0 : 2.0);
+        hollow *= len > 2.0 * wall ? len - 2.0 * wall : 0.0;
     }
+    if (p->kind == SL_PIECE_OBSTACLE) return inner - hollow;
     return p->kind == SL_PIECE_BOX ? outer - inner : inner;
 }
 

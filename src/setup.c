@@ -1,8 +1,9 @@
-/* setup.c: geometry generators (box tanks, fluid blocks, 2D channels, 3D pipes) on a lattice of
- * spacing dp, and the derived model constants. Particles sit at lo + (i + 1/2) dp, so that a
- * wall's inner face lies half a spacing from its first layer (the DBC interface of thesis 3.4.1).
- * Every wall particle also gets its mDBC ghost offset: twice the vector to the nearest point of
- * the interface (flat faces along the normal, box corners through the corner, the pipe radially). */
+/* setup.c: geometry generators (box tanks, fluid blocks, 2D channels, 3D pipes, obstacles) on a
+ * lattice of spacing dp, and the derived model constants. Particles sit at lo + (i + 1/2) dp, so
+ * that a wall's inner face lies half a spacing from its first layer (the DBC interface of thesis
+ * 3.4.1). Every wall particle also gets its mDBC ghost offset: twice the vector to the nearest
+ * point of the interface (flat faces along the normal, box and obstacle corners through the
+ * corner, the pipe radially). */
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -124,12 +125,25 @@ static double channel_points(const sl_piece *p, double dp)
     return walls + (p->fill ? nx * lattice_points(p->hi[1] - p->lo[1], dp) : 0.0);
 }
 
+/* an obstacle: its block's lattice less the core deeper than `layers` from every face */
+static double obstacle_points(const sl_piece *p, double dp, int dim)
+{
+    double block = 1.0, core = 1.0;
+    for (int a = 0; a < dim; a++) {
+        double n = lattice_points(p->hi[a] - p->lo[a], dp), inner = n - 2.0 * p->layers;
+        block *= n;
+        core *= inner > 0.0 ? inner : 0.0;
+    }
+    return block - core;
+}
+
 static double piece_points(const sl_scene *sc, const sl_piece *p)
 {
     double n = 1.0;
     if (p->kind == SL_PIECE_BOX) return box_points(p, sc->dp, sc->dim);
     if (p->kind == SL_PIECE_PIPE) return pipe_points(p, sc->dp);
     if (p->kind == SL_PIECE_CHANNEL) return channel_points(p, sc->dp);
+    if (p->kind == SL_PIECE_OBSTACLE) return obstacle_points(p, sc->dp, sc->dim);
     for (int a = 0; a < sc->dim; a++) n *= lattice_points(p->hi[a] - p->lo[a], sc->dp);
     return n;
 }
@@ -184,7 +198,7 @@ static int refuse_scene(const sl_scene *sc, char *err, size_t errlen)
  * layers, max > min on every axis and a positive pipe radius */
 static const char *piece_problem(const sl_scene *sc, const sl_piece *p)
 {
-    if ((unsigned)p->kind > SL_PIECE_PIPE) return "unknown piece kind";
+    if ((unsigned)p->kind > SL_PIECE_OBSTACLE) return "unknown piece kind";
     if (p->kind != SL_PIECE_FLUID_BLOCK && (p->layers < 1 || p->layers > 8))
         return "layers must be 1 to 8";
     for (int a = 0; a < sc->dim; a++)
@@ -196,7 +210,7 @@ static const char *piece_problem(const sl_scene *sc, const sl_piece *p)
 /* a piece the generators can walk, at most 2^31-1 dp long along any axis */
 static int refuse_piece(const sl_scene *sc, int k, char *err, size_t errlen)
 {
-    static const char *const kinds[] = {"box", "fluid_block", "channel", "pipe"};
+    static const char *const kinds[] = {"box", "fluid_block", "channel", "pipe", "obstacle"};
     const sl_piece *p = &sc->pieces[k];
     const char *why = piece_problem(sc, p);
     if (why) {
@@ -419,6 +433,52 @@ static int add_pipe(sl_particles *pt, const sl_piece *p, double dp)
     return 0;
 }
 
+/* ghost offset of the last particle pushed, a wall of obstacle p: to its mirror image through the
+ * nearest face of the block, outward into the fluid; a particle as near to two or three faces
+ * (an edge or a corner of the shell) is mirrored through the edge or corner point */
+static void obstacle_ghost(sl_particles *pt, const sl_piece *p, double dp, int dim)
+{
+    size_t i = pt->n - 1;
+    double r[3] = {pt->x[i], pt->y[i], pt->z[i]}, face[3], depth[3], o[3] = {0, 0, 0};
+    double nearest = INFINITY;
+    for (int a = 0; a < dim; a++) {
+        int low = r[a] - p->lo[a] <= p->hi[a] - r[a];
+        face[a] = low ? p->lo[a] : p->hi[a];
+        depth[a] = fabs(r[a] - face[a]);
+        if (depth[a] < nearest) nearest = depth[a];
+    }
+    for (int a = 0; a < dim; a++)
+        if (depth[a] < nearest + 1e-6 * dp) o[a] = 2.0 * (face[a] - r[a]);
+    pt->gox[i] = o[0];
+    pt->goy[i] = o[1];
+    pt->goz[i] = o[2];
+}
+
+/* is lattice index i of n within `layers` of either end? */
+static int in_shell(long i, long n, int layers)
+{
+    return i < layers || n - 1 - i < layers;
+}
+
+/* An obstacle: the lattice points of its block within `layers` of a face, as walls. */
+static int add_obstacle(sl_particles *pt, const sl_piece *p, double dp, int dim)
+{
+    long n[3] = {1, 1, 1};
+    for (int a = 0; a < dim; a++) n[a] = lattice_count(p->hi[a] - p->lo[a], dp);
+    for (long k = 0; k < n[2]; k++)
+        for (long j = 0; j < n[1]; j++)
+            for (long i = 0; i < n[0]; i++) {
+                int shell = in_shell(i, n[0], p->layers) || in_shell(j, n[1], p->layers) ||
+                            (dim == 3 && in_shell(k, n[2], p->layers));
+                if (!shell) continue;
+                double r[3] = {p->lo[0] + (i + 0.5) * dp, p->lo[1] + (j + 0.5) * dp,
+                               dim == 3 ? p->lo[2] + (k + 0.5) * dp : 0.0};
+                if (sl_particles_push(pt, r, 0.0, SL_KIND_BOUNDARY) != 0) return -1;
+                obstacle_ghost(pt, p, dp, dim);
+            }
+    return 0;
+}
+
 /* a region filled with fluid and the particles it generated */
 typedef struct fluid_region { double lo[3], hi[3]; size_t first, last; } fluid_region;
 
@@ -504,9 +564,11 @@ int sl_setup_build(const sl_scene *sc, sl_model *m, sl_particles *pt, char *err,
         else if (p->kind == SL_PIECE_FLUID_BLOCK)
             rc = fill_lattice(pt, p->lo, p->hi, sc->dp, sc->dim, SL_KIND_FLUID);
         else if (p->kind == SL_PIECE_PIPE) rc = add_pipe(pt, p, sc->dp);
+        else if (p->kind == SL_PIECE_OBSTACLE) rc = add_obstacle(pt, p, sc->dp, sc->dim);
         else rc = add_channel(pt, p, sc->dp);
         if (rc != 0) goto oom;
-        if (p->kind == SL_PIECE_FLUID_BLOCK || (p->kind != SL_PIECE_BOX && p->fill)) {
+        int filled = (p->kind == SL_PIECE_CHANNEL || p->kind == SL_PIECE_PIPE) && p->fill;
+        if (p->kind == SL_PIECE_FLUID_BLOCK || filled) {
             fluid_region *r = &reg[nreg++];
             memcpy(r->lo, p->lo, sizeof(r->lo));
             memcpy(r->hi, p->hi, sizeof(r->hi));

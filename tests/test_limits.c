@@ -1,7 +1,8 @@
 /* test_limits.c: scenes of absurd size are refused before anything is allocated, by the loader
  * (count, grid, snapshots, derived constants) and by setup (sl_setup_check_size, for scenes
  * built by hand through the API), with messages naming the keys, the estimate and the limit;
- * the particle estimate against what setup generates (docs/hardening.md, docs/scene.md). */
+ * the particle estimate against what setup generates (docs/hardening.md, docs/scene.md), and
+ * the particles and mDBC ghost offsets of obstacles. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -14,6 +15,7 @@
 #include <string.h>
 
 #include "sluice/scene.h"
+#include "params.h"
 #include "setup.h"
 
 #define ERRLEN 2048
@@ -121,6 +123,112 @@ static void test_wide_box(void **state)
     /* walls: 2 x 3 layers x (5000 + 6) along x, 2 x 3 x 100 along y; fluid 100 x 50 */
     assert_int_equal(n, 2 * 3 * 5006 + 2 * 3 * 100 + 100 * 50);
     assert_true((double)n == est);
+}
+
+/* ---- obstacles ---- */
+/* loads a scene of one obstacle (the piece's mapping) in dim dimensions at dp 0.1, with the
+ * wall model walls */
+static void load_obstacle(sl_scene *sc, int dim, const char *obstacle, const char *walls)
+{
+    char text[1024], err[ERRLEN];
+    int n = snprintf(text, sizeof text, "dimensions: %d\n%s\nfluid: {density: 1000.0, "
+                     "sound_speed: 20.0}\nnumerics: {dp: 0.1, walls: %s}\nrun: {end_time: 1.0}\n"
+                     "geometry:\n  - obstacle: %s\n", dim,
+                     dim == 3 ? "domain: {min: [-1, -1, -1], max: [2, 2, 2]}"
+                              : "domain: {min: [-1, -1], max: [2, 2]}", walls, obstacle);
+    assert_true(n > 0 && (size_t)n < sizeof text);
+    int rc = sl_scene_load_text("obstacle.yaml", text, (size_t)n, NULL, 0, sc, err, sizeof err);
+    if (rc != 0) print_error("%s\n", err);
+    assert_int_equal(rc, 0);
+}
+
+/* a hollow shell `layers` deep, solid when the layers meet; the estimate is exact */
+static void test_obstacle_count(void **state)
+{
+    static const struct { int dim; const char *piece; size_t n; } cases[] = {
+        {3, "{min: [0, 0, 0], max: [0.6, 0.6, 0.6], layers: 1}", 6 * 6 * 6 - 4 * 4 * 4},
+        {3, "{min: [0, 0, 0], max: [0.6, 0.6, 0.6], layers: 2}", 6 * 6 * 6 - 2 * 2 * 2},
+        {3, "{min: [0, 0, 0], max: [0.6, 0.6, 0.6]}", 6 * 6 * 6},
+        {3, "{min: [0, 0, 0], max: [0.65, 0.4, 1.0], layers: 1}", 6 * 4 * 10 - 4 * 2 * 8},
+        {2, "{min: [0, 0], max: [0.6, 0.6], layers: 1}", 6 * 6 - 4 * 4},
+        {2, "{min: [0, 0], max: [1.0, 0.3], layers: 1}", 10 * 3 - 8 * 1},
+        {2, "{min: [0, 0], max: [1.0, 0.2], layers: 8}", 10 * 2},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        sl_scene sc;
+        double est;
+        load_obstacle(&sc, cases[i].dim, cases[i].piece, "dbc");
+        size_t n = build_count(&sc, &est);
+        if (n != cases[i].n)
+            print_error("%s: %zu particles, expected %zu\n", cases[i].piece, n, cases[i].n);
+        assert_int_equal(n, cases[i].n);
+        assert_true((double)n == est);
+    }
+}
+
+/* the count its header gives: fluid 47 x 78 x 35; the tank's one-layer shell, open on top;
+ * the obstacle 14 x 14 x 52 less its core 12 x 12 x 50 */
+static void test_bench_dam_break_3d_count(void **state)
+{
+    sl_scene sc;
+    double est;
+    load_ok("cases/bench_dam_break_3d.yaml", NULL, 0, &sc);
+    size_t fluid = 47 * 78 * 35, obstacle = 14 * 14 * 52 - 12 * 12 * 50;
+    size_t tank = 2 * 80 * 48 + 2 * 188 * 48 + 188 * 78;
+    assert_int_equal(build_count(&sc, &est), fluid + tank + obstacle);
+    assert_int_equal(fluid + tank + obstacle, 171694);
+    assert_true(est == 171694.0);
+}
+
+/* the ghost offset of the wall particle at r: mirrored through the nearest face, edge or corner */
+static void expect_ghost(const sl_particles *pt, const double r[3], const double o[3])
+{
+    for (size_t i = 0; i < pt->n; i++) {
+        if (fabs(pt->x[i] - r[0]) > 1e-9 || fabs(pt->y[i] - r[1]) > 1e-9 ||
+            fabs(pt->z[i] - r[2]) > 1e-9)
+            continue;
+        assert_int_equal(pt->kind[i], SL_KIND_BOUNDARY);
+        if (fabs(pt->gox[i] - o[0]) > 1e-9 || fabs(pt->goy[i] - o[1]) > 1e-9 ||
+            fabs(pt->goz[i] - o[2]) > 1e-9)
+            print_error("ghost of (%g, %g, %g): (%g, %g, %g), expected (%g, %g, %g)\n", r[0], r[1],
+                        r[2], pt->gox[i], pt->goy[i], pt->goz[i], o[0], o[1], o[2]);
+        assert_true(fabs(pt->gox[i] - o[0]) <= 1e-9 && fabs(pt->goy[i] - o[1]) <= 1e-9 &&
+                    fabs(pt->goz[i] - o[2]) <= 1e-9);
+        return;
+    }
+    print_error("no particle at (%g, %g, %g)\n", r[0], r[1], r[2]);
+    fail();
+}
+
+/* mDBC: every obstacle particle's ghost lies outside the block, in the fluid */
+static void test_obstacle_ghosts(void **state)
+{
+    sl_scene sc;
+    sl_model m;
+    sl_particles pt;
+    char err[ERRLEN];
+    load_obstacle(&sc, 3, "{min: [0, 0, 0], max: [0.6, 0.6, 0.8], layers: 2}", "mdbc");
+    assert_int_equal(sl_setup_build(&sc, &m, &pt, err, sizeof err), 0);
+    expect_ghost(&pt, (const double[]){0.05, 0.25, 0.35}, (const double[]){-0.1, 0, 0});
+    expect_ghost(&pt, (const double[]){0.15, 0.35, 0.45}, (const double[]){-0.3, 0, 0});
+    expect_ghost(&pt, (const double[]){0.35, 0.55, 0.45}, (const double[]){0, 0.1, 0});
+    expect_ghost(&pt, (const double[]){0.25, 0.35, 0.75}, (const double[]){0, 0, 0.1});
+    expect_ghost(&pt, (const double[]){0.05, 0.05, 0.35}, (const double[]){-0.1, -0.1, 0});
+    expect_ghost(&pt, (const double[]){0.15, 0.15, 0.45}, (const double[]){-0.3, -0.3, 0});
+    expect_ghost(&pt, (const double[]){0.55, 0.05, 0.75}, (const double[]){0.1, -0.1, 0.1});
+    expect_ghost(&pt, (const double[]){0.15, 0.05, 0.45}, (const double[]){0, -0.1, 0});
+    for (size_t i = 0; i < pt.n; i++) { /* the ghost is outside [min, max] */
+        double g[3] = {pt.x[i] + pt.gox[i], pt.y[i] + pt.goy[i], pt.z[i] + pt.goz[i]};
+        assert_true(g[0] < 0.0 || g[0] > 0.6 || g[1] < 0.0 || g[1] > 0.6 || g[2] < 0.0 || g[2] > 0.8);
+    }
+    sl_particles_free(&pt);
+    load_obstacle(&sc, 2, "{min: [0, 0], max: [0.3, 0.4], layers: 1}", "mdbc");
+    assert_int_equal(sl_setup_build(&sc, &m, &pt, err, sizeof err), 0);
+    assert_int_equal(pt.n, 3 * 4 - 1 * 2);
+    expect_ghost(&pt, (const double[]){0.25, 0.35, 0}, (const double[]){0.1, 0.1, 0});
+    expect_ghost(&pt, (const double[]){0.05, 0.15, 0}, (const double[]){-0.1, 0, 0});
+    expect_ghost(&pt, (const double[]){0.15, 0.05, 0}, (const double[]){0, -0.1, 0});
+    sl_particles_free(&pt);
 }
 
 /* ---- refused by the loader ---- */
@@ -242,7 +350,9 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_estimate_exact),  cmocka_unit_test(test_estimate_pipe_bound),
-        cmocka_unit_test(test_wide_box),        cmocka_unit_test(test_loader_limits),
+        cmocka_unit_test(test_wide_box),        cmocka_unit_test(test_obstacle_count),
+        cmocka_unit_test(test_obstacle_ghosts), cmocka_unit_test(test_bench_dam_break_3d_count),
+        cmocka_unit_test(test_loader_limits),
         cmocka_unit_test(test_setup_count),     cmocka_unit_test(test_setup_memory),
         cmocka_unit_test(test_setup_absurd),    cmocka_unit_test(test_build_refuses),
     };

@@ -85,6 +85,24 @@ static void test_dam_break_3d(void **state)
     assert_true(s.pieces[0].hi[2] == 0.6 && s.pieces[1].hi[1] == 0.6 && s.pieces[1].hi[2] == 0.3);
 }
 
+/* the DualSPHysics benchmark: a tank, a water column and a square obstacle */
+static void test_bench_dam_break_3d(void **state)
+{
+    sl_scene s;
+    load_ok("cases/bench_dam_break_3d.yaml", NULL, 0, &s);
+    assert_true(s.dim == 3 && s.dp == 0.0085 && s.c0 == 33.7 && s.h_over_dp == 1.7320508);
+    assert_int_equal(s.kernel, SL_KERNEL_CUBIC);
+    assert_int_equal(s.integrator, SL_INTEG_VERLET);
+    assert_int_equal(s.walls, SL_WALL_DBC);
+    assert_int_equal(s.n_pieces, 3);
+    const sl_piece *o = &s.pieces[2];
+    assert_int_equal(o->kind, SL_PIECE_OBSTACLE);
+    assert_int_equal(o->layers, 1);
+    assert_true(o->lo[0] == 0.9 && o->lo[1] == 0.24 && o->lo[2] == 0.0);
+    assert_true(o->hi[0] == 1.02 && o->hi[1] == 0.36 && o->hi[2] == 0.45);
+    assert_true(o->line == s.pieces[1].line + 1);
+}
+
 static void test_poiseuille_2d(void **state)
 {
     sl_scene s;
@@ -322,7 +340,7 @@ static const bad_case BAD[] = {
     {"bad_layers_range", ":14: geometry[0].box.layers: ", "<= 8"},
     {"bad_duplicate_key", ":9: fluid.density: ", "duplicate key (first given at line 7)"},
     {"bad_enum", ":11: numerics.kernel: ", "wendland, cubic_spline"},
-    {"bad_piece_kind", ":15: geometry[1].sphere: ", "allowed: box, fluid_block, channel"},
+    {"bad_piece_kind", ":15: geometry[1].sphere: ", "allowed: box, fluid_block, channel, pipe, obstacle"},
     {"bad_piece_two_kinds", ":15: geometry[1]: ", "exactly one key"},
     {"bad_output_interval", ":13: run.output_interval: ", "run.end_time"},
     {"bad_too_many_particles", ":10: numerics.dp: ", "would make ~1.6e+11 particles (limit 2147483647 = 2^31-1"},
@@ -351,6 +369,12 @@ static const bad_case BAD[] = {
     {"bad_pipe_centre", ":15: geometry[0].pipe.centre: ", "list of 2 numbers (got 3 entries)"},
     {"bad_pipe_overlap", ":16: geometry[1].fluid_block: ", "overlaps geometry[0].pipe"},
     {"bad_pipe_fluid_overlap", ":15: geometry[0].pipe: ", "overlaps geometry[1].fluid_block"},
+    {"bad_obstacle_overlap", ":10: geometry[2].obstacle: ", "overlaps geometry[1].fluid_block"},
+    {"bad_obstacle_walls", ":10: geometry[2].obstacle: ", "overlaps geometry[0].box"},
+    {"bad_obstacle_outside", ":10: geometry[2].obstacle: ",
+     "obstacle outside the domain (y in [0, 0.8], domain [-0.1, 0.6])"},
+    {"bad_obstacle_key", ":9: geometry[1].obstacle.layer: ", "unknown key (allowed: min, max, layers)"},
+    {"bad_obstacle_layers", ":9: geometry[1].obstacle.layers: ", "must be >= 1 (got 0)"},
     {"bad_reference_bingham", ":23: analysis.reference: ", "bingham needs fluid.rheology.flow_index 1 (got 0.6)"},
     {"bad_reference_no_duct", ":9: analysis.reference: ", "exactly one channel or pipe piece"},
     {"bad_reference_body_force", ":17: analysis.reference: ", "forces.body_force along x only"},
@@ -405,6 +429,87 @@ static void expect_text_error(const char *text, size_t len, const char *const *o
         if (!strstr(err, subs[i])) print_error("message '%s' lacks '%s'\n", err, subs[i]);
         assert_non_null(strstr(err, subs[i]));
     }
+}
+
+/* ---- obstacles against the other pieces ---- */
+/* a scene in dim dimensions with the given domain mapping and geometry list; geometry[i] is on
+ * line 7 + i */
+static size_t scene_text(char *buf, size_t len, int dim, const char *domain, const char *pieces)
+{
+    int n = snprintf(buf, len, "dimensions: %d\ndomain: %s\nfluid: {density: 1000, sound_speed: 30}"
+                     "\nnumerics: {dp: 0.02}\nrun: {end_time: 0.1}\ngeometry:\n%s", dim, domain,
+                     pieces);
+    assert_true(n > 0 && (size_t)n < len);
+    return (size_t)n;
+}
+
+static void expect_scene_ok(int dim, const char *domain, const char *pieces, sl_scene *s)
+{
+    char text[1024], err[ERRLEN];
+    size_t n = scene_text(text, sizeof text, dim, domain, pieces);
+    int rc = sl_scene_load_text("t.yaml", text, n, NULL, 0, s, err, sizeof err);
+    if (rc != 0) print_error("unexpected error: %s\n", err);
+    assert_int_equal(rc, 0);
+}
+
+static void expect_scene_error(int dim, const char *domain, const char *pieces, const char *where,
+                               const char *what)
+{
+    char text[1024];
+    size_t n = scene_text(text, sizeof text, dim, domain, pieces);
+    expect_text_error(text, n, NULL, 0, (const char *[]){where, what, NULL});
+}
+
+/* an obstacle may touch the floor, another obstacle and stand above an open top, but not share
+ * space with another obstacle or a wall */
+static void test_obstacle_box(void **state)
+{
+    const char *dom = "{min: [-0.1, -0.1], max: [1.1, 1.1]}";
+    sl_scene s;
+    expect_scene_ok(2, dom, "  - box: {min: [0, 0], max: [1, 0.5], open_top: true}\n"
+                    "  - obstacle: {min: [0.5, 0], max: [0.6, 0.8]}\n"
+                    "  - obstacle: {min: [0.6, 0], max: [0.7, 0.2]}\n", &s);
+    assert_int_equal(s.pieces[1].kind, SL_PIECE_OBSTACLE);
+    assert_int_equal(s.pieces[1].layers, 3);
+    assert_true(s.pieces[1].hi[1] == 0.8 && s.pieces[1].lo[2] == 0.0 && s.pieces[1].line == 8);
+    expect_scene_error(2, dom, "  - obstacle: {min: [0.1, 0.1], max: [0.3, 0.3]}\n"
+                       "  - obstacle: {min: [0.2, 0.2], max: [0.4, 0.4]}\n",
+                       "t.yaml:7: geometry[0].obstacle: ", "overlaps geometry[1].obstacle");
+    expect_scene_error(2, dom, "  - box: {min: [0, 0], max: [1, 0.5], open_top: true}\n"
+                       "  - obstacle: {min: [0.95, 0.1], max: [1.05, 0.3]}\n",
+                       "t.yaml:8: geometry[1].obstacle: ", "overlaps geometry[0].box");
+}
+
+/* in a channel: in the empty gap, not in its fluid nor its walls */
+static void test_obstacle_channel(void **state)
+{
+    const char *dom = "{min: [0, -0.1], max: [0.4, 0.2], periodic: [true, false]}";
+    sl_scene s;
+    expect_scene_ok(2, dom, "  - channel: {y_min: 0.0, y_max: 0.1, fill: false}\n"
+                    "  - obstacle: {min: [0.1, 0.0], max: [0.2, 0.1]}\n", &s);
+    expect_scene_error(2, dom, "  - channel: {y_min: 0.0, y_max: 0.1}\n"
+                       "  - obstacle: {min: [0.1, 0.02], max: [0.2, 0.08]}\n",
+                       "t.yaml:8: geometry[1].obstacle: ", "overlaps geometry[0].channel");
+    expect_scene_error(2, dom, "  - channel: {y_min: 0.0, y_max: 0.1, fill: false}\n"
+                       "  - obstacle: {min: [0.1, -0.02], max: [0.2, 0.08]}\n",
+                       "t.yaml:8: geometry[1].obstacle: ", "overlaps geometry[0].channel");
+}
+
+/* in a pipe (R = 0.1, wall to 0.16): inside an empty one or beyond its wall ring, exact for the
+ * circles */
+static void test_obstacle_pipe(void **state)
+{
+    const char *dom = "{min: [0, -0.2, -0.2], max: [0.4, 0.2, 0.2], periodic: [true, false, false]}";
+    sl_scene s;
+    expect_scene_ok(3, dom, "  - pipe: {centre: [0, 0], diameter: 0.2, fill: false}\n"
+                    "  - obstacle: {min: [0.1, -0.05, -0.05], max: [0.2, 0.05, 0.05]}\n"
+                    "  - obstacle: {min: [0.1, 0.13, 0.13], max: [0.2, 0.19, 0.19]}\n", &s);
+    expect_scene_error(3, dom, "  - pipe: {centre: [0, 0], diameter: 0.2}\n"
+                       "  - obstacle: {min: [0.1, -0.05, -0.05], max: [0.2, 0.05, 0.05]}\n",
+                       "t.yaml:8: geometry[1].obstacle: ", "overlaps geometry[0].pipe");
+    expect_scene_error(3, dom, "  - pipe: {centre: [0, 0], diameter: 0.2, fill: false}\n"
+                       "  - obstacle: {min: [0.1, -0.05, 0.05], max: [0.2, 0.05, 0.12]}\n",
+                       "t.yaml:8: geometry[1].obstacle: ", "overlaps geometry[0].pipe");
 }
 
 /* a carriage return in an override, a newline in a quoted key: the message stays one line */
@@ -526,6 +631,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_dam_break_2d),    cmocka_unit_test(test_dam_break_3d),
+        cmocka_unit_test(test_bench_dam_break_3d),
         cmocka_unit_test(test_poiseuille_2d),   cmocka_unit_test(test_hydrostatic_2d),
         cmocka_unit_test(test_defaults),        cmocka_unit_test(test_override_dp),
         cmocka_unit_test(test_override_kinds),  cmocka_unit_test(test_override_errors),
@@ -536,6 +642,8 @@ int main(void)
         cmocka_unit_test(test_fuzz_scenes),     cmocka_unit_test(test_fuzz_control_chars),
         cmocka_unit_test(test_fuzz_deep_nesting), cmocka_unit_test(test_too_large),
         cmocka_unit_test(test_load_text),       cmocka_unit_test(test_override_malformed),
+        cmocka_unit_test(test_obstacle_box),    cmocka_unit_test(test_obstacle_channel),
+        cmocka_unit_test(test_obstacle_pipe),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

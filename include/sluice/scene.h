@@ -10,7 +10,8 @@
 #define SL_MAX_OVERRIDES 32
 
 typedef enum {
-    SL_PIECE_BOX = 0, SL_PIECE_FLUID_BLOCK = 1, SL_PIECE_CHANNEL = 2, SL_PIECE_PIPE = 3
+    SL_PIECE_BOX = 0, SL_PIECE_FLUID_BLOCK = 1, SL_PIECE_CHANNEL = 2, SL_PIECE_PIPE = 3,
+    SL_PIECE_OBSTACLE = 4
 } sl_piece_kind;
 typedef enum { SL_INTEG_SYMPLECTIC = 0, SL_INTEG_VERLET = 1 } sl_integrator;
 typedef enum { SL_BACKEND_DEFAULT = 0, SL_BACKEND_C = 1, SL_BACKEND_OPENCL = 2, SL_BACKEND_CUDA = 3 } sl_backend_kind;
@@ -24,9 +25,9 @@ typedef enum {
 typedef struct sl_piece {
     sl_piece_kind kind;
     int line;           /* line of the piece in the scene file (for messages) */
-    double lo[3];       /* box / fluid_block: lower corner [m]; channel: lo[1] = wall y_min */
+    double lo[3];       /* box / fluid_block / obstacle: lower corner [m]; channel: lo[1] = wall y_min */
     double hi[3];       /* upper corner [m]; channel: hi[1] = wall y_max */
-    int layers;         /* box, channel: boundary particle layers (>= 1) */
+    int layers;         /* box, channel, pipe, obstacle: boundary particle layers (>= 1) */
     int open_top;       /* box: no wall on the max side of the last axis */
     int fill;           /* channel, pipe: fill the inside with fluid */
     double centre[3];   /* pipe: a point of its axis; the axis is along x, so centre[1], centre[2] [m] */
