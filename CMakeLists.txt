@@ -153,7 +153,7 @@ add_executable(sluice src/main.c)
 target_link_libraries(sluice PRIVATE sluice_core)
 target_include_directories(sluice PRIVATE src kernels)
 
-add_executable(sluice_bench bench/bench.c)
+add_executable(sluice_bench bench/bench.c bench/model.c bench/peaks.c)
 target_link_libraries(sluice_bench PRIVATE sluice_core)
 target_include_directories(sluice_bench PRIVATE src kernels)
 

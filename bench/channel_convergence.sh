@@ -1,19 +1,20 @@
 #!/usr/bin/env bash
 # Speed against error for the 2D channel flows with analytic references: each case at several
-# resolutions on each backend, then `sluice analyze profile` (L2 and L_inf against the closed
-# form and the regularised exact profile). One CSV row per run in
+# resolutions for each configuration (backend, kernel, precision), then `sluice analyze profile`
+# (L2 and L_inf against the closed form and the regularised exact profile). One CSV row per run in
 # bench/results/channel_convergence.csv and the plot bench/results/channel_convergence.png
 # (error against wall time and against particle-steps, Pareto front marked).
 # A study, many minutes long (the finest HB run is the longest): not a test. Run it alone:
 # the machines are shared, and two OpenMP programs on two cores slow each other down badly.
-#   bench/channel_convergence.sh [CASES] [BACKENDS]     e.g. "newtonian hb" "c opencl"
+#   bench/channel_convergence.sh [CASES] [CONFIGS]   CONFIGS: backend:kernel:precision words,
+#   e.g. bench/channel_convergence.sh "newtonian" "c:wendland:float32 opencl:wendland:float32"
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cases=${1:-"newtonian hb"}
-backends=${2:-"c opencl"}
+configs=${2:-"c:wendland:float32 c:cubic_spline:float32 c:wendland:float64 c:cubic_spline:float64 opencl:wendland:float32"}
 out=${OUT:-bench/results/channel_convergence.csv}   # OUT=file to write elsewhere
 host=$(hostname)
-echo "host,case,backend,dp_m,across,particles,steps,wall_s,particle_steps_per_s,l2_ref,linf_ref,l2_hbp,linf_hbp,q_over_qref" > "$out"
+echo "host,case,backend,kernel,precision,dp_m,across,particles,steps,wall_s,particle_steps_per_s,l2_ref,linf_ref,l2_hbp,linf_hbp,q_over_qref" > "$out"
 dps_for() {
   case $1 in
     newtonian) echo "0.002 0.001 0.0005" ;;    # 20, 40, 80 across
@@ -21,13 +22,15 @@ dps_for() {
   esac
 }
 for c in $cases; do
-  for b in $backends; do
+  for cfg in $configs; do
+    IFS=: read -r b kernel precision <<<"$cfg"
     for dp in $(dps_for "$c"); do
       dir=$(mktemp -d /tmp/sluice-conv.XXXXXX)
       across=$(python3 -c "print(round(0.04/$dp))")
       bins=$(( across < 40 ? across : 40 ))
       build/sluice run cases/channel_${c}_2d.yaml --backend "$b" --quiet --force --out "$dir" \
-          --set numerics.dp=$dp > "$dir/stdout" 2>&1
+          --set numerics.dp=$dp --set numerics.kernel=$kernel --set numerics.precision=$precision \
+          > "$dir/stdout" 2>&1
       summary=$(grep '^summary:' "$dir/stdout")
       steps=$(sed -E 's/summary: ([0-9]+) steps.*/\1/' <<<"$summary")
       wall=$(sed -E 's/.* in ([0-9.]+) s wall.*/\1/' <<<"$summary")
@@ -38,7 +41,7 @@ for c in $cases; do
       l2r=$(get "L2_rel   vs reference"); lir=$(get "Linf_rel vs reference")
       l2h=$(get "L2_rel   vs regularised"); lih=$(get "Linf_rel vs regularised")
       q=$(grep '^flow rate' "$dir/analysis" | sed -E 's/.*simulated\/reference ([0-9.e+-]+).*/\1/')
-      echo "$host,$c,$b,$dp,$across,$n,$steps,$wall,$rate,$l2r,$lir,$l2h,$lih,$q" | tee -a "$out"
+      echo "$host,$c,$b,$kernel,$precision,$dp,$across,$n,$steps,$wall,$rate,$l2r,$lir,$l2h,$lih,$q" | tee -a "$out"
       rm -rf "$dir"
     done
   done

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Error against wall time and against particle-steps for bench/channel_convergence.csv,
-one line per (case, backend), each case's Pareto front (no run of that case both cheaper and
+one line per (case, backend, kernel, precision), each case's Pareto front (no run of that case both cheaper and
 more accurate) circled."""
 import csv
 import sys
@@ -21,16 +21,19 @@ def pareto(points):
 
 def main(src, dst):
     rows = list(csv.DictReader(open(src)))
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
-    groups = sorted({(r["case"], r["backend"]) for r in rows})
+    fig, axes = plt.subplots(1, 2, figsize=(12, 6))
+    def config(r):
+        return (r["case"], r["backend"], r.get("kernel", "wendland"), r.get("precision", "float32"))
+    groups = sorted({config(r) for r in rows})
     for ax, xkey, xlabel in ((axes[0], "wall_s", "wall time [s]"),
                              (axes[1], None, "particle-steps")):
         per_case = {}
-        for case, backend in groups:
-            rs = [r for r in rows if r["case"] == case and r["backend"] == backend]
+        for group in groups:
+            case, backend, kernel, precision = group
+            rs = [r for r in rows if config(r) == group]
             x = [float(r["wall_s"]) if xkey else float(r["particles"]) * float(r["steps"]) for r in rs]
             y = [float(r["l2_hbp"]) for r in rs]
-            ax.loglog(x, y, "o-", label=f"{case}, {backend}")
+            ax.loglog(x, y, "o-", label=f"{case}, {backend}, {kernel}, {precision}")
             for xi, yi, r in zip(x, y, rs):
                 ax.annotate(r["across"], (xi, yi), textcoords="offset points", xytext=(4, 4), fontsize=7)
             per_case.setdefault(case, []).extend(zip(x, y))
@@ -40,10 +43,11 @@ def main(src, dst):
         ax.set_xlabel(xlabel)
         ax.set_ylabel("L2 relative error of the steady profile")
         ax.grid(True, which="both", alpha=0.3)
-    axes[0].legend(fontsize=8)
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8)
     axes[0].set_title("error against wall time (circled: Pareto front)")
     axes[1].set_title("error against work (labels: particles across)")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.14, 1, 1))
     fig.savefig(dst, dpi=120)
     print(f"wrote {dst}")
 

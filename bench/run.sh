@@ -1,12 +1,39 @@
 #!/usr/bin/env bash
-# First kernel benchmark: the 2D and 3D dam break at their shipped resolutions on every backend.
-# Writes bench/results/<host>.csv (appends) and prints the table. Needs a build (tools/test.sh
-# or cmake --build build). Usage: bench/run.sh [STEPS]
+# The stage benchmark: the DualSPHysics-comparable dam breaks (cases/bench_dam_break_{2d,3d})
+# and the shipped dam breaks, on the C backend and OpenCL, in float32 and float64. Writes
+# OUTDIR/bench.csv (sluice_bench rows), OUTDIR/table.md and the PNG plots of bench/report.py.
+# OUTDIR defaults to bench/results/<host>; the previous bench.csv there is kept as bench.prev.csv.
+# Needs a build (tools/test.sh or cmake --build build). Run it alone: two programs on two cores
+# slow each other down. About 5 minutes on the 2-core development VM.
+#   bench/run.sh [--steps N] [--backends "c opencl"] [--precisions "float32 float64"] [OUTDIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-steps=${1:-20}
-out=bench/results/$(hostname -s).csv
-for scene in cases/dam_break_2d.yaml cases/dam_break_3d.yaml; do
-  build/sluice_bench "$scene" --steps "$steps" --csv "$out"
+steps=10 backends="c opencl" precisions="float32 float64"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --steps) steps=$2; shift 2 ;;
+    --backends) backends=$2; shift 2 ;;
+    --precisions) precisions=$2; shift 2 ;;
+    -*) echo "bench/run.sh: unknown option $1" >&2; exit 2 ;;
+    *) break ;;
+  esac
 done
-echo "rows appended to $out"
+machine=${MACHINE:-$(hostname -s)}
+out=${1:-bench/results/$machine}
+mkdir -p "$out"
+tmp=$(mktemp "$out/bench.csv.XXXXXX")
+trap 'rm -f "$tmp"' EXIT
+scenes="bench_dam_break_2d bench_dam_break_3d dam_break_2d dam_break_3d"
+for scene in $scenes; do
+  for precision in $precisions; do
+    for backend in $backends; do
+      build/sluice_bench "cases/$scene.yaml" --steps "$steps" --backend "$backend" \
+          --set numerics.precision="$precision" --machine "$machine" --csv "$tmp"
+    done
+  done
+done
+[ -f "$out/bench.csv" ] && mv "$out/bench.csv" "$out/bench.prev.csv"
+mv "$tmp" "$out/bench.csv"
+trap - EXIT
+/usr/bin/python3 bench/report.py "$out/bench.csv" --out-dir "$out" --title "sluice stage benchmark, $machine"
+echo "wrote $out/bench.csv, $out/table.md and the plots in $out"

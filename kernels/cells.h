@@ -58,22 +58,6 @@ static INLINE void k_cell_keys(uint i, CONST sl_params *P, uint n,
     perm[i] = i;
 }
 
-/* one compare-exchange pass (j, k) of a bitonic sort over a power-of-two length */
-static INLINE void k_bitonic_pass(uint i, uint j, uint k, GLOBAL sl_u64 *key, GLOBAL sl_u32 *perm)
-{
-    uint l = i ^ j;
-    if (l <= i) return;
-    sl_u64 a = key[i], b = key[l];
-    int ascending = (i & k) == 0;
-    if (ascending ? (a > b) : (a < b)) {
-        key[i] = b;
-        key[l] = a;
-        sl_u32 t = perm[i];
-        perm[i] = perm[l];
-        perm[l] = t;
-    }
-}
-
 static INLINE void k_gather_real(uint i, GLOBAL const sl_u32 *perm, GLOBAL const REAL *src,
                                  GLOBAL REAL *dst)
 {
@@ -86,23 +70,105 @@ static INLINE void k_gather_u32(uint i, GLOBAL const sl_u32 *perm, GLOBAL const 
     dst[i] = src[perm[i]];
 }
 
-static INLINE void k_cell_clear(uint i, GLOBAL sl_u32 *cbeg, GLOBAL sl_u32 *cend)
+/* Cell tables: cbeg[c] and cend[c] bound cell c's particles in sorted order, and an empty cell
+ * has cbeg = cend = the position it would take. So cbeg[c] = cend[c - 1] and the cells of one
+ * x-row are one contiguous range, which the neighbour loop below walks in one pass. */
+
+/* first position in the sorted keys[0..n) whose cell is >= c (binary search) */
+static INLINE sl_u32 sl_first_of_cell(GLOBAL const sl_u64 *key, sl_u32 n, sl_u32 c)
 {
-    cbeg[i] = 0;
-    cend[i] = 0;
+    sl_u32 lo = 0, hi = n;
+    while (lo < hi) {
+        sl_u32 mid = lo + (hi - lo) / 2;
+        if ((sl_u32)(key[mid] >> 32) < c) lo = mid + 1;
+        else hi = mid;
+    }
+    return lo;
 }
 
-/* begin/end of each occupied cell from the sorted keys (empty cells keep begin == end) */
-static INLINE void k_cell_bounds(uint i, uint n, GLOBAL const sl_u64 *key, GLOBAL sl_u32 *cbeg,
+/* cell tables from keys sorted by a radix sort (CUDA) */
+static INLINE void k_cell_ranges(uint c, uint n, GLOBAL const sl_u64 *key, GLOBAL sl_u32 *cbeg,
                                  GLOBAL sl_u32 *cend)
 {
-    sl_u32 c = (sl_u32)(key[i] >> 32);
-    if (i == 0 || (sl_u32)(key[i - 1] >> 32) != c) cbeg[c] = i;
-    if (i == n - 1 || (sl_u32)(key[i + 1] >> 32) != c) cend[c] = i + 1;
+    cbeg[c] = sl_first_of_cell(key, n, c);
+    cend[c] = sl_first_of_cell(key, n, c + 1);
+}
+
+/* The counting sort by cell (OpenCL), in five passes, whose result does not depend on the
+ * order the atomics happen in: count particles per cell; exclusive scan of the counts (chunk
+ * sums, one scan of the chunk sums, then each chunk); scatter each particle to a free slot of
+ * its cell; sort each cell's slots by id. The result is the unique (cell, id) order. */
+#define SL_SCAN_CHUNK 256u
+
+static INLINE void k_cell_zero(uint c, GLOBAL sl_u32 *count) { count[c] = 0; }
+
+static INLINE void k_cell_count(uint i, CONST sl_params *P, GLOBAL const REAL *x,
+                                GLOBAL const REAL *y, GLOBAL const REAL *z,
+                                GLOBAL sl_u32 *pcell, GLOBAL SL_ATOMIC_U32 *count)
+{
+    sl_u32 c = (sl_u32)sl_cell_index(P, x[i], y[i], CFG(dim) == 3 ? z[i] : R(0.0));
+    pcell[i] = c;
+    sl_atomic_inc(&count[c]);
+}
+
+static INLINE void k_chunk_sum(uint k, uint ncells, GLOBAL const sl_u32 *count,
+                               GLOBAL sl_u32 *csum)
+{
+    sl_u32 end = sl_min((k + 1) * SL_SCAN_CHUNK, ncells), sum = 0;
+    for (sl_u32 c = k * SL_SCAN_CHUNK; c < end; c++) sum += count[c];
+    csum[k] = sum;
+}
+
+/* one work-item: exclusive scan of the chunk sums in place */
+static INLINE void k_chunk_scan(uint nchunks, GLOBAL sl_u32 *csum)
+{
+    sl_u32 run = 0;
+    for (sl_u32 k = 0; k < nchunks; k++) {
+        sl_u32 v = csum[k];
+        csum[k] = run;
+        run += v;
+    }
+}
+
+/* count (in cend) -> cbeg = start, cend = start: cend is then the cursor the scatter advances */
+static INLINE void k_cell_start(uint k, uint ncells, GLOBAL const sl_u32 *csum,
+                                GLOBAL sl_u32 *cbeg, GLOBAL sl_u32 *cend)
+{
+    sl_u32 end = sl_min((k + 1) * SL_SCAN_CHUNK, ncells), run = csum[k];
+    for (sl_u32 c = k * SL_SCAN_CHUNK; c < end; c++) {
+        sl_u32 v = cend[c];
+        cbeg[c] = run;
+        cend[c] = run;
+        run += v;
+    }
+}
+
+static INLINE void k_cell_scatter(uint i, GLOBAL const sl_u32 *pcell, GLOBAL SL_ATOMIC_U32 *cursor,
+                                  GLOBAL sl_u32 *perm)
+{
+    perm[sl_atomic_inc(&cursor[pcell[i]])] = i;
+}
+
+/* insertion sort of one cell's slots by particle id (a few dozen particles per cell) */
+static INLINE void k_cell_sort_ids(uint c, GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                                   GLOBAL const sl_u32 *id, GLOBAL sl_u32 *perm)
+{
+    sl_u32 b = cbeg[c], e = cend[c];
+    for (sl_u32 j = b + 1; j < e; j++) {
+        sl_u32 p = perm[j], idp = id[p], k = j;
+        while (k > b && id[perm[k - 1]] > idp) {
+            perm[k] = perm[k - 1];
+            k--;
+        }
+        perm[k] = p;
+    }
 }
 
 /* Loop over the neighbour cells of (cx, cy, cz) in the one canonical order (z, y, x from -1 to
- * 1), particles in sorted order inside each cell. the body (the variadic part) sees j and the image offset sx, sy, sz. */
+ * 1), particles in sorted order inside each cell; the body (the variadic part) sees j and the
+ * image offset sx, sy, sz. The three x-cells of a row are adjacent in sorted order, so a row is
+ * one range of j (the same j in the same order as cell by cell); only a row that wraps a
+ * periodic x axis goes cell by cell, each cell with its own shift. */
 #define SL_FOR_EACH_NEIGHBOUR(P, cx, cy, cz, cbeg, cend, ...)                                    \
     for (int dz_ = (CFG(dim) == 3 ? -1 : 0); dz_ <= (CFG(dim) == 3 ? 1 : 0); dz_++) {             \
         REAL sz = R(0.0);                                                                         \
@@ -113,12 +179,22 @@ static INLINE void k_cell_bounds(uint i, uint n, GLOBAL const sl_u64 *key, GLOBA
             REAL sy;                                                                              \
             int ny_ = sl_stencil_axis(cy, dy_, P->ncell[1], CFG(periodic_y), P->len[1], &sy);     \
             if (ny_ < 0) continue;                                                                \
-            for (int dx_ = -1; dx_ <= 1; dx_++) {                                                 \
-                REAL sx;                                                                          \
-                int nx_ = sl_stencil_axis(cx, dx_, P->ncell[0], CFG(periodic_x), P->len[0], &sx); \
-                if (nx_ < 0) continue;                                                            \
-                int c_ = nx_ + P->ncell[0] * (ny_ + P->ncell[1] * nz_);                           \
-                for (sl_u32 j = cbeg[c_]; j < cend[c_]; j++) { __VA_ARGS__ }                        \
+            const int row_ = P->ncell[0] * (ny_ + P->ncell[1] * nz_);                             \
+            if (!CFG(periodic_x) || (cx >= 1 && cx + 1 < P->ncell[0])) {                          \
+                const REAL sx = R(0.0);                                                           \
+                const int xlo_ = cx >= 1 ? cx - 1 : 0;                                            \
+                const int xhi_ = cx + 1 < P->ncell[0] ? cx + 1 : cx;                              \
+                const sl_u32 jend_ = cend[row_ + xhi_];                                           \
+                for (sl_u32 j = cbeg[row_ + xlo_]; j < jend_; j++) { __VA_ARGS__ }                \
+            } else {                                                                              \
+                for (int dx_ = -1; dx_ <= 1; dx_++) {                                             \
+                    REAL sx;                                                                      \
+                    int nx_ = sl_stencil_axis(cx, dx_, P->ncell[0], CFG(periodic_x), P->len[0],   \
+                                              &sx);                                               \
+                    if (nx_ < 0) continue;                                                        \
+                    const sl_u32 jend_ = cend[row_ + nx_];                                        \
+                    for (sl_u32 j = cbeg[row_ + nx_]; j < jend_; j++) { __VA_ARGS__ }             \
+                }                                                                                 \
             }                                                                                     \
         }                                                                                         \
     }

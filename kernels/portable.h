@@ -88,6 +88,19 @@ typedef float REAL;
 
 /* +infinity in working precision (INFINITY exists in C99, OpenCL C and CUDA) */
 #define SL_INF ((REAL)INFINITY)
+/* atomic increment of a 32-bit counter, returning the old value (only the counting sort uses it,
+ * and its result does not depend on the order the increments happen in) */
+#ifdef SL_OPENCL_C
+#define SL_ATOMIC_U32 volatile uint
+#define sl_atomic_inc(p) atomic_inc(p)
+#elif defined(SL_CUDA_C)
+#define SL_ATOMIC_U32 sl_u32
+#define sl_atomic_inc(p) atomicAdd((p), 1u)
+#else
+#define SL_ATOMIC_U32 sl_u32
+#define sl_atomic_inc(p) __atomic_fetch_add((p), 1u, __ATOMIC_RELAXED)
+#endif
+
 #define sl_min(a, b) ((a) < (b) ? (a) : (b))
 #define sl_max(a, b) ((a) > (b) ? (a) : (b))
 /* finite test with IEEE operations only: inf - inf and NaN - NaN are NaN */

@@ -310,7 +310,7 @@ static int pick_candidate(int argc, char **argv)
 #define SL_MAX_TESTS 96
 static const char *const ci_scenes[] = {"dam_break_2d.yaml", "poiseuille_2d.yaml",
     "hydrostatic_2d.yaml", "dam_break_3d.yaml", "channel_hb_2d.yaml", "pipe_newtonian_3d.yaml",
-    "pipe_cmc_3d.yaml"};
+    "pipe_cmc_3d.yaml", "bench_dam_break_2d.yaml"};
 
 int main(int argc, char **argv)
 {

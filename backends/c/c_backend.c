@@ -38,6 +38,46 @@
 #define SL_LOOP_HEAVY(n, BODY) \
     SL_LOOP_WITH(n, "omp parallel for schedule(static) if(n_ >= 256)", BODY)
 
+/* Flavours of the interaction loop (as GROMACS' nbnxm kernels): the switches that shape the
+ * pair loop (dimension, kernel, viscosity model, wall model) are set to constants inside the
+ * parallel region, so the compiler specialises each of the 16 copies and drops the code of the
+ * modules a scene does not use. The other switches stay run-time branches. IEEE arithmetic with
+ * contraction off is the same whether or not a switch is a constant, so the bytes do not change. */
+#define SL_HEAVY_AS(s, DIM, KER, VISC, WALLS, BODY)                       \
+    do {                                                                  \
+        long n_ = (long)(s)->n;                                           \
+        _Pragma("omp parallel if(n_ >= 256)")                             \
+        {                                                                 \
+            sl_params Pf_ = (s)->P;                                       \
+            Pf_.dim = DIM;                                                \
+            Pf_.kernel_kind = KER;                                        \
+            Pf_.visc = VISC;                                              \
+            Pf_.walls = WALLS;                                            \
+            const sl_params *P = &Pf_;                                    \
+            _Pragma("omp for schedule(static)")                           \
+            for (long ii_ = 0; ii_ < n_; ii_++) {                         \
+                uint i = (uint)ii_;                                       \
+                BODY;                                                     \
+            }                                                             \
+        }                                                                 \
+    } while (0)
+#define SL_FLAVOUR_CASES_VW(base, s, DIM, KER, BODY)                                        \
+    case base + 0: SL_HEAVY_AS(s, DIM, KER, SL_VISC_ARTIFICIAL, SL_WALLS_DBC, BODY); break;  \
+    case base + 1: SL_HEAVY_AS(s, DIM, KER, SL_VISC_ARTIFICIAL, SL_WALLS_MDBC, BODY); break; \
+    case base + 2: SL_HEAVY_AS(s, DIM, KER, SL_VISC_LAMINAR, SL_WALLS_DBC, BODY); break;     \
+    case base + 3: SL_HEAVY_AS(s, DIM, KER, SL_VISC_LAMINAR, SL_WALLS_MDBC, BODY); break;
+#define SL_HEAVY_FLAVOURED(s, BODY)                                                          \
+    do {                                                                                     \
+        const sl_params *Q_ = &(s)->P;                                                       \
+        switch ((Q_->dim == 3) * 8 + (Q_->kernel_kind == SL_KERNEL_CUBIC) * 4 +             \
+                (Q_->visc == SL_VISC_LAMINAR) * 2 + (Q_->walls == SL_WALLS_MDBC)) {          \
+            SL_FLAVOUR_CASES_VW(0, s, 2, SL_KERNEL_WENDLAND, BODY)                           \
+            SL_FLAVOUR_CASES_VW(4, s, 2, SL_KERNEL_CUBIC, BODY)                              \
+            SL_FLAVOUR_CASES_VW(8, s, 3, SL_KERNEL_WENDLAND, BODY)                           \
+            SL_FLAVOUR_CASES_VW(12, s, 3, SL_KERNEL_CUBIC, BODY)                             \
+        }                                                                                    \
+    } while (0)
+
 size_t SL_CNAME(sl_params_fill)(const sl_model *m, void *blob)
 {
     sl_params P;
@@ -174,10 +214,10 @@ static int c_write_ufield(sl_backend *b, sl_ufield f, const uint32_t *src, char 
 static void swap_real(REAL **a, REAL **b) { REAL *t = *a; *a = *b; *b = t; }
 static void swap_u32(sl_u32 **a, sl_u32 **b) { sl_u32 *t = *a; *a = *b; *b = t; }
 
-/* The order (cell, id) is unique, so any correct sort reproduces the bitonic network that the
- * OpenCL backend runs (kernels/cells.h); on a CPU a counting sort by cell followed by an
- * insertion sort by id inside each cell (a dozen particles) is much cheaper. Fills perm and the
- * cell tables; empty cells get begin = end = 0 as on the other backends. */
+/* The order (cell, id) is unique, so any correct sort gives the same permutation as the other
+ * backends (OpenCL: the same counting sort with atomics, kernels/cells.h; CUDA: a radix sort).
+ * Here: a serial counting sort by cell, then an insertion sort by id inside each cell (a few
+ * dozen particles). Fills perm and the cell tables (an empty cell: begin = end = its place). */
 static void sort_cells_then_ids(cstate *s)
 {
     const sl_u64 *key = s->key;
@@ -192,10 +232,6 @@ static void sort_cells_then_ids(cstate *s)
     }
     for (size_t i = 0; i < n; i++) perm[cend[key[i] >> 32]++] = (sl_u32)i;
     for (size_t c = 0; c < nc; c++) {
-        if (cbeg[c] == 0) {
-            cend[c] = 0;
-            continue;
-        }
         cbeg[c] = cend[c] - cbeg[c];
         for (sl_u32 j = cbeg[c] + 1; j < cend[c]; j++) {
             sl_u32 p = perm[j], k = j;
@@ -271,9 +307,8 @@ static int c_rheology(sl_backend *b, char *err, size_t errlen)
 static int c_forces(sl_backend *b, char *err, size_t errlen)
 {
     cstate *s = S(b);
-    const sl_params *P = &s->P;
     REAL **f = s->f;
-    SL_LOOP_HEAVY(s->n, k_fluid_forces(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
+    SL_HEAVY_FLAVOURED(s, k_fluid_forces(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
                                  f[SL_F_VZ], f[SL_F_RHO], f[SL_F_P], s->u[SL_U_KIND], s->cbeg,
                                  s->cend, f[SL_F_MU], f[SL_F_WVX], f[SL_F_WVY], f[SL_F_WVZ],
                                  f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_DTP]));

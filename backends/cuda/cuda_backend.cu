@@ -29,11 +29,11 @@ extern "C" {
 
 #define SL_CHUNK 256u
 
-enum { K_CELL_KEYS, K_GATHER_REAL, K_GATHER_U32, K_CELL_CLEAR, K_CELL_BOUNDS, K_COUNT_NB, K_EOS,
+enum { K_CELL_KEYS, K_GATHER_REAL, K_GATHER_U32, K_CELL_RANGES, K_COUNT_NB, K_EOS,
        K_MDBC, K_STRAIN_RATE, K_FORCES, K_PREDICT, K_CORRECT, K_VERLET, K_MIN_CHUNK, K_HEALTH,
        K_COUNT };
 static const char *const kernel_names[K_COUNT] = {
-    "cell_keys", "gather_real", "gather_u32", "cell_clear", "cell_bounds", "count_neighbours",
+    "cell_keys", "gather_real", "gather_u32", "cell_ranges", "count_neighbours",
     "eos", "mdbc", "strain_rate", "fluid_forces", "sym_predict", "sym_correct", "verlet",
     "min_chunk", "health_chunk"};
 
@@ -81,8 +81,7 @@ static void pick_blocks(custate *s)
     s->block[K_CELL_KEYS] = pick_block(cell_keys);
     s->block[K_GATHER_REAL] = pick_block(gather_real);
     s->block[K_GATHER_U32] = pick_block(gather_u32);
-    s->block[K_CELL_CLEAR] = pick_block(cell_clear);
-    s->block[K_CELL_BOUNDS] = pick_block(cell_bounds);
+    s->block[K_CELL_RANGES] = pick_block(cell_ranges);
     s->block[K_COUNT_NB] = pick_block(count_neighbours);
     s->block[K_EOS] = pick_block(eos);
     s->block[K_MDBC] = pick_block(mdbc);
@@ -213,8 +212,7 @@ static int cu_sort(sl_backend *b, char *err, size_t errlen)
         SL_LAUNCH(s, K_GATHER_U32, gather_u32, n, n, s->perm_sorted, s->u[a], s->utmp);
         swap_ptr(&s->u[a], &s->utmp);
     }
-    SL_LAUNCH(s, K_CELL_CLEAR, cell_clear, nc, nc, s->cbeg, s->cend);
-    SL_LAUNCH(s, K_CELL_BOUNDS, cell_bounds, n, n, s->key_sorted, s->cbeg, s->cend);
+    SL_LAUNCH(s, K_CELL_RANGES, cell_ranges, nc, nc, n, s->key_sorted, s->cbeg, s->cend);
     return 0;
 }
 

@@ -10,7 +10,7 @@
 #define CL_TARGET_OPENCL_VERSION 120
 #include <CL/cl.h>
 #include "sluice/backend.h"
-#include "params.h"
+#include "cells.h"
 #include "staging.h"
 #include "fault.h"
 
@@ -19,12 +19,13 @@
 typedef struct { const char *name; const char *text; } sl_kernel_file;
 extern const sl_kernel_file sl_kernel_files[];
 
-enum { K_CELL_KEYS, K_BITONIC, K_GATHER_REAL, K_GATHER_U32, K_CELL_CLEAR, K_CELL_BOUNDS,
-       K_COUNT_NB, K_EOS, K_MDBC, K_STRAIN_RATE, K_FORCES, K_PREDICT, K_CORRECT, K_VERLET, K_MIN_CHUNK, K_HEALTH,
+enum { K_CELL_ZERO, K_CELL_COUNT, K_CHUNK_SUM, K_CHUNK_SCAN, K_CELL_START, K_CELL_SCATTER,
+       K_CELL_SORT_IDS, K_GATHER_REAL, K_GATHER_U32, K_COUNT_NB, K_EOS, K_MDBC, K_STRAIN_RATE, K_FORCES, K_PREDICT, K_CORRECT, K_VERLET, K_MIN_CHUNK, K_HEALTH,
        K_COUNT };
 static const struct { const char *name; int program; } kernel_table[K_COUNT] = {
-    {"cell_keys", 0}, {"bitonic_pass", 0}, {"gather_real", 0}, {"gather_u32", 0},
-    {"cell_clear", 0}, {"cell_bounds", 0}, {"count_neighbours", 0}, {"eos", 1},
+    {"cell_zero", 0}, {"cell_count", 0}, {"chunk_sum", 0}, {"chunk_scan", 0}, {"cell_start", 0},
+    {"cell_scatter", 0}, {"cell_sort_ids", 0}, {"gather_real", 0}, {"gather_u32", 0},
+    {"count_neighbours", 0}, {"eos", 1},
     {"mdbc", 1}, {"strain_rate", 1}, {"fluid_forces", 1}, {"sym_predict", 2}, {"sym_correct", 2}, {"verlet", 2},
     {"min_chunk", 3}, {"health_chunk", 3},
 };
@@ -37,10 +38,10 @@ typedef struct clstate {
     cl_program prog[4];
     cl_kernel k[K_COUNT];
     size_t local[K_COUNT];
-    size_t n, npad, ncells, nchunks, rs;
+    size_t n, ncells, ncell_chunks, nchunks, rs;
     cl_mem params;
     cl_mem f[SL_F_COUNT], backup[SL_F_SORTED_COUNT], u[SL_U_COUNT], ubackup[SL_U_COUNT];
-    cl_mem key, perm, cbeg, cend, tmp, utmp, chunk_real, chunk_first, chunk_code;
+    cl_mem pcell, csum, perm, cbeg, cend, tmp, utmp, chunk_real, chunk_first, chunk_code;
     cl_mem nb_count, nb_sum, nb_sq;
     int exact_div_sqrt;   /* device rounds float32 / and sqrt correctly (bit-comparable) */
 } clstate;
@@ -296,16 +297,23 @@ static void swap_mem(cl_mem *a, cl_mem *b) { cl_mem t = *a; *a = *b; *b = t; }
 static int cl_sort(sl_backend *b, char *err, size_t errlen)
 {
     clstate *s = S(b);
-    cl_uint n = (cl_uint)s->n, npad = (cl_uint)s->npad, nc = (cl_uint)s->ncells;
-    karg keys[] = {AMEM(s->params), AU32(n), AU32(npad), AMEM(s->f[SL_F_X]), AMEM(s->f[SL_F_Y]),
-                   AMEM(s->f[SL_F_Z]), AMEM(s->u[SL_U_ID]), AMEM(s->key), AMEM(s->perm)};
-    if (launch(s, K_CELL_KEYS, npad, keys, 9, err, errlen)) return -1;
-    for (cl_ulong kk = 2; kk <= npad; kk <<= 1)
-        for (cl_uint j = (cl_uint)(kk >> 1); j > 0; j >>= 1) {
-            cl_uint k = (cl_uint)kk;
-            karg a[] = {AU32(npad), AU32(j), AU32(k), AMEM(s->key), AMEM(s->perm)};
-            if (launch(s, K_BITONIC, npad, a, 5, err, errlen)) return -1;
-        }
+    cl_uint n = (cl_uint)s->n, nc = (cl_uint)s->ncells, nk = (cl_uint)s->ncell_chunks;
+    karg zero[] = {AU32(nc), AMEM(s->cend)};
+    karg count[] = {AMEM(s->params), AU32(n), AMEM(s->f[SL_F_X]), AMEM(s->f[SL_F_Y]),
+                    AMEM(s->f[SL_F_Z]), AMEM(s->pcell), AMEM(s->cend)};
+    karg sum[] = {AU32(nk), AU32(nc), AMEM(s->cend), AMEM(s->csum)};
+    karg scan[] = {AU32(nk), AMEM(s->csum)};
+    karg start[] = {AU32(nk), AU32(nc), AMEM(s->csum), AMEM(s->cbeg), AMEM(s->cend)};
+    karg scatter[] = {AU32(n), AMEM(s->pcell), AMEM(s->cend), AMEM(s->perm)};
+    karg ids[] = {AU32(nc), AMEM(s->cbeg), AMEM(s->cend), AMEM(s->u[SL_U_ID]), AMEM(s->perm)};
+    if (launch(s, K_CELL_ZERO, nc, zero, 2, err, errlen) ||
+        launch(s, K_CELL_COUNT, n, count, 7, err, errlen) ||
+        launch(s, K_CHUNK_SUM, nk, sum, 4, err, errlen) ||
+        launch(s, K_CHUNK_SCAN, 1, scan, 2, err, errlen) ||
+        launch(s, K_CELL_START, nk, start, 5, err, errlen) ||
+        launch(s, K_CELL_SCATTER, n, scatter, 4, err, errlen) ||
+        launch(s, K_CELL_SORT_IDS, nc, ids, 5, err, errlen))
+        return -1;
     for (int f = 0; f < SL_F_SORTED_COUNT; f++) {
         if (!s->f[f]) continue;
         karg a[] = {AU32(n), AMEM(s->perm), AMEM(s->f[f]), AMEM(s->tmp)};
@@ -317,10 +325,7 @@ static int cl_sort(sl_backend *b, char *err, size_t errlen)
         if (launch(s, K_GATHER_U32, n, a, 4, err, errlen)) return -1;
         swap_mem(&s->u[f], &s->utmp);
     }
-    karg clr[] = {AU32(nc), AMEM(s->cbeg), AMEM(s->cend)};
-    if (launch(s, K_CELL_CLEAR, nc, clr, 3, err, errlen)) return -1;
-    karg bnd[] = {AU32(n), AMEM(s->key), AMEM(s->cbeg), AMEM(s->cend)};
-    return launch(s, K_CELL_BOUNDS, n, bnd, 4, err, errlen);
+    return 0;
 }
 
 static int cl_eos(sl_backend *b, char *err, size_t errlen)
@@ -501,7 +506,7 @@ static void cl_destroy(sl_backend *b)
         for (int f = 0; f < SL_F_COUNT; f++) release_mem(&s->f[f]);
         for (int f = 0; f < SL_F_SORTED_COUNT; f++) release_mem(&s->backup[f]);
         for (int f = 0; f < SL_U_COUNT; f++) { release_mem(&s->u[f]); release_mem(&s->ubackup[f]); }
-        cl_mem *misc[] = {&s->params, &s->key, &s->perm, &s->cbeg, &s->cend, &s->tmp, &s->utmp,
+        cl_mem *misc[] = {&s->params, &s->pcell, &s->csum, &s->perm, &s->cbeg, &s->cend, &s->tmp, &s->utmp,
                           &s->chunk_real, &s->chunk_first, &s->chunk_code, &s->nb_count,
                           &s->nb_sum, &s->nb_sq};
         for (size_t i = 0; i < sizeof(misc) / sizeof(misc[0]); i++) release_mem(misc[i]);
@@ -648,8 +653,9 @@ static int alloc_buffers(clstate *s, const sl_model *m, char *err, size_t errlen
         MK(s->u[f], s->n * 4, "id/kind");
         MK(s->ubackup[f], s->n * 4, "id/kind backup");
     }
-    MK(s->key, s->npad * 8, "sort keys");
-    MK(s->perm, s->npad * 4, "sort permutation");
+    MK(s->pcell, s->n * 4, "particle cells");
+    MK(s->csum, s->ncell_chunks * 4, "cell count chunk sums");
+    MK(s->perm, s->n * 4, "sort permutation");
     MK(s->cbeg, s->ncells * 4, "cell begin");
     MK(s->cend, s->ncells * 4, "cell end");
     MK(s->tmp, s->n * rs, "reorder scratch");
@@ -681,10 +687,10 @@ static int check_device(clstate *s, const sl_model *m, char *err, size_t errlen)
                  "float64 cannot run on it (use float32 or --backend c)");
         return -1;
     }
-    double need = (double)s->n * (SL_F_COUNT + SL_F_SORTED_COUNT) * s->rs + (double)s->npad * 12 +
-                  (double)s->ncells * 8 + (double)s->n * 40;
+    double need = (double)s->n * (SL_F_COUNT + SL_F_SORTED_COUNT) * s->rs + (double)s->n * 56 +
+                  (double)s->ncells * 8;
     mem = (cl_ulong)sl_fault_device_memory((double)mem);
-    if (need > (double)mem || (double)s->npad * 8 > (double)maxalloc) {
+    if (need > (double)mem || (double)s->n * s->rs > (double)maxalloc) {
         snprintf(err, errlen, "OpenCL: the scene needs about %.1f MiB of device memory, the device "
                  "has %.1f MiB (largest buffer %.1f MiB): use --backend c or a coarser numerics.dp",
                  need / 1048576.0, (double)mem / 1048576.0, (double)maxalloc / 1048576.0);
@@ -709,10 +715,9 @@ int sl_backend_opencl_create(const sl_model *m, int platform, int device, sl_bac
     s->rs = b->real_size = m->float64 ? 8 : 4;
     snprintf(b->name, sizeof(b->name), "opencl");
     s->n = m->n;
-    s->npad = 1;
-    while (s->npad < s->n) s->npad <<= 1;
     s->ncells = (size_t)m->ncell[0] * m->ncell[1] * m->ncell[2];
     s->nchunks = (s->n + SL_CHUNK - 1) / SL_CHUNK;
+    s->ncell_chunks = (s->ncells + SL_SCAN_CHUNK - 1) / SL_SCAN_CHUNK;
     cl_int e;
     int rc = pick_device(platform, device, &s->dev, b->device, sizeof(b->device), err, errlen);
     if (rc == 0) rc = check_device(s, m, err, errlen);

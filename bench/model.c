@@ -1,0 +1,104 @@
+/* model.c: per-stage bytes and FLOPs (model.h), counted from the kernel bodies. */
+#include <math.h>
+#include "model.h"
+#include "sluice/backend.h"
+#include "params.h"
+
+static const double U32 = 4.0;
+
+/* sorted fields present in this model (they move with their particle on a sort) */
+static int sorted_fields(const sl_model *m)
+{
+    int k = 0;
+    for (int f = 0; f < SL_F_SORTED_COUNT; f++) k += sl_field_present(m, (sl_field)f);
+    return k;
+}
+
+static double cells_per_particle(const sl_model *m)
+{
+    return (double)m->ncell[0] * m->ncell[1] * m->ncell[2] / (double)m->n;
+}
+
+/* keys from positions and id, the permutation, the gather of every sorted field and of id and
+ * kind (read perm, read source, write destination), and the two cell tables */
+static sl_stage_cost sort_cost(const sl_model *m, double R)
+{
+    double keys = m->dim * R + U32 + U32;
+    double gather = sorted_fields(m) * (2.0 * R + U32) + 2.0 * (3.0 * U32);
+    sl_stage_cost c = {keys + gather + 2.0 * U32 * cells_per_particle(m), 10.0};
+    return c;
+}
+
+/* the fluid interaction of one particle (kernels/fluid.h) and the EOS before it */
+static sl_stage_cost interaction_cost(const sl_model *m, double R, double neighbours,
+                                      double candidates)
+{
+    int d = m->dim;
+    double own = (2.0 * d + 2.0) * R + U32;          /* x, v, rho, p, kind */
+    double written = (d + 2.0) * R;                   /* a, drho, dtp */
+    double eos = 2.0 * R;                             /* rho in, p out */
+    double bytes = own + written + eos + 2.0 * U32 * cells_per_particle(m);
+    if (m->rheology) bytes += R + (2.0 * d + 2.0) * R + U32 + 2.0 * R;   /* strain-rate pass */
+    if (m->walls == SL_WALLS_MDBC) bytes += (2.0 * d + 1.0) * R + d * R + (d + 1.0) * R;
+
+    double per_candidate = 2.0 * d + (2.0 * d - 1.0) + 1.0;   /* image shift, dx, r^2, test */
+    double per_pair = 2.0 + 7.0                  /* q, kernel gradient */
+                      + d + (2.0 * d - 1.0)       /* dv, v.r */
+                      + 1.0 + 2.0 + 3.0 + 2.0     /* 1/rho_b, 1/(r^2+eta^2), mu, |mu| max */
+                      + 3.0                       /* continuity */
+                      + 3.0 + 2.0 * d + 1.0;      /* pressure coefficient, acceleration */
+    if (m->use_delta) per_pair += 1.0 + 7.0;                    /* diffusion */
+    if (m->hydrostatic) per_pair += 2.0 * d + 2.0 + 10.0;       /* hydrostatic part, series */
+    if (m->visc == SL_VISC_ARTIFICIAL) per_pair += 0.5 * 14.0;  /* approaching pairs only */
+    else per_pair += 8.0 + 2.0 * d + (m->kernel_corr ? 6.0 : 0.0);
+    if (m->kernel == SL_KERNEL_CUBIC) per_pair += 1.0;          /* the division by q */
+    double per_particle = 30.0;                                 /* cell, sound speed, dt limits */
+    if (m->rheology) per_pair += 6.0 + 4.0 * d * d, per_particle += 60.0;
+    sl_stage_cost c = {bytes, per_particle + candidates * per_candidate + neighbours * per_pair};
+    return c;
+}
+
+/* Verlet, or symplectic predictor + corrector (kernels/integrate.h), fluid particles */
+static sl_stage_cost integration_cost(const sl_model *m, double R, int verlet)
+{
+    int d = m->dim;
+    sl_stage_cost c;
+    if (verlet) {
+        c.bytes = U32 + (5.0 * d + 3.0) * R + (4.0 * d + 2.0) * R;
+        c.flops = 6.0 * d + 4.0 + 4.0 * d;
+    } else {
+        c.bytes = U32 + (4.0 * d + 2.0) * R + (4.0 * d + 2.0) * R      /* predictor */
+                  + U32 + (4.0 * d + 3.0) * R + (3.0 * d + 1.0) * R;   /* corrector */
+        c.flops = (3.0 * d + 2.0 + 4.0 * d) + (3.0 * d + 6.0 + 4.0 * d);
+    }
+    return c;
+}
+
+/* mean particles in the 3^dim stencil of cells, from the cell volume and the support's */
+static double stencil_candidates(const sl_model *m, double neighbours)
+{
+    const double pi = 3.14159265358979323846;
+    double stencil = 1.0, support = m->support;
+    for (int a = 0; a < m->dim; a++) stencil *= 3.0 * m->cell_size[a];
+    double ball = m->dim == 2 ? pi * support * support : 4.0 / 3.0 * pi * pow(support, 3.0);
+    return (neighbours + 1.0) * stencil / ball;
+}
+
+void sl_bench_cost(const sl_model *m, int verlet, double neighbours, sl_step_cost *out)
+{
+    double R = m->float64 ? 8.0 : 4.0;
+    int d = m->dim;
+    out->passes = verlet ? 1 : 2;
+    out->candidates = stencil_candidates(m, neighbours);
+    out->sort = sort_cost(m, R);
+    out->interaction = interaction_cost(m, R, neighbours, out->candidates);
+    out->integration = integration_cost(m, R, verlet);
+    /* health check (kind, x, v, rho), dt reduction (dtp per pass), last-good copy (sorted
+     * fields and id/kind read and written) */
+    double health = U32 + (2.0 * d + 1.0) * R;
+    double backup = 2.0 * (sorted_fields(m) * R + 2.0 * U32);
+    out->step.bytes = out->passes * (out->sort.bytes + out->interaction.bytes + R) +
+                      out->integration.bytes + health + backup;
+    out->step.flops = out->passes * (out->sort.flops + out->interaction.flops + 1.0) +
+                      out->integration.flops + 2.0 * d + 4.0;
+}
