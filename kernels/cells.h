@@ -165,11 +165,11 @@ static INLINE void k_cell_sort_ids(uint c, GLOBAL const sl_u32 *cbeg, GLOBAL con
 }
 
 /* Loop over the neighbour cells of (cx, cy, cz) in the one canonical order (z, y, x from -1 to
- * 1), particles in sorted order inside each cell; the body (the variadic part) sees j and the
- * image offset sx, sy, sz. The three x-cells of a row are adjacent in sorted order, so a row is
- * one range of j (the same j in the same order as cell by cell); only a row that wraps a
- * periodic x axis goes cell by cell, each cell with its own shift. */
-#define SL_FOR_EACH_NEIGHBOUR(P, cx, cy, cz, cbeg, cend, ...)                                    \
+ * 1), particles in sorted order inside each cell. The body (the variadic part) sees one range
+ * [jb_, je_) of sorted indices and its image offset sx, sy, sz. The three x-cells of a row are
+ * adjacent in sorted order, so a row is one range (the same j in the same order as cell by cell);
+ * only a row that wraps a periodic x axis goes cell by cell, each cell with its own shift. */
+#define SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, ...)                                        \
     for (int dz_ = (CFG(dim) == 3 ? -1 : 0); dz_ <= (CFG(dim) == 3 ? 1 : 0); dz_++) {             \
         REAL sz = R(0.0);                                                                         \
         int nz_ = CFG(dim) == 3                                                                   \
@@ -182,22 +182,71 @@ static INLINE void k_cell_sort_ids(uint c, GLOBAL const sl_u32 *cbeg, GLOBAL con
             const int row_ = P->ncell[0] * (ny_ + P->ncell[1] * nz_);                             \
             if (!CFG(periodic_x) || (cx >= 1 && cx + 1 < P->ncell[0])) {                          \
                 const REAL sx = R(0.0);                                                           \
-                const int xlo_ = cx >= 1 ? cx - 1 : 0;                                            \
-                const int xhi_ = cx + 1 < P->ncell[0] ? cx + 1 : cx;                              \
-                const sl_u32 jend_ = cend[row_ + xhi_];                                           \
-                for (sl_u32 j = cbeg[row_ + xlo_]; j < jend_; j++) { __VA_ARGS__ }                \
+                const sl_u32 jb_ = cbeg[row_ + (cx >= 1 ? cx - 1 : 0)];                           \
+                const sl_u32 je_ = cend[row_ + (cx + 1 < P->ncell[0] ? cx + 1 : cx)];             \
+                __VA_ARGS__                                                                       \
             } else {                                                                              \
                 for (int dx_ = -1; dx_ <= 1; dx_++) {                                             \
                     REAL sx;                                                                      \
                     int nx_ = sl_stencil_axis(cx, dx_, P->ncell[0], CFG(periodic_x), P->len[0],   \
                                               &sx);                                               \
                     if (nx_ < 0) continue;                                                        \
-                    const sl_u32 jend_ = cend[row_ + nx_];                                        \
-                    for (sl_u32 j = cbeg[row_ + nx_]; j < jend_; j++) { __VA_ARGS__ }             \
+                    const sl_u32 jb_ = cbeg[row_ + nx_], je_ = cend[row_ + nx_];                  \
+                    __VA_ARGS__                                                                   \
                 }                                                                                 \
             }                                                                                     \
         }                                                                                         \
     }
+
+/* no particle to leave out of SL_FOR_EACH_PAIR (the centre is not a particle) */
+#define SL_NO_SELF (~(sl_u32)0)
+
+/* d = centre - image of j, and its square length */
+#define SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j)                                              \
+    const REAL dx = (xa) - ((x)[j] + sx), dy = (ya) - ((y)[j] + sy);                              \
+    const REAL dz = CFG(dim) == 3 ? (za) - ((z)[j] + sz) : R(0.0);                                \
+    const REAL r2 = dx * dx + dy * dy + dz * dz
+
+/* Every particle j != self within the support of the centre (xa, ya, za) in cell (cx, cy, cz),
+ * in the canonical order; the body sees j, dx, dy, dz and r2 (and sx, sy, sz).
+ * SL_PAIR_BLOCK > 0 (the C backend, OpenCL on CPUs): the distance test runs first over a block
+ * of that many candidates and collects the hits without a branch, then the body runs over the
+ * hits. Same pairs in the same order, so the same bytes; but the test loop has no unpredictable
+ * branch (on a CPU a wrong guess of r2 < (2h)^2, which holds for a sixth to a third of the
+ * candidates, costs more than the test). SL_PAIR_BLOCK == 0 (GPUs, where a per-thread array
+ * would live in slow local memory): one loop with the test as a branch. */
+#ifndef SL_PAIR_BLOCK
+#define SL_PAIR_BLOCK 0
+#endif
+#if SL_PAIR_BLOCK > 0
+#define SL_FOR_EACH_PAIR(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, ...)             \
+    SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, {                                                \
+        for (sl_u32 j0_ = jb_; j0_ < je_; j0_ += SL_PAIR_BLOCK) {                                 \
+            const sl_u32 j1_ = je_ - j0_ < SL_PAIR_BLOCK ? je_ : j0_ + SL_PAIR_BLOCK;             \
+            sl_u32 hit_[SL_PAIR_BLOCK];                                                           \
+            uint nh_ = 0;                                                                         \
+            for (sl_u32 j = j0_; j < j1_; j++) {                                                  \
+                SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                      \
+                hit_[nh_] = j;                                                                    \
+                nh_ += (uint)((r2 < P->support2) & (j != (self)));                                \
+            }                                                                                     \
+            for (uint h_ = 0; h_ < nh_; h_++) {                                                   \
+                const sl_u32 j = hit_[h_];                                                        \
+                SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                      \
+                __VA_ARGS__                                                                       \
+            }                                                                                     \
+        }                                                                                         \
+    })
+#else
+#define SL_FOR_EACH_PAIR(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, ...)             \
+    SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, {                                                \
+        for (sl_u32 j = jb_; j < je_; j++) {                                                      \
+            SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                          \
+            if (r2 >= P->support2 || j == (self)) continue;                                       \
+            __VA_ARGS__                                                                           \
+        }                                                                                         \
+    })
+#endif
 
 /* neighbour statistics of particle i: how many j != i lie within the support, and two id
  * checksums (for the brute-force test and for interactions/s in the bench) */
@@ -212,12 +261,8 @@ static INLINE void k_count_neighbours(uint i, CONST sl_params *P, GLOBAL const R
     int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
     int cz = CFG(dim) == 3 ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
     sl_u32 cnt = 0, s1 = 0, s2 = 0;
-    SL_FOR_EACH_NEIGHBOUR(P, cx, cy, cz, cbeg, cend, {
-        if (j == i) continue;
-        REAL dx = xa - (x[j] + sx), dy = ya - (y[j] + sy);
-        REAL dz = CFG(dim) == 3 ? za - (z[j] + sz) : R(0.0);
-        REAL r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= P->support2) continue;
+    SL_FOR_EACH_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, {
+        (void)r2;
         cnt++;
         s1 += id[j];
         s2 += id[j] * id[j];

@@ -101,14 +101,9 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
         return;
     }
 
-    SL_FOR_EACH_NEIGHBOUR(P, cx, cy, cz, cbeg, cend, {
-        if (j == i) continue;
+    SL_FOR_EACH_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, {
         const int fluid_b = kind[j] == SL_KIND_FLUID;
         if (!fluid_a && !fluid_b) continue;
-        const REAL dx = xa - (x[j] + sx), dy = ya - (y[j] + sy);
-        const REAL dz = three ? za - (z[j] + sz) : R(0.0);
-        const REAL r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= P->support2) continue;
         const REAL f = sl_kernel_f(P, sl_sqrt(r2) * inv_h);
         const REAL dvx = vxa - vx[j], dvy = vya - vy[j];
         const REAL dvz = three ? vza - vz[j] : R(0.0);

@@ -90,13 +90,9 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
     const int cy = sl_cell_coord(gy, P->lo[1], P->inv_cell[1], P->ncell[1]);
     const int cz = three ? sl_cell_coord(gz, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
 
-    SL_FOR_EACH_NEIGHBOUR(P, cx, cy, cz, cbeg, cend, {
+    /* d = g - x_j, so x_j - g = -d and dW/dg = F d */
+    SL_FOR_EACH_PAIR(P, SL_NO_SELF, gx, gy, gz, cx, cy, cz, x, y, z, cbeg, cend, {
         if (kind[j] != SL_KIND_FLUID) continue;
-        /* d = g - x_j, so x_j - g = -d and dW/dg = F d */
-        const REAL dx = gx - (x[j] + sx), dy = gy - (y[j] + sy);
-        const REAL dz = three ? gz - (z[j] + sz) : R(0.0);
-        const REAL r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= P->support2) continue;
         const REAL q = sl_sqrt(r2) * inv_h;
         const REAL vol = m / rho[j];
         const REAL w = vol * sl_kernel_w(P, q), f = vol * sl_kernel_f(P, q);

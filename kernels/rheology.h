@@ -72,12 +72,7 @@ static INLINE void k_strain_rate(uint i, CONST sl_params *P,
     const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
     const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
 
-    SL_FOR_EACH_NEIGHBOUR(P, cx, cy, cz, cbeg, cend, {
-        if (j == i) continue;
-        const REAL dx = xa - (x[j] + sx), dy = ya - (y[j] + sy);
-        const REAL dz = three ? za - (z[j] + sz) : R(0.0);
-        const REAL r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= P->support2) continue;
+    SL_FOR_EACH_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, {
         const int wall = kind[j] != SL_KIND_FLUID;
         const REAL vbx = mdbc && wall ? wvx[j] : vx[j];
         const REAL vby = mdbc && wall ? wvy[j] : vy[j];

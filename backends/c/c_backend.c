@@ -5,6 +5,8 @@
 #include <string.h>
 #include <stdio.h>
 #include "sluice/backend.h"
+/* the branch-free distance test of kernels/cells.h, in blocks of 64 candidates */
+#define SL_PAIR_BLOCK 64
 #include "cells.h"
 #include "fluid.h"
 #include "mdbc.h"

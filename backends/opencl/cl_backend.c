@@ -192,8 +192,12 @@ static int build_all(clstate *s, const sl_model *m, char *err, size_t errlen)
     sl_model_defines(m, defines, sizeof(defines));
     /* SLUICE_CL_OPTIONS: extra build options for experiments (and the build-error test) */
     const char *extra = getenv("SLUICE_CL_OPTIONS");
-    snprintf(options, sizeof(options), "-cl-std=CL1.2 %s%s%s%s",
-             s->exact_div_sqrt ? "-cl-fp32-correctly-rounded-divide-sqrt " : "", defines,
+    /* CPU devices (PoCL) take the branch-free distance test of kernels/cells.h */
+    cl_device_type type = 0;
+    CLCHECK(clGetDeviceInfo(s->dev, CL_DEVICE_TYPE, sizeof(type), &type, NULL), "the device type");
+    snprintf(options, sizeof(options), "-cl-std=CL1.2 %s%s%s%s%s",
+             s->exact_div_sqrt ? "-cl-fp32-correctly-rounded-divide-sqrt " : "",
+             (type & CL_DEVICE_TYPE_CPU) ? "-DSL_PAIR_BLOCK=64 " : "", defines,
              extra ? " " : "", extra ? extra : "");
     for (int p = 0; p < 4; p++)
         if (build_program(s, p, options, err, errlen) != 0) return -1;
