@@ -224,11 +224,15 @@ static INLINE void k_cell_sort_ids(uint c, GLOBAL const sl_u32 *cbeg, GLOBAL con
         for (sl_u32 j0_ = jb_; j0_ < je_; j0_ += SL_PAIR_BLOCK) {                                 \
             const sl_u32 j1_ = je_ - j0_ < SL_PAIR_BLOCK ? je_ : j0_ + SL_PAIR_BLOCK;             \
             sl_u32 hit_[SL_PAIR_BLOCK];                                                           \
+            REAL r2_[SL_PAIR_BLOCK];                                                              \
             uint nh_ = 0;                                                                         \
             for (sl_u32 j = j0_; j < j1_; j++) {                                                  \
                 SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                      \
+                r2_[j - j0_] = r2;                                                                \
+            }                                                                                     \
+            for (sl_u32 j = j0_; j < j1_; j++) {                                                  \
                 hit_[nh_] = j;                                                                    \
-                nh_ += (uint)((r2 < P->support2) & (j != (self)));                                \
+                nh_ += (uint)((r2_[j - j0_] < P->support2) & (j != (self)));                      \
             }                                                                                     \
             for (uint h_ = 0; h_ < nh_; h_++) {                                                   \
                 const sl_u32 j = hit_[h_];                                                        \
