@@ -60,7 +60,8 @@ step() {   # step NAME SECONDS COMMAND...: run with a time limit, log to $out/NA
   return 0
 }
 
-# time limits add up to about 540 s, inside one 10-minute device call; the bit-identity
+# time limits add up to about 590 s, inside one 10-minute device call; the early steps
+# finish well before their limits on 16 cores; the bit-identity
 # results come first so that a cut later still leaves them
 step bitequal_cuda 200 "${SL_ENV[@]}" "$G/test_bitequal" cuda
 if [ -n "$icd" ]; then
@@ -83,9 +84,12 @@ bench() {   # bench SECONDS SCENE [options]: one row per backend (C on the host 
   timeout "$limit" "${SL_ENV[@]}" "$G/sluice_bench" "$@" --csv "$out/gpu.csv" 2>&1 |
     tee -a "$out/bench.txt"
 }
-bench 30 cases/dam_break_2d.yaml --steps 20
-bench 30 cases/dam_break_3d.yaml --steps 20
-bench 40 cases/pipe_cmc_3d.yaml --steps 20
-# about 1.1 million particles (dp = 5 mm): the size a GPU is for
-bench 60 cases/dam_break_3d.yaml --steps 10 --set numerics.dp=0.005
+bench 30 cases/bench_dam_break_2d.yaml --steps 20 --machine gpu-host
+bench 60 cases/bench_dam_break_3d.yaml --steps 10 --machine gpu-host
+bench 30 cases/pipe_cmc_3d.yaml --steps 20 --machine gpu-host
+# about 1.7 million particles (dp = 4 mm): the size a GPU is for
+bench 90 cases/bench_dam_break_3d.yaml --steps 5 --warmup 1 --set numerics.dp=0.004 \
+  --set name=scaling_3d --machine gpu-host
+/usr/bin/python3 bench/report.py "$out/gpu.csv" --out-dir "$out" --title "sluice on $(hostname)" \
+  > /dev/null 2>&1 || echo "gpu.sh: no plots (no matplotlib here): run bench/report.py on $out/gpu.csv"
 echo "gpu.sh: done; results in $out"

@@ -176,8 +176,11 @@ static int pick_local(clstate *s, int kid, char *err, size_t errlen)
     CLCHECK(clGetKernelWorkGroupInfo(k, s->dev, CL_KERNEL_PREFERRED_WORK_GROUP_SIZE_MULTIPLE,
                                      sizeof(mult), &mult, NULL), kernel_table[kid].name);
     if (mult == 0 || mult > maxwg) mult = 1;
+    /* SLUICE_CL_LOCAL=N caps the size, for the bench's work-group experiments */
+    const char *cap_env = getenv("SLUICE_CL_LOCAL");
+    size_t cap = cap_env && atoi(cap_env) > 0 ? (size_t)atoi(cap_env) : 256;
     size_t l = mult;
-    while (l * 2 <= maxwg && l * 2 <= 256) l *= 2;
+    while (l * 2 <= maxwg && l * 2 <= cap) l *= 2;
     s->local[kid] = l;
     return 0;
 }
