@@ -53,7 +53,10 @@ static sl_stage_cost interaction_cost(const sl_model *m, double R, double neighb
     else per_pair += 8.0 + 2.0 * d + (m->kernel_corr ? 6.0 : 0.0);
     if (m->kernel == SL_KERNEL_CUBIC) per_pair += 1.0;          /* the division by q */
     double per_particle = 30.0;                                 /* cell, sound speed, dt limits */
-    if (m->rheology) per_pair += 6.0 + 4.0 * d * d, per_particle += 60.0;
+    if (m->rheology) {                                          /* strain-rate pass */
+        per_pair += 6.0 + 4.0 * d * d;
+        per_particle += 60.0;
+    }
     sl_stage_cost c = {bytes, per_particle + candidates * per_candidate + neighbours * per_pair};
     return c;
 }
