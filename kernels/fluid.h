@@ -30,7 +30,15 @@
  *    for Wendland on a lattice at
  *    h/dp = 1.3), the scalar renormalisation of the SPH Laplacian (Brookshaw 1985; Fatehi &
  *    Manzari 2011 give the tensor form). It removes the resolution-independent 3.7 % deficit
- *    that stalls the convergence of viscous flows at fixed h/dp. */
+ *    that stalls the convergence of viscous flows at fixed h/dp.
+ *  - Rigid bodies (bodies.h): a body particle k takes the same pair terms from its fluid
+ *    neighbours as a fluid particle would, f_k = -sum_a m ((p_k + p_a)/(rho_k rho_a) + Pi_ka)
+ *    grad_k W + laminar, so m_k f_ka = -m_a f_ak (3.62) holds pair by pair and the body feels
+ *    exactly the reaction of what it does to the fluid. Gravity and the body force act on the
+ *    body as a whole (src/bodies.c). Its density follows continuity as a DBC wall's does (also
+ *    under mDBC), and with a per-particle viscosity it takes 2 mu_a, the value the fluid
+ *    particle a uses for it. The kernel-correction factor of the fluid particle is not applied
+ *    to the body side (the only term where the pair is not exactly antisymmetric). */
 #ifndef SL_FLUID_H
 #define SL_FLUID_H
 #include "cells.h"
@@ -77,6 +85,8 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
 {
     const int three = CFG(dim) == 3;
     const int fluid_a = kind[i] == SL_KIND_FLUID;
+    const int body_a = CFG(bodies) && kind[i] >= (sl_u32)SL_KIND_BODY;
+    const int moves_a = fluid_a || body_a;     /* takes the momentum equation */
     const REAL xa = x[i], ya = y[i], za = three ? z[i] : R(0.0);
     const REAL vxa = vx[i], vya = vy[i], vza = three ? vz[i] : R(0.0);
     const REAL rhoa = rho[i], pa = press[i], ca = sl_sound_speed(P, rhoa);
@@ -92,7 +102,7 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
     /* An mDBC wall takes nothing from this loop (its density comes from mdbc.h), and its
      * sound-speed limit h / (c0 + max_b |mu_ab|) is never the smallest: each of its pairs is also
      * in the loop of the fluid particle b, whose own limit is no larger. It reports h / c0. */
-    if (mdbc && !fluid_a) {
+    if (mdbc && !moves_a) {
         ax[i] = R(0.0);
         ay[i] = R(0.0);
         if (three) az[i] = R(0.0);
@@ -117,7 +127,7 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
             if (CFG(hydrostatic)) psi -= sl_hydrostatic_drho(P, dx, dy, dz);
             dsum += diff_coef * psi * (-f * r2) / (r2 + P->eta2) * m / rhob;
         }
-        if (fluid_a) {
+        if (moves_a) {
             REAL coef = (pa + press[j]) / (rhoa * rhob);
             if (CFG(visc) == SL_VISC_ARTIFICIAL && vr < R(0.0)) {
                 REAL cab = R(0.5) * (ca + sl_sound_speed(P, rhob));
@@ -130,8 +140,8 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
             if (CFG(visc) == SL_VISC_LAMINAR) {
                 REAL l;
                 if (CFG(rheology))
-                    l = m * (mua + (fluid_b ? mueff[j] : mua)) * (f * r2) /
-                        (rhoa * rhob * (r2 + P->eta2));
+                    l = m * (fluid_a ? mua + (fluid_b ? mueff[j] : mua) : R(2.0) * mueff[j]) *
+                        (f * r2) / (rhoa * rhob * (r2 + P->eta2));
                 else
                     l = m * R(4.0) * P->nu0 * (f * r2) / ((rhoa + rhob) * (r2 + P->eta2));
                 if (mdbc && !fluid_b) {
@@ -150,7 +160,7 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
 
     REAL dt_cv = h / (P->c0 + visc_max);
     if (CFG(visc) == SL_VISC_LAMINAR) {
-        if (CFG(kernel_corr)) {
+        if (CFG(kernel_corr) && fluid_a) {
             /* the second moment sum V F r^2 is -dim for an exact Laplacian; near free surfaces
              * (truncated support) the factor is held at 1.25 */
             const REAL dimr = three ? R(3.0) : R(2.0);
@@ -173,7 +183,7 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
         if (CFG(rheology)) dta = sl_min(dta, P->visc_dt_over_cfl * h * h * rhoa / mua);
         dtp[i] = dta;
     } else {
-        accx = accy = accz = R(0.0);
+        if (!body_a) accx = accy = accz = R(0.0);
         dtp[i] = dt_cv;
     }
     ax[i] = accx;

@@ -1,5 +1,7 @@
-/* integrate.cl: entry points (OpenCL and CUDA) of the time integration (bodies in integrate.h) */
+/* integrate.cl: entry points (OpenCL and CUDA) of the time integration and of the rigid bodies
+ * (bodies in integrate.h and bodies.h) */
 #include "integrate.h"
+#include "bodies.h"
 
 #define SL_STATE_ARGS GLOBAL const sl_u32 *kind, GLOBAL REAL *x, GLOBAL REAL *y, GLOBAL REAL *z, \
     GLOBAL REAL *vx, GLOBAL REAL *vy, GLOBAL REAL *vz, GLOBAL REAL *rho,                         \
@@ -34,4 +36,30 @@ SL_KERNEL verlet(CONST sl_params *P, uint n, REAL dt, int euler, SL_STATE_ARGS,
     if (i < n)
         k_verlet(i, P, dt, euler, kind, x, y, z, vx, vy, vz, rho, ax, ay, az, drho,
                  vxp, vyp, vzp, rhop, cx, cy, cz);
+}
+
+SL_KERNEL body_slots(uint n, uint id0, GLOBAL const sl_u32 *kind, GLOBAL const sl_u32 *id,
+                     GLOBAL sl_u32 *slot)
+{
+    uint i = SL_GID;
+    if (i < n) k_body_slots(i, id0, kind, id, slot);
+}
+
+SL_KERNEL body_sum(CONST sl_params *P, uint nb, GLOBAL const sl_u32 *first,
+                   GLOBAL const sl_u32 *slot, GLOBAL const REAL *r0x, GLOBAL const REAL *r0y,
+                   GLOBAL const REAL *r0z, GLOBAL const REAL *state, GLOBAL const REAL *ax,
+                   GLOBAL const REAL *ay, GLOBAL const REAL *az, GLOBAL REAL *sums)
+{
+    uint b = SL_GID;
+    if (b < nb) k_body_sum(b, P, first, slot, r0x, r0y, r0z, state, ax, ay, az, sums);
+}
+
+SL_KERNEL body_place(CONST sl_params *P, uint np, GLOBAL const sl_u32 *slot,
+                     GLOBAL const sl_u32 *kind, GLOBAL const REAL *r0x, GLOBAL const REAL *r0y,
+                     GLOBAL const REAL *r0z, GLOBAL const REAL *state,
+                     GLOBAL REAL *x, GLOBAL REAL *y, GLOBAL REAL *z,
+                     GLOBAL REAL *vx, GLOBAL REAL *vy, GLOBAL REAL *vz, SL_COMP_ARGS)
+{
+    uint k = SL_GID;
+    if (k < np) k_body_place(k, P, slot, kind, r0x, r0y, r0z, state, x, y, z, vx, vy, vz, cx, cy, cz);
 }

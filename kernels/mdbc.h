@@ -73,6 +73,13 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
                           GLOBAL REAL *wvx, GLOBAL REAL *wvy, GLOBAL REAL *wvz)
 {
     if (kind[i] == SL_KIND_FLUID) return;
+    if (CFG(bodies) && kind[i] >= (sl_u32)SL_KIND_BODY) {
+        /* a body particle keeps its continuity density and shows its rigid velocity */
+        wvx[i] = vx[i];
+        wvy[i] = vy[i];
+        if (CFG(dim) == 3) wvz[i] = vz[i];
+        return;
+    }
     const int three = CFG(dim) == 3, n = three ? 4 : 3;
     const REAL ox = gox[i], oy = goy[i], oz = three ? goz[i] : R(0.0);
     REAL gx = x[i] + ox, gy = y[i] + oy, gz = three ? z[i] + oz : R(0.0);

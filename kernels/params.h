@@ -6,7 +6,8 @@
 #define SL_PARAMS_H
 #include "portable.h"
 
-enum { SL_KIND_FLUID = 0, SL_KIND_BOUNDARY = 1 };
+/* a body particle of body b has kind SL_KIND_BODY + b (bodies.h) */
+enum { SL_KIND_FLUID = 0, SL_KIND_BOUNDARY = 1, SL_KIND_BODY = 2 };
 enum { SL_KERNEL_WENDLAND = 0, SL_KERNEL_CUBIC = 1 };
 enum { SL_VISC_ARTIFICIAL = 0, SL_VISC_LAMINAR = 1 };
 enum { SL_WALLS_DBC = 0, SL_WALLS_MDBC = 1 };
@@ -55,6 +56,7 @@ typedef struct sl_params {
     sl_i32 periodic_x; /* axis wraps (cell grid and positions) */
     sl_i32 periodic_y;
     sl_i32 periodic_z;
+    sl_i32 bodies;     /* rigid bodies present: body particles take the fluid force (fluid.h) */
     sl_i32 ncell[3];   /* cells per axis */
     sl_i32 n;          /* particle count */
 } sl_params;

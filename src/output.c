@@ -701,6 +701,10 @@ static int ckpt_write_contents(hid_t f, const sl_output *o, const sl_checkpoint 
         write_dataset(f, "kind", H5T_STD_U32LE, H5T_NATIVE_UINT32, k->kind, k->n, "meaning",
                       KIND_MEANING, c) != 0)
         return -1;
+    if (k->nbody_values > 0 &&
+        write_dataset(f, "bodies", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, k->bodies, k->nbody_values,
+                      "meaning", "rigid-body state, sl_bodies_pack", c) != 0)
+        return -1;
     return ckpt_write_series(f, o, c);
 }
 
@@ -784,7 +788,19 @@ static int ckpt_read_fields(hid_t f, sl_checkpoint *k, char *names, h5ctx *c)
     k->kind = malloc(k->n * sizeof(uint32_t));
     if (!k->id || !k->kind) return fail(c->err, c->errlen, "%s: out of memory", c->path);
     if (read_dataset(f, "id", H5T_NATIVE_UINT32, k->id, k->n, c) != 0) return -1;
-    return read_dataset(f, "kind", H5T_NATIVE_UINT32, k->kind, k->n, c);
+    if (read_dataset(f, "kind", H5T_NATIVE_UINT32, k->kind, k->n, c) != 0) return -1;
+    if (H5Lexists(f, "bodies", H5P_DEFAULT) <= 0) return 0;
+    hid_t d = chk(H5Dopen2(f, "bodies", H5P_DEFAULT), c);
+    hid_t sp = d < 0 ? -1 : chk(H5Dget_space(d), c);
+    hsize_t nb = 0;
+    if (sp >= 0) H5Sget_simple_extent_dims(sp, &nb, NULL);
+    if (sp >= 0) H5Sclose(sp);
+    if (d >= 0) H5Dclose(d);
+    if (d < 0 || nb == 0 || nb > k->n * 64) return h5_fail(c, "cannot read", "dataset", "bodies");
+    k->nbody_values = (size_t)nb;
+    k->bodies = malloc(k->nbody_values * sizeof(double));
+    if (!k->bodies) return fail(c->err, c->errlen, "%s: out of memory", c->path);
+    return read_dataset(f, "bodies", H5T_NATIVE_DOUBLE, k->bodies, k->nbody_values, c);
 }
 
 static int ckpt_read_series(hid_t f, sl_output *o, h5ctx *c)
@@ -823,6 +839,7 @@ void sl_checkpoint_free(sl_checkpoint *k)
     for (int i = 0; i < k->nfields; i++) free(k->field[i]);
     free(k->id);
     free(k->kind);
+    free(k->bodies);
     memset(k, 0, sizeof(*k));
 }
 

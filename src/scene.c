@@ -30,7 +30,8 @@
 
 /* ---- schema: allowed keys per mapping ---- */
 static const char *const K_TOP[] = {"name", "dimensions", "domain", "fluid", "forces",
-                                    "numerics", "run", "backend", "analysis", "geometry", NULL};
+                                    "numerics", "run", "backend", "analysis", "geometry", "solids",
+                                    NULL};
 static const char *const K_DOMAIN[] = {"min", "max", "periodic", NULL};
 static const char *const K_FLUID[] = {"density", "viscosity", "sound_speed", "rheology", NULL};
 static const char *const K_RHEOLOGY[] = {"consistency", "flow_index", "yield_stress",
@@ -40,7 +41,8 @@ static const char *const K_NUMERICS[] = {"dp", "h_over_dp", "kernel", "viscosity
                                          "density_diffusion", "cfl", "viscous_dt_coef",
                                          "integrator", "verlet_steps", "precision", "walls",
                                          "kernel_correction", NULL};
-static const char *const K_RUN[] = {"end_time", "output_interval", "density_tolerance", NULL};
+static const char *const K_RUN[] = {"end_time", "output_interval", "density_tolerance",
+                                    "body_interval", NULL};
 static const char *const K_BACKEND[] = {"type", "platform", "device", NULL};
 static const char *const K_ANALYSIS[] = {"reference", "average_from", "bins", NULL};
 static const char *const K_PIECES[] = {"box", "fluid_block", "channel", "pipe", "obstacle",
@@ -50,6 +52,14 @@ static const char *const K_BLOCK[] = {"min", "max", NULL};
 static const char *const K_CHANNEL[] = {"y_min", "y_max", "layers", "fill", NULL};
 static const char *const K_PIPE[] = {"centre", "diameter", "layers", "fill", NULL};
 static const char *const K_OBSTACLE[] = {"min", "max", "layers", NULL};
+static const char *const K_SOLID[] = {"shape", "centre", "diameter", "semi_axes", "angle",
+                                      "axis", "file", "density", "velocity", "angular_velocity",
+                                      "motion", NULL};
+static const char *const N_SHAPE[] = {"circle", "sphere", "ellipse", "ellipsoid", "cluster", NULL};
+static const int V_SHAPE[] = {SL_SHAPE_CIRCLE, SL_SHAPE_SPHERE, SL_SHAPE_ELLIPSE,
+                              SL_SHAPE_ELLIPSOID, SL_SHAPE_CLUSTER};
+static const char *const N_MOTION[] = {"free", "fixed", "prescribed", NULL};
+static const int V_MOTION[] = {SL_MOTION_FREE, SL_MOTION_FIXED, SL_MOTION_PRESCRIBED};
 /* keys of each piece kind, in the order of K_PIECES (and of sl_piece_kind) */
 static const char *const *const K_PIECE_KEYS[] = {K_BOX, K_BLOCK, K_CHANNEL, K_PIPE, K_OBSTACLE};
 
@@ -879,7 +889,8 @@ static int read_run(const ctx *c, const sect *root, sl_scene *s)
     if (open_section(c, root, "run", K_RUN, 1, &r) ||
         num_field(c, &r, "end_time", 1, 0.0, GT(0.0), &s->t_end) ||
         num_field(c, &r, "density_tolerance", 0, 0.1, GT(0.0), &s->rho_tol) ||
-        num_field(c, &r, "output_interval", 0, s->t_end / 20.0, GT(0.0), &s->output_interval))
+        num_field(c, &r, "output_interval", 0, s->t_end / 20.0, GT(0.0), &s->output_interval) ||
+        num_field(c, &r, "body_interval", 0, s->output_interval, GT(0.0), &s->body_interval))
         return -1;
     if (s->output_interval > s->t_end)
         return fail(c, line_of_key(c, &r, "output_interval"), "run.output_interval",
@@ -1577,6 +1588,152 @@ static int check_reference(const ctx *c, const sect *a, const sl_scene *s)
 }
 
 /* ---- the whole scene ---- */
+
+/* ---- solids ---- */
+static int solid_shape_fits_dim(const ctx *c, const sect *ss, sl_solid *o)
+{
+    static const int dims[] = {2, 3, 2, 3, 0};
+    char key[96];
+    join_key(key, sizeof key, ss->name, "shape");
+    if (dims[o->shape] != 0 && dims[o->shape] != c->dim)
+        return fail(c, line_of_key(c, ss, "shape"), key, "%s is a %dD shape (dimensions is %d)",
+                    N_SHAPE[o->shape], dims[o->shape], c->dim);
+    return 0;
+}
+
+/* diameter (circle, sphere) or semi_axes (ellipse, ellipsoid): the semi-axes, each >= dp */
+static int read_solid_size(const ctx *c, const sect *ss, const sl_scene *s, sl_solid *o)
+{
+    char key[96];
+    int round = o->shape == SL_SHAPE_CIRCLE || o->shape == SL_SHAPE_SPHERE;
+    const char *want = round ? "diameter" : "semi_axes", *other = round ? "semi_axes" : "diameter";
+    join_key(key, sizeof key, ss->name, other);
+    if (find_pair(c, ss->map, other))
+        return fail(c, line_of_key(c, ss, other), key, "is not a key of a %s (give %s)",
+                    N_SHAPE[o->shape], want);
+    if (round) {
+        double d;
+        if (num_field(c, ss, "diameter", 1, 0.0, GT(0.0), &d)) return -1;
+        o->semi[0] = o->semi[1] = o->semi[2] = 0.5 * d;
+    } else if (vec_field(c, ss, "semi_axes", 1, o->semi)) {
+        return -1;
+    }
+    join_key(key, sizeof key, ss->name, want);
+    for (int a = 0; a < c->dim; a++)
+        if (!(2.0 * o->semi[a] >= 2.0 * s->dp))
+            return fail(c, line_of_key(c, ss, want), key, "the solid must be at least 2 numerics.dp "
+                        "= %g across on every axis (got %g along %c)", 2.0 * s->dp,
+                        2.0 * o->semi[a], AXES[a]);
+    return 0;
+}
+
+/* the cluster file, relative to the scene file's folder unless absolute */
+static int read_solid_file(const ctx *c, const sect *ss, sl_solid *o)
+{
+    field f;
+    char buf[80];
+    if (find_pair(c, ss->map, "diameter") || find_pair(c, ss->map, "semi_axes"))
+        return fail(c, ss->line, ss->name, "a cluster takes its points from `file`, not diameter "
+                    "or semi_axes");
+    if (field_get(c, ss, "file", 1, &f)) return -1;
+    if (f.node->type != YAML_SCALAR_NODE || !*text_of(f.node))
+        return fail(c, f.line, f.key, "must be a file name (got %s)", describe(f.node, buf, sizeof buf));
+    const char *name = text_of(f.node), *slash = strrchr(c->path, '/');
+    int dir = name[0] != '/' && slash ? (int)(slash - c->path) + 1 : 0;
+    int n = snprintf(o->file, sizeof o->file, "%.*s%s", dir, c->path, name);
+    if (n < 0 || n >= (int)sizeof o->file) return fail(c, f.line, f.key, "path too long");
+    return 0;
+}
+
+static int read_solid_orientation(const ctx *c, const sect *ss, sl_solid *o)
+{
+    char key[96];
+    if (num_field(c, ss, "angle", 0, 0.0, ANY, &o->angle)) return -1;
+    o->axis[2] = 1.0;
+    if (c->dim == 2) {
+        join_key(key, sizeof key, ss->name, "axis");
+        if (find_pair(c, ss->map, "axis"))
+            return fail(c, line_of_key(c, ss, "axis"), key, "2D solids turn about z: no axis");
+        return 0;
+    }
+    if (!find_pair(c, ss->map, "axis")) return 0;
+    if (vec_field(c, ss, "axis", 1, o->axis)) return -1;
+    double len = sqrt(o->axis[0] * o->axis[0] + o->axis[1] * o->axis[1] + o->axis[2] * o->axis[2]);
+    join_key(key, sizeof key, ss->name, "axis");
+    if (!(len > 0.0)) return fail(c, line_of_key(c, ss, "axis"), key, "must not be the zero vector");
+    for (int a = 0; a < 3; a++) o->axis[a] /= len;
+    return 0;
+}
+
+static int read_solid_motion(const ctx *c, const sect *ss, sl_solid *o)
+{
+    field f;
+    if (vec_field(c, ss, "velocity", 0, o->velocity) ||
+        enum_field(c, ss, "motion", N_MOTION, V_MOTION, (int *)&o->motion))
+        return -1;
+    if (c->dim == 2) {
+        if (num_field(c, ss, "angular_velocity", 0, 0.0, ANY, &o->omega[2])) return -1;
+    } else if (vec_field(c, ss, "angular_velocity", 0, o->omega)) {
+        return -1;
+    }
+    if (o->motion != SL_MOTION_FIXED) return 0;
+    if (field_get(c, ss, "velocity", 0, &f)) return -1;
+    int moving = o->velocity[0] != 0.0 || o->velocity[1] != 0.0 || o->velocity[2] != 0.0 ||
+                 o->omega[0] != 0.0 || o->omega[1] != 0.0 || o->omega[2] != 0.0;
+    if (moving)
+        return fail(c, ss->line, ss->name, "a fixed solid takes no velocity or angular_velocity "
+                    "(use motion: prescribed)");
+    return 0;
+}
+
+static int read_solid(const ctx *c, const yaml_node_t *item, int i, const sl_scene *s, sl_solid *o)
+{
+    sect ss;
+    char buf[80];
+    ss.map = item;
+    ss.line = line_of(item);
+    snprintf(ss.name, sizeof ss.name, "solids[%d]", i);
+    memset(o, 0, sizeof *o);
+    o->line = ss.line;
+    if (item->type != YAML_MAPPING_NODE)
+        return fail(c, ss.line, ss.name, "must be a mapping of keys (got %s)", describe(item, buf, sizeof buf));
+    if (check_keys(c, item, ss.name, K_SOLID)) return -1;
+    field shape;
+    char key[96];
+    if (field_get(c, &ss, "shape", 1, &shape)) return -1;
+    if (enum_field(c, &ss, "shape", N_SHAPE, V_SHAPE, (int *)&o->shape) ||
+        solid_shape_fits_dim(c, &ss, o) || vec_field(c, &ss, "centre", 1, o->centre) ||
+        num_field(c, &ss, "density", 1, 0.0, GT(0.0), &o->density) ||
+        (o->shape == SL_SHAPE_CLUSTER ? read_solid_file(c, &ss, o) : read_solid_size(c, &ss, s, o)) ||
+        read_solid_orientation(c, &ss, o) || read_solid_motion(c, &ss, o))
+        return -1;
+    join_key(key, sizeof key, ss.name, "file");
+    if (o->shape != SL_SHAPE_CLUSTER && find_pair(c, item, "file"))
+        return fail(c, line_of_key(c, &ss, "file"), key, "only a cluster reads a file");
+    join_key(key, sizeof key, ss.name, "centre");
+    for (int a = 0; a < c->dim; a++)
+        if (!inside(s, a, o->centre[a], o->centre[a]))
+            return fail(c, line_of_key(c, &ss, "centre"), key, "outside the domain (%c = %g, "
+                        "domain [%g, %g])", AXES[a], o->centre[a], s->domain_lo[a], s->domain_hi[a]);
+    return 0;
+}
+
+static int read_solids(const ctx *c, const sect *root, sl_scene *s)
+{
+    field f;
+    char buf[80];
+    if (field_get(c, root, "solids", 0, &f)) return -1;
+    if (!f.node) return 0;
+    if (f.node->type != YAML_SEQUENCE_NODE)
+        return fail(c, f.line, f.key, "must be a list of solids (got %s)", describe(f.node, buf, sizeof buf));
+    long n = (long)(f.node->data.sequence.items.top - f.node->data.sequence.items.start);
+    if (n > SL_MAX_SOLIDS) return fail(c, f.line, f.key, "at most %d solids (got %ld)", SL_MAX_SOLIDS, n);
+    for (int i = 0; i < (int)n; i++)
+        if (read_solid(c, node_at(c, f.node->data.sequence.items.start[i]), i, s, &s->solids[i])) return -1;
+    s->n_solids = (int)n;
+    return 0;
+}
+
 static int read_scene(ctx *c, sl_scene *s)
 {
     sect root, dom, flu, frc, num, ana;
@@ -1588,7 +1745,8 @@ static int read_scene(ctx *c, sl_scene *s)
            read_fluid(c, &root, s, &flu) || read_forces(c, &root, s, &frc) ||
            read_numerics(c, &root, s, &num) || read_run(c, &root, s) ||
            read_backend(c, &root, s) || read_analysis(c, &root, s, &ana) ||
-           read_geometry(c, &root, s) || check_derived(c, &dom, &flu, &frc, &num, s) ||
+           read_geometry(c, &root, s) || read_solids(c, &root, s) ||
+           check_derived(c, &dom, &flu, &frc, &num, s) ||
            check_axes(c, &dom, s) || check_pieces(c, s) || check_reference(c, &ana, s) ||
            check_count(c, &num, s) || check_grid(c, &dom, s) ? -1 : 0;
 }

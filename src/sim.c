@@ -1,4 +1,5 @@
 /* sim.c: the time loop and a whole run with output (see include/sluice/sim.h). */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,15 +14,55 @@
 
 static int describe_failure(sl_sim *s, char *err, size_t errlen);
 
+static int create_bodies_buffers(sl_sim *s, char *err, size_t errlen)
+{
+    int nb = s->bodies.n;
+    if (nb == 0) return 0;
+    s->bodies_good = malloc((size_t)nb * sizeof(sl_body));
+    s->body_buf = malloc((size_t)nb * SL_BODY_STATE * sizeof(double));
+    if (s->bodies_good && s->body_buf) {
+        memcpy(s->bodies_good, s->bodies.b, (size_t)nb * sizeof(sl_body));
+        return 0;
+    }
+    snprintf(err, errlen, "%s: out of memory for %d bodies", s->scene.path, nb);
+    return -1;
+}
+
+/* the bodies' state to the backend, which places their particles */
+static int place_bodies(sl_sim *s, char *err, size_t errlen)
+{
+    if (s->bodies.n == 0) return 0;
+    sl_bodies_state(&s->bodies, s->body_buf);
+    return s->b->ops->body_place(s->b, s->body_buf, err, errlen);
+}
+
+static int upload_bodies(sl_sim *s, char *err, size_t errlen)
+{
+    if (s->bodies.n == 0) return 0;
+    if (!s->b->ops->bodies_upload) {
+        snprintf(err, errlen, "%s: the %s backend does not support solids yet", s->scene.path,
+                 s->b->name);
+        return -1;
+    }
+    if (s->b->ops->bodies_upload(s->b, s->bodies.first, s->bodies.r0, err, errlen) != 0) return -1;
+    return place_bodies(s, err, errlen);
+}
+
 int sl_sim_create(sl_sim *s, const sl_scene *sc, const sl_backend_request *req, char *err,
                   size_t errlen)
 {
     memset(s, 0, sizeof(*s));
     s->scene = *sc;
     if (sl_setup_build(sc, &s->model, &s->host, err, errlen) != 0) return -1;
+    if (sl_solids_build(sc, &s->model, &s->host, &s->bodies, err, errlen) != 0) {
+        sl_particles_free(&s->host);
+        return -1;
+    }
     s->dt_visc = sl_setup_viscous_dt(&s->model);
-    if (sl_backend_create(req, &s->model, &s->b, err, errlen) != 0 ||
+    if (create_bodies_buffers(s, err, errlen) != 0 ||
+        sl_backend_create(req, &s->model, &s->b, err, errlen) != 0 ||
         s->b->ops->upload(s->b, &s->host, err, errlen) != 0 ||
+        upload_bodies(s, err, errlen) != 0 ||
         s->b->ops->backup(s->b, err, errlen) != 0 ||
         s->b->ops->health(s->b, &s->health, err, errlen) != 0) {
         sl_sim_destroy(s);
@@ -45,18 +86,29 @@ void sl_sim_destroy(sl_sim *s)
     if (s->b) s->b->ops->destroy(s->b);
     s->b = NULL;
     sl_particles_free(&s->host);
+    sl_bodies_free(&s->bodies);
+    free(s->bodies_good);
+    free(s->body_buf);
+    s->bodies_good = NULL;
+    s->body_buf = NULL;
 }
 
-/* sort, wall state (mDBC), pressure, viscosity (rheology), interactions: the rates at the
- * current state. A stage whose module the scene does not use is not called. */
-static int rates(sl_backend *b, char *err, size_t errlen)
+/* sort, wall state (mDBC), pressure, viscosity (rheology), interactions, the force on each
+ * body: the rates at the current state. A stage whose module the scene does not use is not
+ * called. */
+static int rates(sl_sim *s, char *err, size_t errlen)
 {
+    sl_backend *b = s->b;
     const sl_model *m = &b->model;
     if (b->ops->sort(b, err, errlen) != 0) return -1;
     if (m->walls == SL_WALLS_MDBC && b->ops->walls(b, err, errlen) != 0) return -1;
     if (b->ops->eos(b, err, errlen) != 0) return -1;
     if (m->rheology && b->ops->rheology(b, err, errlen) != 0) return -1;
-    return b->ops->forces(b, err, errlen);
+    if (b->ops->forces(b, err, errlen) != 0) return -1;
+    if (s->bodies.n == 0) return 0;
+    if (b->ops->body_sums(b, s->body_buf, err, errlen) != 0) return -1;
+    sl_bodies_set_forces(&s->bodies, s->body_buf);
+    return 0;
 }
 
 static int choose_dt(sl_sim *s, double dt_cap, char *err, size_t errlen)
@@ -85,9 +137,17 @@ static const char *health_reason(int code)
     }
 }
 
+static const char *kind_name(int32_t kind, char *buf, size_t len)
+{
+    if (kind == SL_KIND_FLUID) return "fluid";
+    if (kind == SL_KIND_BOUNDARY) return "boundary";
+    snprintf(buf, len, "of body %d", (int)(kind - SL_KIND_BODY));
+    return buf;
+}
+
 static int describe_failure(sl_sim *s, char *err, size_t errlen)
 {
-    char dl[256];
+    char dl[256], kname[32];
     if (s->b->ops->download(s->b, &s->host, dl, sizeof(dl)) != 0) {
         snprintf(err, errlen, "step %ld: health check failed (%s); %s", s->step,
                  health_reason(s->health.code), dl);
@@ -111,7 +171,7 @@ static int describe_failure(sl_sim *s, char *err, size_t errlen)
     snprintf(err, errlen,
              "step %ld (t = %.6g s): particle id %u (%s) at (%.6g, %.6g, %.6g) m: %s "
              "(v = (%.4g, %.4g, %.4g) m/s, rho = %.6g kg/m^3%s)",
-             s->step, s->t, p->id[i], p->kind[i] == SL_KIND_FLUID ? "fluid" : "boundary",
+             s->step, s->t, p->id[i], kind_name(p->kind[i], kname, sizeof kname),
              p->x[i], p->y[i], p->z[i], health_reason(s->health.code), p->vx[i], p->vy[i],
              p->vz[i], p->rho[i], limit);
     return SL_STEP_UNHEALTHY;
@@ -121,15 +181,20 @@ static int integrate(sl_sim *s, double dt_cap, char *err, size_t errlen)
 {
     sl_backend *b = s->b;
     int rc;
-    if (rates(b, err, errlen) != 0) return SL_STEP_ERROR;
+    if (rates(s, err, errlen) != 0) return SL_STEP_ERROR;
     if ((rc = choose_dt(s, dt_cap, err, errlen)) != 0) return rc;
     if (s->scene.integrator == SL_INTEG_VERLET) {
         int euler = s->step % s->scene.verlet_steps == 0;
-        return b->ops->verlet(b, s->dt, euler, err, errlen) != 0 ? SL_STEP_ERROR : 0;
+        if (b->ops->verlet(b, s->dt, euler, err, errlen) != 0) return SL_STEP_ERROR;
+        if (s->bodies.n) sl_bodies_verlet(&s->bodies, s->dt, euler);
+        return place_bodies(s, err, errlen) != 0 ? SL_STEP_ERROR : 0;
     }
     if (b->ops->sym_predict(b, s->dt, err, errlen) != 0) return SL_STEP_ERROR;
-    if (rates(b, err, errlen) != 0) return SL_STEP_ERROR;
-    return b->ops->sym_correct(b, s->dt, err, errlen) != 0 ? SL_STEP_ERROR : 0;
+    if (s->bodies.n) sl_bodies_predict(&s->bodies, s->dt);
+    if (place_bodies(s, err, errlen) != 0 || rates(s, err, errlen) != 0) return SL_STEP_ERROR;
+    if (b->ops->sym_correct(b, s->dt, err, errlen) != 0) return SL_STEP_ERROR;
+    if (s->bodies.n) sl_bodies_correct(&s->bodies, s->dt);
+    return place_bodies(s, err, errlen) != 0 ? SL_STEP_ERROR : 0;
 }
 
 int sl_sim_step(sl_sim *s, double dt_cap, char *err, size_t errlen)
@@ -141,6 +206,8 @@ int sl_sim_step(sl_sim *s, double dt_cap, char *err, size_t errlen)
     if (s->b->ops->health(s->b, &s->health, err, errlen) != 0) return SL_STEP_ERROR;
     if (s->health.max_rho_dev > s->max_rho_dev) s->max_rho_dev = s->health.max_rho_dev;
     if (s->health.first_bad >= 0) return describe_failure(s, err, errlen);
+    if (s->bodies.n)
+        memcpy(s->bodies_good, s->bodies.b, (size_t)s->bodies.n * sizeof(sl_body));
     return s->b->ops->backup(s->b, err, errlen) != 0 ? SL_STEP_ERROR : SL_STEP_OK;
 }
 
@@ -152,7 +219,10 @@ int sl_sim_download(sl_sim *s, char *err, size_t errlen)
 
 int sl_sim_restore_last_good(sl_sim *s, char *err, size_t errlen)
 {
-    return s->b->ops->restore(s->b, err, errlen);
+    if (s->b->ops->restore(s->b, err, errlen) != 0) return -1;
+    if (s->bodies.n == 0) return 0;
+    memcpy(s->bodies.b, s->bodies_good, (size_t)s->bodies.n * sizeof(sl_body));
+    return place_bodies(s, err, errlen);
 }
 
 /* ---- a whole run ---- */
@@ -169,7 +239,87 @@ typedef struct run_ctx {
     double t_stop, next_out, wall0, last_progress, t0;
     double ckpt_every, next_ckpt, ckpt_t;   /* ckpt_t: time of the last checkpoint written, -1 none */
     long steps0;
+    FILE *bodies_csv;      /* RUN/bodies.csv (solids only) */
+    double next_body_row;
 } run_ctx;
+
+static double next_multiple(double t, double interval);
+
+#define BODIES_CSV "bodies.csv"
+#define BODIES_HEADER "t_s,step,body,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s," \
+    "wz_rad_s,q0,q1,q2,q3,fx_N,fy_N,fz_N,tx_N_m,ty_N_m,tz_N_m\n"
+
+/* one row per body: centre (not wrapped into periodic axes), velocity, angular velocity,
+ * orientation, fluid force and torque (per metre of depth in 2D) */
+static int write_body_rows(run_ctx *c, char *err, size_t errlen)
+{
+    const sl_sim *s = &c->sim;
+    for (int k = 0; k < s->bodies.n; k++) {
+        const sl_body *b = &s->bodies.b[k];
+        fprintf(c->bodies_csv, "%.9g,%ld,%d", s->t, s->step, k);
+        const double *v[6] = {b->x, b->v, b->w, b->q, b->f_fluid, b->t_fluid};
+        const int len[6] = {3, 3, 3, 4, 3, 3};
+        for (int a = 0; a < 6; a++)
+            for (int j = 0; j < len[a]; j++) fprintf(c->bodies_csv, ",%.9g", v[a][j]);
+        fputc('\n', c->bodies_csv);
+    }
+    if (fflush(c->bodies_csv) != 0 || ferror(c->bodies_csv)) {
+        snprintf(err, errlen, "%s/%s: cannot write: %s", c->out.dir, BODIES_CSV, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+/* keeps the header and the rows up to time t_keep (a resumed run rewrites what follows) */
+static int trim_body_rows(const char *path, double t_keep, char *err, size_t errlen)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) return 0;
+    size_t cap = 1 << 16, len = 0;
+    char *out = malloc(cap), line[1024];
+    while (out && fgets(line, sizeof line, f)) {
+        char *end;
+        double t = strtod(line, &end);
+        int keep = len == 0 || (end != line && t <= t_keep * (1.0 + 1e-12));
+        size_t n = strlen(line);
+        if (keep && len + n + 1 > cap) {
+            char *q = realloc(out, cap *= 2);
+            if (!q) { free(out); out = NULL; break; }
+            out = q;
+        }
+        if (keep) { memcpy(out + len, line, n); len += n; }
+    }
+    fclose(f);
+    if (!out) {
+        snprintf(err, errlen, "%s: out of memory", path);
+        return -1;
+    }
+    out[len] = 0;
+    int rc = sl_output_write_text(path, out, err, errlen);
+    free(out);
+    return rc;
+}
+
+static int open_body_rows(run_ctx *c, int resumed, char *err, size_t errlen)
+{
+    if (c->sim.bodies.n == 0) return 0;
+    char path[1200];
+    snprintf(path, sizeof path, "%s/%s", c->out.dir, BODIES_CSV);
+    if (resumed && trim_body_rows(path, c->sim.t, err, errlen) != 0) return -1;
+    int fresh = access(path, F_OK) != 0;
+    c->bodies_csv = fopen(path, resumed ? "a" : "w");
+    if (!c->bodies_csv) {
+        snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno));
+        return -1;
+    }
+    if (fresh || !resumed) fputs(BODIES_HEADER, c->bodies_csv);
+    if (resumed) {
+        c->next_body_row = next_multiple(c->sim.t, c->sim.scene.body_interval);
+        return 0;
+    }
+    c->next_body_row = c->sim.scene.body_interval;
+    return write_body_rows(c, err, errlen);
+}
 
 static int write_snapshot(run_ctx *c, const char *name, int in_series, char *err, size_t errlen)
 {
@@ -211,6 +361,12 @@ static int write_checkpoint(run_ctx *c, char *err, size_t errlen)
     if (rc == 0 && (!k.id || !k.kind)) rc = -1;
     if (rc == 0) rc = b->ops->read_ufield(b, SL_U_ID, k.id, err, errlen);
     if (rc == 0) rc = b->ops->read_ufield(b, SL_U_KIND, k.kind, err, errlen);
+    if (rc == 0 && s->bodies.n > 0) {
+        k.nbody_values = (size_t)s->bodies.n * SL_BODY_PACKED;
+        k.bodies = malloc(k.nbody_values * sizeof(double));
+        if (k.bodies) sl_bodies_pack(&s->bodies, k.bodies);
+        else rc = -1;
+    }
     if (rc == 0) rc = sl_checkpoint_write(&c->out, &k, err, errlen);
     else if (!err[0]) snprintf(err, errlen, "checkpoint: out of memory");
     if (rc == 0) c->ckpt_t = s->t;
@@ -269,8 +425,18 @@ static int load_checkpoint(run_ctx *c, const sl_checkpoint *k, const char *path,
                  expected);
         return -1;
     }
+    if (k->nbody_values != (size_t)s->bodies.n * SL_BODY_PACKED) {
+        snprintf(err, errlen, "%s: holds the state of %zu bodies, the scene has %d", path,
+                 k->nbody_values / SL_BODY_PACKED, s->bodies.n);
+        return -1;
+    }
+    if (s->bodies.n > 0) {
+        sl_bodies_unpack(&s->bodies, k->bodies);
+        memcpy(s->bodies_good, s->bodies.b, (size_t)s->bodies.n * sizeof(sl_body));
+    }
     if (b->ops->write_ufield(b, SL_U_ID, k->id, err, errlen) != 0 ||
         b->ops->write_ufield(b, SL_U_KIND, k->kind, err, errlen) != 0 ||
+        place_bodies(s, err, errlen) != 0 ||
         b->ops->backup(b, err, errlen) != 0 || b->ops->health(b, &s->health, err, errlen) != 0)
         return -1;
     s->t = k->time;
@@ -429,6 +595,10 @@ static double next_multiple(double t, double interval)
 static int after_step_output(run_ctx *c, char *err, size_t errlen)
 {
     sl_sim *s = &c->sim;
+    if (c->bodies_csv && s->t >= c->next_body_row * (1.0 - 1e-9)) {
+        if (write_body_rows(c, err, errlen) != 0) return -1;
+        c->next_body_row = next_multiple(s->t, s->scene.body_interval);
+    }
     if (s->t >= c->next_out * (1.0 - 1e-9)) {
         if (write_snapshot(c, NULL, 1, err, errlen) != 0) return -1;
         c->next_out = next_multiple(s->t, s->scene.output_interval);
@@ -489,12 +659,23 @@ static int run_and_close(run_ctx *c, const sl_run_options *o, int first_snapshot
     int rc = first_snapshot && write_snapshot(c, NULL, 1, err, errlen) != 0
                  ? fail_run(c, err, errlen) : time_loop(c, o, err, errlen);
     if (!o->quiet && rc == SL_RUN_OK) progress(c, 1);
+    if (c->bodies_csv) fclose(c->bodies_csv);
     summarise(c, sum);
     sl_output_close(&c->out);
     sl_sim_destroy(&c->sim);
     sl_log_to_file(NULL);
     fclose(c->log);
     return rc;
+}
+
+/* a failure after the run folder was opened, before the first step */
+static int close_early(run_ctx *c)
+{
+    sl_output_close(&c->out);
+    sl_sim_destroy(&c->sim);
+    sl_log_to_file(NULL);
+    fclose(c->log);
+    return SL_RUN_FAILED;
 }
 
 int sl_run(const sl_scene *sc, const sl_run_options *o, sl_run_summary *sum, char *err,
@@ -519,6 +700,7 @@ int sl_run(const sl_scene *sc, const sl_run_options *o, sl_run_summary *sum, cha
     c.next_ckpt = c.ckpt_every;
     c.scene_hash = scene_hash(sc->path, o->overrides, o->n_overrides);
     log_header(&c, o);
+    if (open_body_rows(&c, 0, err, errlen) != 0) return close_early(&c);
     return run_and_close(&c, o, 1, sum, err, errlen);
 }
 
@@ -615,5 +797,6 @@ int sl_resume(const char *dir, const sl_run_options *o, sl_run_summary *sum, cha
     sl_log("resumed from %s at t = %.6g s, step %ld%s\n", ckpt_path, c.sim.t, c.sim.step,
            stale ? " (removed temporary files an interrupted writer left)" : "");
     log_header(&c, o);
+    if (open_body_rows(&c, 1, err, errlen) != 0) return close_early(&c);
     return run_and_close(&c, o, 0, sum, err, errlen);
 }

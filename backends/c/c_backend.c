@@ -12,6 +12,7 @@
 #include "mdbc.h"
 #include "rheology.h"
 #include "integrate.h"
+#include "bodies.h"
 #include "reduce.h"
 #include "staging.h"
 
@@ -117,6 +118,7 @@ size_t SL_CNAME(sl_params_fill)(const sl_model *m, void *blob)
     P.rheology = m->rheology;
     P.walls = m->walls;
     P.kernel_corr = m->kernel_corr;
+    P.bodies = m->nbodies > 0;
     P.dim = m->dim;
     P.kernel_kind = m->kernel;
     P.visc = m->visc;
@@ -141,6 +143,9 @@ typedef struct cstate {
     REAL *tmp, *chunk_real;
     double *chunk_double;
     sl_i32 *chunk_first, *chunk_code;
+    size_t nb, np;                  /* bodies and body particles */
+    sl_u32 *bfirst, *slot;
+    REAL *r0[3], *bstate, *bsums;
 } cstate;
 
 static cstate *S(sl_backend *b) { return (cstate *)b->impl; }
@@ -407,6 +412,48 @@ static int c_count_neighbours(sl_backend *b, uint32_t *count, uint32_t *idsum, u
     return 0;
 }
 
+static int c_bodies_upload(sl_backend *b, const uint32_t *first, const double *r0, char *err,
+                           size_t errlen)
+{
+    cstate *s = S(b);
+    for (size_t k = 0; k <= s->nb; k++) s->bfirst[k] = first[k];
+    for (size_t k = 0; k < s->np; k++)
+        for (int a = 0; a < 3; a++) s->r0[a][k] = (REAL)r0[3 * k + a];
+    return 0;
+}
+
+static void c_body_slots(cstate *s)
+{
+    const sl_u32 id0 = (sl_u32)(s->n - s->np);
+    sl_u32 *kind = s->u[SL_U_KIND], *id = s->u[SL_U_ID], *slot = s->slot;
+    SL_LOOP(s->n, k_body_slots(i, id0, kind, id, slot));
+}
+
+static int c_body_place(sl_backend *b, const double *state, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    const sl_params *P = &s->P;
+    REAL **f = s->f;
+    for (size_t k = 0; k < s->nb * SL_BODY_STATE; k++) s->bstate[k] = (REAL)state[k];
+    c_body_slots(s);
+    SL_LOOP(s->np, k_body_place(i, P, s->slot, s->u[SL_U_KIND], s->r0[0], s->r0[1], s->r0[2],
+                                s->bstate, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX],
+                                f[SL_F_VY], f[SL_F_VZ], f[SL_F_CX], f[SL_F_CY], f[SL_F_CZ]));
+    return 0;
+}
+
+static int c_body_sums(sl_backend *b, double *sums, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    const sl_params *P = &s->P;
+    REAL **f = s->f;
+    c_body_slots(s);
+    SL_LOOP(s->nb, k_body_sum(i, P, s->bfirst, s->slot, s->r0[0], s->r0[1], s->r0[2], s->bstate,
+                              f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], s->bsums));
+    for (size_t k = 0; k < s->nb * SL_BODY_SUMS; k++) sums[k] = (double)s->bsums[k];
+    return 0;
+}
+
 static int c_finish(sl_backend *b, char *err, size_t errlen) { return 0; }
 
 static void c_destroy(sl_backend *b)
@@ -422,6 +469,8 @@ static void c_destroy(sl_backend *b)
         }
         free(s->key); free(s->perm); free(s->cbeg); free(s->cend); free(s->utmp);
         free(s->tmp); free(s->chunk_real); free(s->chunk_double); free(s->chunk_first); free(s->chunk_code);
+        free(s->bfirst); free(s->slot); free(s->bstate); free(s->bsums);
+        for (int a = 0; a < 3; a++) free(s->r0[a]);
         free(s);
     }
     free(b);
@@ -431,6 +480,7 @@ static const sl_backend_ops c_ops = {
     c_upload, c_download, c_read_field, c_write_field, c_read_ufield, c_write_ufield,
     c_sort, c_walls, c_eos, c_rheology, c_forces, c_min_dtp, c_sym_predict, c_sym_correct, c_verlet, c_health,
     c_backup, c_restore, c_count_neighbours, c_finish, c_destroy,
+    c_bodies_upload, c_body_place, c_body_sums,
 };
 
 static int alloc_all(cstate *s, const sl_model *m)
@@ -450,6 +500,11 @@ static int alloc_all(cstate *s, const sl_model *m)
     ALLOC(s->utmp, s->n); ALLOC(s->tmp, s->n);
     ALLOC(s->chunk_real, s->nchunks); ALLOC(s->chunk_double, s->nchunks); ALLOC(s->chunk_first, s->nchunks);
     ALLOC(s->chunk_code, s->nchunks);
+    if (s->nb > 0) {
+        ALLOC(s->bfirst, s->nb + 1); ALLOC(s->slot, s->np);
+        ALLOC(s->bstate, s->nb * SL_BODY_STATE); ALLOC(s->bsums, s->nb * SL_BODY_SUMS);
+        for (int a = 0; a < 3; a++) ALLOC(s->r0[a], s->np);
+    }
 #undef ALLOC
     return ok ? 0 : -1;
 }
@@ -473,6 +528,8 @@ int SL_CNAME(sl_backend_c_create)(const sl_model *m, sl_backend **out, char *err
     s->n = m->n;
     s->ncells = (size_t)m->ncell[0] * m->ncell[1] * m->ncell[2];
     s->nchunks = (s->n + SL_CHUNK - 1) / SL_CHUNK;
+    s->nb = (size_t)m->nbodies;
+    s->np = m->nbody_particles;
     if (alloc_all(s, m) != 0) {
         c_destroy(b);
         snprintf(err, errlen, "C backend: cannot allocate buffers for %zu particles", m->n);

@@ -31,11 +31,11 @@ extern "C" {
 
 enum { K_CELL_KEYS, K_GATHER_REAL, K_GATHER_U32, K_CELL_RANGES, K_COUNT_NB, K_EOS,
        K_MDBC, K_STRAIN_RATE, K_FORCES, K_PREDICT, K_CORRECT, K_VERLET, K_MIN_CHUNK, K_HEALTH,
-       K_COUNT };
+       K_BODY_SLOTS, K_BODY_SUM, K_BODY_PLACE, K_COUNT };
 static const char *const kernel_names[K_COUNT] = {
     "cell_keys", "gather_real", "gather_u32", "cell_ranges", "count_neighbours",
     "eos", "mdbc", "strain_rate", "fluid_forces", "sym_predict", "sym_correct", "verlet",
-    "min_chunk", "health_chunk"};
+    "min_chunk", "health_chunk", "body_slots", "body_sum", "body_place"};
 
 typedef struct custate {
     int device;
@@ -56,6 +56,9 @@ typedef struct custate {
     void *sort_temp;
     size_t sort_temp_bytes;
     int sort_end_bit;         /* keys are (cell << 32 | id): 32 + bits of the cell count */
+    size_t nb, np;            /* rigid bodies and body particles (the last np ids) */
+    sl_u32 *bfirst, *slot;    /* allocated only when nb > 0 */
+    REAL *r0x, *r0y, *r0z, *bstate, *bsums;
 } custate;
 
 /* every operation first makes the backend's device current (another backend in the process,
@@ -92,6 +95,9 @@ static void pick_blocks(custate *s)
     s->block[K_VERLET] = pick_block(verlet);
     s->block[K_MIN_CHUNK] = pick_block(min_chunk);
     s->block[K_HEALTH] = pick_block(health_chunk);
+    s->block[K_BODY_SLOTS] = pick_block(body_slots);
+    s->block[K_BODY_SUM] = pick_block(body_sum);
+    s->block[K_BODY_PLACE] = pick_block(body_place);
 }
 
 static int after_launch(custate *s, int kid, char *err, size_t errlen)
@@ -370,6 +376,78 @@ static int cu_count_neighbours(sl_backend *b, uint32_t *count, uint32_t *idsum, 
     return to_host(s, idsq, s->nb_sq, bytes, err, errlen);
 }
 
+/* rigid bodies (kernels/bodies.h): the body table once, then the state in and the sums out */
+static int cu_bodies_upload(sl_backend *b, const uint32_t *first, const double *r0, char *err,
+                            size_t errlen)
+{
+    custate *s = S(b);
+    size_t np = s->np;
+    REAL *r = (REAL *)malloc(3 * np * sizeof(REAL) + 8);
+    if (!r) {
+        snprintf(err, errlen, "CUDA backend: bodies_upload: out of host memory");
+        return -1;
+    }
+    for (size_t k = 0; k < np; k++)
+        for (int a = 0; a < 3; a++) r[a * np + k] = (REAL)r0[3 * k + a];
+    int rc = to_device(s, s->bfirst, first, (s->nb + 1) * 4, err, errlen);
+    if (rc == 0) rc = to_device(s, s->r0x, r, np * sizeof(REAL), err, errlen);
+    if (rc == 0) rc = to_device(s, s->r0y, r + np, np * sizeof(REAL), err, errlen);
+    if (rc == 0) rc = to_device(s, s->r0z, r + 2 * np, np * sizeof(REAL), err, errlen);
+    free(r);
+    return rc;
+}
+
+/* where each body particle sits after the last sort */
+static int body_slots_run(custate *s, char *err, size_t errlen)
+{
+    uint n = (uint)s->n, id0 = (uint)(s->n - s->np);
+    SL_LAUNCH(s, K_BODY_SLOTS, body_slots, n, n, id0, s->u[SL_U_KIND], s->u[SL_U_ID], s->slot);
+    return 0;
+}
+
+static int cu_body_place(sl_backend *b, const double *state, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    uint np = (uint)s->np;
+    REAL **f = s->f;
+    size_t count = s->nb * SL_BODY_STATE;
+    REAL *st = (REAL *)malloc(count * sizeof(REAL) + 8);
+    if (!st) {
+        snprintf(err, errlen, "CUDA backend: body_place: out of host memory");
+        return -1;
+    }
+    for (size_t k = 0; k < count; k++) st[k] = (REAL)state[k];
+    int rc = to_device(s, s->bstate, st, count * sizeof(REAL), err, errlen);
+    free(st);
+    if (rc) return rc;
+    if (body_slots_run(s, err, errlen)) return -1;
+    SL_LAUNCH(s, K_BODY_PLACE, body_place, np, s->params, np, s->slot, s->u[SL_U_KIND], s->r0x,
+              s->r0y, s->r0z, s->bstate, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
+              f[SL_F_VZ], f[SL_F_CX], f[SL_F_CY], f[SL_F_CZ]);
+    return 0;
+}
+
+static int cu_body_sums(sl_backend *b, double *sums, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    uint nb = (uint)s->nb;
+    REAL **f = s->f;
+    if (body_slots_run(s, err, errlen)) return -1;
+    SL_LAUNCH(s, K_BODY_SUM, body_sum, nb, s->params, nb, s->bfirst, s->slot, s->r0x, s->r0y,
+              s->r0z, s->bstate, f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], s->bsums);
+    size_t count = s->nb * SL_BODY_SUMS;
+    REAL *raw = (REAL *)malloc(count * sizeof(REAL) + 8);
+    if (!raw) {
+        snprintf(err, errlen, "CUDA backend: body_sums: out of host memory");
+        return -1;
+    }
+    int rc = to_host(s, raw, s->bsums, count * sizeof(REAL), err, errlen);
+    if (rc == 0)
+        for (size_t k = 0; k < count; k++) sums[k] = (double)raw[k];
+    free(raw);
+    return rc;
+}
+
 static int cu_finish(sl_backend *b, char *err, size_t errlen)
 {
     custate *s = S(b);
@@ -397,7 +475,8 @@ static void cu_destroy(sl_backend *b)
         }
         void *misc[] = {s->params, s->key, s->key_sorted, s->perm, s->perm_sorted, s->cbeg,
                         s->cend, s->utmp, s->tmp, s->chunk_real, s->chunk_first, s->chunk_code,
-                        s->nb_count, s->nb_sum, s->nb_sq, s->sort_temp};
+                        s->nb_count, s->nb_sum, s->nb_sq, s->sort_temp, s->bfirst, s->slot,
+                        s->r0x, s->r0y, s->r0z, s->bstate, s->bsums};
         for (size_t i = 0; i < sizeof(misc) / sizeof(misc[0]); i++) release(misc[i]);
         if (s->stream) cudaStreamDestroy(s->stream);
         free(s);
@@ -409,7 +488,7 @@ static const sl_backend_ops cu_ops = {
     cu_upload, cu_download, cu_read_field, cu_write_field, cu_read_ufield, cu_write_ufield,
     cu_sort, cu_walls, cu_eos, cu_rheology, cu_forces, cu_min_dtp, cu_sym_predict,
     cu_sym_correct, cu_verlet, cu_health, cu_backup, cu_restore, cu_count_neighbours,
-    cu_finish, cu_destroy,
+    cu_finish, cu_destroy, cu_bodies_upload, cu_body_place, cu_body_sums,
 };
 
 /* device memory the buffers below take, in bytes, with about 16 bytes per particle for the
@@ -421,7 +500,10 @@ static double bytes_needed(const custate *s, const sl_model *m)
         if (sl_field_present(m, (sl_field)a)) fields += a < SL_F_SORTED_COUNT ? 2 : 1;
     return (double)s->n * sizeof(REAL) * (fields + 2) +
            (double)s->n * (4 * SL_U_COUNT * 2 + 16 + 8 + 4 + 12 + 16) +
-           (double)s->ncells * 8 + (double)s->nchunks * (sizeof(REAL) + 8) + sizeof(sl_params);
+           (double)s->ncells * 8 + (double)s->nchunks * (sizeof(REAL) + 8) + sizeof(sl_params) +
+           (s->nb ? (double)(s->nb + 1 + s->np) * 4 +
+                        (double)(3 * s->np + s->nb * (SL_BODY_STATE + SL_BODY_SUMS)) * sizeof(REAL)
+                  : 0.0);
 }
 
 /* every buffer zero at the start, as the C backend's calloc */
@@ -461,6 +543,15 @@ static int alloc_buffers(custate *s, const sl_model *m, char *err, size_t errlen
     MK(s->nb_sum, n, "neighbour counts");
     MK(s->nb_sq, n, "neighbour counts");
     MK(s->params, 1, "the parameter block");
+    if (s->nb > 0) {
+        MK(s->bfirst, s->nb + 1, "the body table");
+        MK(s->slot, s->np, "the body particle slots");
+        MK(s->r0x, s->np, "the body frame offsets");
+        MK(s->r0y, s->np, "the body frame offsets");
+        MK(s->r0z, s->np, "the body frame offsets");
+        MK(s->bstate, s->nb * SL_BODY_STATE, "the body states");
+        MK(s->bsums, s->nb * SL_BODY_SUMS, "the body sums");
+    }
 #undef MK
     unsigned char blob[sizeof(sl_params) + 64];
     size_t psize = sl_params_fill(m, blob);
@@ -539,6 +630,8 @@ extern "C" int SL_CNAME(sl_backend_cuda_create)(const sl_model *m, int device, s
     s->n = m->n;
     s->ncells = (size_t)m->ncell[0] * m->ncell[1] * m->ncell[2];
     s->nchunks = (s->n + SL_CHUNK - 1) / SL_CHUNK;
+    s->nb = m->nbodies > 0 ? (size_t)m->nbodies : 0;
+    s->np = m->nbody_particles;
     const char *sync = getenv("SLUICE_CUDA_SYNC");
     s->sync_each = sync && strcmp(sync, "0") != 0;
     int rc = open_device(s, b, m, device, err, errlen);

@@ -10,6 +10,7 @@
 #define CL_TARGET_OPENCL_VERSION 120
 #include <CL/cl.h>
 #include "sluice/backend.h"
+#include "sluice/bodies.h"
 #include "cells.h"
 #include "staging.h"
 #include "fault.h"
@@ -21,13 +22,14 @@ extern const sl_kernel_file sl_kernel_files[];
 
 enum { K_CELL_ZERO, K_CELL_COUNT, K_CHUNK_SUM, K_CHUNK_SCAN, K_CELL_START, K_CELL_SCATTER,
        K_CELL_SORT_IDS, K_GATHER_REAL, K_GATHER_U32, K_COUNT_NB, K_EOS, K_MDBC, K_STRAIN_RATE, K_FORCES, K_PREDICT, K_CORRECT, K_VERLET, K_MIN_CHUNK, K_HEALTH,
-       K_COUNT };
+       K_BODY_SLOTS, K_BODY_SUM, K_BODY_PLACE, K_COUNT };
 static const struct { const char *name; int program; } kernel_table[K_COUNT] = {
     {"cell_zero", 0}, {"cell_count", 0}, {"chunk_sum", 0}, {"chunk_scan", 0}, {"cell_start", 0},
     {"cell_scatter", 0}, {"cell_sort_ids", 0}, {"gather_real", 0}, {"gather_u32", 0},
     {"count_neighbours", 0}, {"eos", 1},
     {"mdbc", 1}, {"strain_rate", 1}, {"fluid_forces", 1}, {"sym_predict", 2}, {"sym_correct", 2}, {"verlet", 2},
     {"min_chunk", 3}, {"health_chunk", 3},
+    {"body_slots", 2}, {"body_sum", 2}, {"body_place", 2},
 };
 static const char *program_files[4] = {"cells.cl", "fluid.cl", "integrate.cl", "reduce.cl"};
 
@@ -43,6 +45,8 @@ typedef struct clstate {
     cl_mem f[SL_F_COUNT], backup[SL_F_SORTED_COUNT], u[SL_U_COUNT], ubackup[SL_U_COUNT];
     cl_mem pcell, csum, perm, cbeg, cend, tmp, utmp, chunk_real, chunk_first, chunk_code;
     cl_mem nb_count, nb_sum, nb_sq;
+    size_t nb, np;        /* rigid bodies and their particles */
+    cl_mem bfirst, slot, r0[3], bstate, bsums;
     int exact_div_sqrt;   /* device rounds float32 / and sqrt correctly (bit-comparable) */
 } clstate;
 
@@ -242,6 +246,9 @@ static int launch(clstate *s, int kid, size_t n, const karg *args, int nargs, ch
 }
 
 static clstate *S(sl_backend *b) { return (clstate *)b->impl; }
+static size_t sl_nonzero(size_t bytes) { return bytes > 0 ? bytes : 8; }
+static size_t sl_nonzero_count(size_t n) { return n > 0 ? n : 1; }
+
 
 static int read_buf(clstate *s, cl_mem m, size_t bytes, void *dst, const char *what, char *err,
                     size_t errlen)
@@ -496,6 +503,69 @@ static int cl_count_neighbours(sl_backend *b, uint32_t *count, uint32_t *idsum, 
     return read_buf(s, s->nb_sq, n * 4, idsq, "count_neighbours", err, errlen);
 }
 
+static int cl_bodies_upload(sl_backend *b, const uint32_t *first, const double *r0, char *err,
+                            size_t errlen)
+{
+    clstate *s = S(b);
+    void *raw = malloc(sl_nonzero_count(s->np) * s->rs);
+    double *comp = malloc(sl_nonzero_count(s->np) * sizeof(double));
+    int rc = raw && comp ? write_buf(s, s->bfirst, (s->nb + 1) * 4, first, "body table", err, errlen) : -1;
+    for (int a = 0; rc == 0 && a < 3; a++) {
+        for (size_t k = 0; k < s->np; k++) comp[k] = r0[3 * k + a];
+        sl_stage_to_real(raw, comp, s->np, s->rs);
+        rc = write_buf(s, s->r0[a], s->np * s->rs, raw, "body offsets", err, errlen);
+    }
+    if (!raw || !comp) snprintf(err, errlen, "OpenCL backend: out of host memory");
+    free(raw);
+    free(comp);
+    return rc;
+}
+
+static int body_slots(clstate *s, char *err, size_t errlen)
+{
+    cl_uint n = (cl_uint)s->n, id0 = (cl_uint)(s->n - s->np);
+    karg a[] = {AU32(n), AU32(id0), AMEM(s->u[SL_U_KIND]), AMEM(s->u[SL_U_ID]), AMEM(s->slot)};
+    return launch(s, K_BODY_SLOTS, n, a, 5, err, errlen);
+}
+
+static int cl_body_place(sl_backend *b, const double *state, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    cl_uint np = (cl_uint)s->np;
+    cl_mem *f = s->f;
+    void *raw = malloc(s->nb * SL_BODY_STATE * s->rs);
+    if (!raw) {
+        snprintf(err, errlen, "OpenCL backend: out of host memory");
+        return -1;
+    }
+    sl_stage_to_real(raw, state, s->nb * SL_BODY_STATE, s->rs);
+    int rc = write_buf(s, s->bstate, s->nb * SL_BODY_STATE * s->rs, raw, "body state", err, errlen);
+    free(raw);
+    karg a[] = {AMEM(s->params), AU32(np), AMEM(s->slot), AMEM(s->u[SL_U_KIND]), AMEM(s->r0[0]),
+                AMEM(s->r0[1]), AMEM(s->r0[2]), AMEM(s->bstate), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]),
+                AMEM(f[SL_F_Z]), AMEM(f[SL_F_VX]), AMEM(f[SL_F_VY]), AMEM(f[SL_F_VZ]),
+                AMEM(f[SL_F_CX]), AMEM(f[SL_F_CY]), AMEM(f[SL_F_CZ])};
+    if (rc == 0) rc = body_slots(s, err, errlen);
+    return rc == 0 ? launch(s, K_BODY_PLACE, np, a, 17, err, errlen) : -1;
+}
+
+static int cl_body_sums(sl_backend *b, double *sums, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    cl_uint nb = (cl_uint)s->nb;
+    cl_mem *f = s->f;
+    karg a[] = {AMEM(s->params), AU32(nb), AMEM(s->bfirst), AMEM(s->slot), AMEM(s->r0[0]),
+                AMEM(s->r0[1]), AMEM(s->r0[2]), AMEM(s->bstate), AMEM(f[SL_F_AX]),
+                AMEM(f[SL_F_AY]), AMEM(f[SL_F_AZ]), AMEM(s->bsums)};
+    if (body_slots(s, err, errlen) || launch(s, K_BODY_SUM, nb, a, 12, err, errlen)) return -1;
+    void *raw = malloc(s->nb * SL_BODY_SUMS * s->rs);
+    int rc = raw ? read_buf(s, s->bsums, s->nb * SL_BODY_SUMS * s->rs, raw, "body_sum", err, errlen) : -1;
+    if (rc == 0) sl_stage_from_real(sums, raw, s->nb * SL_BODY_SUMS, s->rs);
+    if (!raw) snprintf(err, errlen, "OpenCL backend: out of host memory");
+    free(raw);
+    return rc;
+}
+
 static int cl_finish(sl_backend *b, char *err, size_t errlen)
 {
     CLCHECK(clFinish(S(b)->q), "the command queue");
@@ -515,7 +585,8 @@ static void cl_destroy(sl_backend *b)
         for (int f = 0; f < SL_U_COUNT; f++) { release_mem(&s->u[f]); release_mem(&s->ubackup[f]); }
         cl_mem *misc[] = {&s->params, &s->pcell, &s->csum, &s->perm, &s->cbeg, &s->cend, &s->tmp, &s->utmp,
                           &s->chunk_real, &s->chunk_first, &s->chunk_code, &s->nb_count,
-                          &s->nb_sum, &s->nb_sq};
+                          &s->nb_sum, &s->nb_sq, &s->bfirst, &s->slot, &s->r0[0], &s->r0[1],
+                          &s->r0[2], &s->bstate, &s->bsums};
         for (size_t i = 0; i < sizeof(misc) / sizeof(misc[0]); i++) release_mem(misc[i]);
         for (int k = 0; k < K_COUNT; k++) if (s->k[k]) clReleaseKernel(s->k[k]);
         for (int p = 0; p < 4; p++) if (s->prog[p]) clReleaseProgram(s->prog[p]);
@@ -530,6 +601,7 @@ static const sl_backend_ops cl_ops = {
     cl_upload, cl_download, cl_read_field, cl_write_field, cl_read_ufield, cl_write_ufield,
     cl_sort, cl_walls, cl_eos, cl_rheology, cl_forces, cl_min_dtp, cl_sym_predict, cl_sym_correct, cl_verlet, cl_health,
     cl_backup, cl_restore, cl_count_neighbours, cl_finish, cl_destroy,
+    cl_bodies_upload, cl_body_place, cl_body_sums,
 };
 
 /* ---- devices ---- */
@@ -637,7 +709,6 @@ int sl_opencl_list_devices(void)
     return total;
 }
 
-static size_t sl_nonzero(size_t bytes) { return bytes > 0 ? bytes : 8; }
 
 static int alloc_buffers(clstate *s, const sl_model *m, char *err, size_t errlen)
 {
@@ -673,6 +744,13 @@ static int alloc_buffers(clstate *s, const sl_model *m, char *err, size_t errlen
     MK(s->nb_count, s->n * 4, "neighbour counts");
     MK(s->nb_sum, s->n * 4, "neighbour counts");
     MK(s->nb_sq, s->n * 4, "neighbour counts");
+    if (s->nb > 0) {
+        MK(s->bfirst, (s->nb + 1) * 4, "body table");
+        MK(s->slot, s->np * 4, "body slots");
+        for (int a = 0; a < 3; a++) MK(s->r0[a], s->np * rs, "body offsets");
+        MK(s->bstate, s->nb * SL_BODY_STATE * rs, "body state");
+        MK(s->bsums, s->nb * SL_BODY_SUMS * rs, "body sums");
+    }
 #undef MK
     unsigned char blob[sizeof(double) * 64];
     size_t psize = sl_params_fill(m, blob);
@@ -725,6 +803,8 @@ int sl_backend_opencl_create(const sl_model *m, int platform, int device, sl_bac
     s->ncells = (size_t)m->ncell[0] * m->ncell[1] * m->ncell[2];
     s->nchunks = (s->n + SL_CHUNK - 1) / SL_CHUNK;
     s->ncell_chunks = (s->ncells + SL_SCAN_CHUNK - 1) / SL_SCAN_CHUNK;
+    s->nb = (size_t)m->nbodies;
+    s->np = m->nbody_particles;
     cl_int e;
     int rc = pick_device(platform, device, &s->dev, b->device, sizeof(b->device), err, errlen);
     if (rc == 0) rc = check_device(s, m, err, errlen);

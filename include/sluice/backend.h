@@ -61,6 +61,15 @@ typedef struct sl_backend_ops {
                              char *err, size_t errlen);
     int  (*finish)(sl_backend *b, char *err, size_t errlen);     /* wait for queued work */
     void (*destroy)(sl_backend *b);
+    /* Rigid bodies (sluice/bodies.h, kernels/bodies.h), called only when model.nbodies > 0.
+     * bodies_upload: the body table once (first: nbodies + 1 offsets; r0: 3 per body particle,
+     * body frame, id order). body_place: the SL_BODY_STATE doubles per body in, the body
+     * particles placed. body_sums: SL_BODY_SUMS doubles per body out (fluid force and torque of
+     * the last forces stage, summed with the rotation of the last body_place). */
+    int  (*bodies_upload)(sl_backend *b, const uint32_t *first, const double *r0, char *err,
+                          size_t errlen);
+    int  (*body_place)(sl_backend *b, const double *state, char *err, size_t errlen);
+    int  (*body_sums)(sl_backend *b, double *sums, char *err, size_t errlen);
 } sl_backend_ops;
 
 struct sl_backend {

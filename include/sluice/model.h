@@ -12,6 +12,8 @@ typedef struct sl_model {
     int periodic[3];
     int ncell[3];
     size_t n;                 /* particles */
+    int nbodies;              /* rigid bodies (sluice/bodies.h) */
+    size_t body_id0, nbody_particles;  /* body particles: ids body_id0 .. body_id0 + count - 1 */
     double h, support, kernel_norm, eta2;
     double lo[3], len[3], cell_size[3];
     double rho0, c0, tait_b, mass, nu0, alpha, delta;

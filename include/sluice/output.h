@@ -48,6 +48,8 @@ typedef struct sl_checkpoint {
     char field_name[SL_CKPT_MAX_FIELDS][16];
     void *field[SL_CKPT_MAX_FIELDS];   /* n * real_size bytes each */
     uint32_t *id, *kind;
+    size_t nbody_values;               /* bodies x SL_BODY_PACKED (0: no bodies) */
+    double *bodies;                    /* sl_bodies_pack */
 } sl_checkpoint;
 
 int sl_checkpoint_write(const sl_output *o, const sl_checkpoint *c, char *err, size_t errlen);

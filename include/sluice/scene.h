@@ -8,6 +8,7 @@
 
 #define SL_MAX_PIECES 32
 #define SL_MAX_OVERRIDES 32
+#define SL_MAX_SOLIDS 64
 
 typedef enum {
     SL_PIECE_BOX = 0, SL_PIECE_FLUID_BLOCK = 1, SL_PIECE_CHANNEL = 2, SL_PIECE_PIPE = 3,
@@ -33,6 +34,30 @@ typedef struct sl_piece {
     double centre[3];   /* pipe: a point of its axis; the axis is along x, so centre[1], centre[2] [m] */
     double radius;      /* pipe: inner radius (diameter / 2) [m] */
 } sl_piece;
+
+/* A rigid solid (thesis 3.6, eqs 3.61-3.65; docs/bodies.md): made of body particles on the
+ * lattice, moved by the fluid force on them. */
+typedef enum {
+    SL_SHAPE_CIRCLE = 0, SL_SHAPE_SPHERE = 1, SL_SHAPE_ELLIPSE = 2, SL_SHAPE_ELLIPSOID = 3,
+    SL_SHAPE_CLUSTER = 4
+} sl_shape_kind;
+/* free: Newton-Euler; fixed: never moves (the force on it is still measured); prescribed:
+ * moves with its initial velocity and angular velocity for ever */
+typedef enum { SL_MOTION_FREE = 0, SL_MOTION_FIXED = 1, SL_MOTION_PRESCRIBED = 2 } sl_motion_kind;
+
+typedef struct sl_solid {
+    int line;                   /* line of the item in the scene file */
+    sl_shape_kind shape;        /* `shape` */
+    sl_motion_kind motion;      /* `motion` */
+    double centre[3];           /* `centre` [m] (cluster: where the points' centroid goes) */
+    double semi[3];             /* `diameter` / 2 on every axis, or `semi_axes` [m] */
+    double angle;               /* `angle` [rad]: about z in 2D, about `axis` in 3D */
+    double axis[3];             /* `axis` (3D, unit length after loading) */
+    double density;             /* `density` [kg/m^3] */
+    double velocity[3];         /* `velocity` [m/s] */
+    double omega[3];            /* `angular_velocity` [rad/s]: omega[2] in 2D */
+    char file[1024];            /* cluster: `file`, resolved against the scene's folder */
+} sl_solid;
 
 /* Herschel-Bulkley-Papanastasiou fluid (thesis 3.2, docs/physics.md):
  *   mu_eff = k gdot^(n-1) + tau_y (1 - exp(-m gdot)) / gdot, capped at mu_max,
@@ -79,6 +104,8 @@ typedef struct sl_scene {
     double t_end;               /* `run.end_time` [s] */
     double output_interval;     /* `run.output_interval` [s] */
     double rho_tol;             /* `run.density_tolerance` [-] */
+    double body_interval;       /* `run.body_interval` [s]: rows of RUN/bodies.csv (default
+                                 * run.output_interval) */
 
     sl_backend_kind backend;    /* `backend.type` */
     int platform, device;       /* `backend.platform`, `backend.device` (-1: first available) */
@@ -89,6 +116,9 @@ typedef struct sl_scene {
 
     int n_pieces;
     sl_piece pieces[SL_MAX_PIECES]; /* `geometry` list, in file order */
+
+    int n_solids;
+    sl_solid solids[SL_MAX_SOLIDS]; /* `solids` list, in file order */
 } sl_scene;
 
 /* Overrides "section.key=value" (e.g. "numerics.dp=0.01") are applied to the YAML tree before

@@ -6,6 +6,7 @@
 #define SLUICE_SIM_H
 #include <stddef.h>
 #include "sluice/backend.h"
+#include "sluice/bodies.h"
 #include "sluice/scene.h"
 
 typedef struct sl_sim {
@@ -18,6 +19,9 @@ typedef struct sl_sim {
     double dt_visc;           /* flow-independent ceiling C h^2 / nu */
     double max_rho_dev;       /* largest |rho/rho0 - 1| seen so far */
     sl_health health;         /* of the last step */
+    sl_bodies bodies;         /* rigid bodies (n = 0 without solids) */
+    sl_body *bodies_good;     /* their state after the last good step */
+    double *body_buf;         /* SL_BODY_STATE doubles per body: state out, sums in */
 } sl_sim;
 
 /* SL_STEP_BAD_DT: no usable time step, nothing was advanced (the state is the last good one) */

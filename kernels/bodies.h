@@ -1,0 +1,86 @@
+/* bodies.h: the particle side of rigid bodies (thesis 3.6, eqs 3.61-3.65), for every backend.
+ *  body_slots: where each body particle sits after the sort (slot[id - id0] = index).
+ *  body_sum:   one work-item per body adds the fluid force on its particles, m_k f_k (3.61-3.63,
+ *              f_k from fluid.h), and their torque (r_k - R0) x m_k f_k (3.64), in the order of
+ *              the particles' ids: a fixed order, no atomics, the same bytes on every backend.
+ *              The lever arm is the rotated body-frame offset, so a body across a periodic
+ *              boundary needs no unwrapping.
+ *  body_place: every body particle at R0 + Q r0 with velocity V + Omega x (Q r0) (3.65); its
+ *              position compensation is cleared (the body's centre is kept in double on the
+ *              host, src/bodies.c).
+ * The per-body state (SL_BODY_STATE reals: centre, velocity, angular velocity, rotation matrix
+ * row-major) is written by the host before body_place and body_sum. */
+#ifndef SL_BODIES_H
+#define SL_BODIES_H
+#include "integrate.h"
+
+#define SL_BODY_STATE 18
+#define SL_BODY_SUMS 6
+
+static INLINE void k_body_slots(uint i, uint id0, GLOBAL const sl_u32 *kind,
+                                GLOBAL const sl_u32 *id, GLOBAL sl_u32 *slot)
+{
+    if (kind[i] >= (sl_u32)SL_KIND_BODY) slot[id[i] - id0] = i;
+}
+
+static INLINE void k_body_sum(uint b, CONST sl_params *P, GLOBAL const sl_u32 *first,
+                              GLOBAL const sl_u32 *slot, GLOBAL const REAL *r0x,
+                              GLOBAL const REAL *r0y, GLOBAL const REAL *r0z,
+                              GLOBAL const REAL *state, GLOBAL const REAL *ax,
+                              GLOBAL const REAL *ay, GLOBAL const REAL *az, GLOBAL REAL *sums)
+{
+    const int three = CFG(dim) == 3;
+    const REAL m = P->mass;
+    GLOBAL const REAL *Q = state + SL_BODY_STATE * b + 9;
+    REAL fx = R(0.0), fy = R(0.0), fz = R(0.0), tx = R(0.0), ty = R(0.0), tz = R(0.0);
+    for (uint k = first[b]; k < first[b + 1]; k++) {
+        const uint i = slot[k];
+        const REAL gx = m * ax[i], gy = m * ay[i], gz = three ? m * az[i] : R(0.0);
+        const REAL bx = r0x[k], by = r0y[k], bz = three ? r0z[k] : R(0.0);
+        const REAL dx = Q[0] * bx + Q[1] * by + Q[2] * bz;
+        const REAL dy = Q[3] * bx + Q[4] * by + Q[5] * bz;
+        const REAL dz = Q[6] * bx + Q[7] * by + Q[8] * bz;
+        fx += gx;
+        fy += gy;
+        fz += gz;
+        tx += dy * gz - dz * gy;
+        ty += dz * gx - dx * gz;
+        tz += dx * gy - dy * gx;
+    }
+    GLOBAL REAL *s = sums + SL_BODY_SUMS * b;
+    s[0] = fx; s[1] = fy; s[2] = fz;
+    s[3] = tx; s[4] = ty; s[5] = tz;
+}
+
+static INLINE void k_body_place(uint k, CONST sl_params *P, GLOBAL const sl_u32 *slot,
+                                GLOBAL const sl_u32 *kind, GLOBAL const REAL *r0x,
+                                GLOBAL const REAL *r0y, GLOBAL const REAL *r0z,
+                                GLOBAL const REAL *state,
+                                GLOBAL REAL *x, GLOBAL REAL *y, GLOBAL REAL *z,
+                                GLOBAL REAL *vx, GLOBAL REAL *vy, GLOBAL REAL *vz,
+                                GLOBAL REAL *cx, GLOBAL REAL *cy, GLOBAL REAL *cz)
+{
+    const int three = CFG(dim) == 3;
+    const uint i = slot[k];
+    GLOBAL const REAL *s = state + SL_BODY_STATE * (kind[i] - (sl_u32)SL_KIND_BODY);
+    GLOBAL const REAL *Q = s + 9;
+    const REAL bx = r0x[k], by = r0y[k], bz = three ? r0z[k] : R(0.0);
+    const REAL dx = Q[0] * bx + Q[1] * by + Q[2] * bz;
+    const REAL dy = Q[3] * bx + Q[4] * by + Q[5] * bz;
+    const REAL dz = Q[6] * bx + Q[7] * by + Q[8] * bz;
+    const REAL px = s[0] + dx, py = s[1] + dy;
+    x[i] = CFG(periodic_x) ? sl_wrap(px, P->lo[0], P->len[0]) : px;
+    y[i] = CFG(periodic_y) ? sl_wrap(py, P->lo[1], P->len[1]) : py;
+    vx[i] = s[3] + (s[7] * dz - s[8] * dy);
+    vy[i] = s[4] + (s[8] * dx - s[6] * dz);
+    cx[i] = R(0.0);
+    cy[i] = R(0.0);
+    if (three) {
+        const REAL pz = s[2] + dz;
+        z[i] = CFG(periodic_z) ? sl_wrap(pz, P->lo[2], P->len[2]) : pz;
+        vz[i] = s[5] + (s[6] * dy - s[7] * dx);
+        cz[i] = R(0.0);
+    }
+}
+
+#endif

@@ -1,0 +1,369 @@
+/* test_bodies.c: rigid bodies (sluice/bodies.h, src/solids.c, kernels/bodies.h).
+ * Scene keys and refusals; the discretised body (particles, mass, centre, inertia, ids); the
+ * Newton-Euler integrators against closed forms; and the coupling: momentum exchanged with the
+ * fluid is conserved, and a neutrally buoyant body in still water stays where it is. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "test_util.h"
+#include "sluice/sim.h"
+#include "params.h"
+#include "setup.h"
+#include <unistd.h>
+
+static const char *TANK =
+    "dimensions: 2\n"
+    "domain: {min: [-0.1, -0.1], max: [1.1, 0.8]}\n"
+    "fluid: {density: 1000.0, viscosity: 1.0e-6, sound_speed: 25.0}\n"
+    "forces: {gravity: [0.0, -9.81]}\n"
+    "numerics: {dp: 0.02, h_over_dp: 1.3, alpha: 0.05, density_diffusion: 0.1, cfl: 0.2}\n"
+    "run: {end_time: 1.0, output_interval: 0.25, density_tolerance: 0.1}\n"
+    "geometry:\n"
+    "  - box: {min: [0.0, 0.0], max: [1.0, 0.6], layers: 3, open_top: true}\n"
+    "  - fluid_block: {min: [0.0, 0.0], max: [1.0, 0.5]}\n";
+
+/* the tank with the given solids: lines of a YAML list under `solids:` */
+static int load_tank(const char *solids, sl_scene *sc, char *err, size_t errlen)
+{
+    char text[4096];
+    snprintf(text, sizeof text, "%ssolids:\n%s", TANK, solids);
+    return sl_scene_load_text("tank.yaml", text, strlen(text), NULL, 0, sc, err, errlen);
+}
+
+static void expect_refused(const char *solids, const char *needle)
+{
+    sl_scene sc;
+    char err[1024];
+    assert_int_not_equal(load_tank(solids, &sc, err, sizeof err), 0);
+    if (!strstr(err, needle)) fail_msg("expected '%s' in: %s", needle, err);
+}
+
+static void test_scene_refusals(void **state)
+{
+    expect_refused("  - {shape: sphere, centre: [0.5, 0.3], diameter: 0.1, density: 1000}\n",
+                   "solids[0].shape: sphere is a 3D shape");
+    expect_refused("  - {shape: circle, centre: [0.5, 0.3], density: 1000}\n",
+                   "solids[0].diameter: missing");
+    expect_refused("  - {shape: circle, centre: [0.5, 0.3], diameter: 0.1, density: 1000, colour: 1}\n",
+                   "colour");
+    expect_refused("  - {shape: circle, centre: [0.5, 0.3], diameter: 0.01, density: 1000}\n",
+                   "at least 2 numerics.dp");
+    expect_refused("  - {shape: circle, centre: [0.5, 0.3], diameter: 0.1, density: -1}\n",
+                   "solids[0].density: must be > 0");
+    expect_refused("  - {shape: circle, centre: [0.5, 0.3], diameter: 0.1, density: 1000, "
+                   "motion: fixed, velocity: [1, 0]}\n", "a fixed solid takes no velocity");
+    expect_refused("  - {shape: ellipse, centre: [0.5, 0.3], diameter: 0.1, density: 1000}\n",
+                   "solids[0].diameter: is not a key of a ellipse");
+    expect_refused("  - {shape: circle, centre: [2.5, 0.3], diameter: 0.1, density: 1000}\n",
+                   "solids[0].centre: outside the domain");
+    expect_refused("  - {shape: circle, centre: [0.5, 0.3], diameter: 0.1, density: 1000, "
+                   "motion: floating}\n", "must be one of: free, fixed, prescribed");
+}
+
+static int build(const char *solids, sl_model *m, sl_particles *pt, sl_bodies *B, char *err,
+                 size_t errlen)
+{
+    sl_scene sc;
+    if (load_tank(solids, &sc, err, errlen) != 0) return -1;
+    if (sl_setup_build(&sc, m, pt, err, errlen) != 0) return -1;
+    int rc = sl_solids_build(&sc, m, pt, B, err, errlen);
+    if (rc != 0) sl_particles_free(pt);
+    return rc;
+}
+
+static void test_build_refusals(void **state)
+{
+    sl_model m;
+    sl_particles pt;
+    sl_bodies B;
+    char err[1024];
+    /* crossing the tank's floor */
+    assert_int_not_equal(build("  - {shape: circle, centre: [0.5, 0.01], diameter: 0.1, density: 1000}\n",
+                               &m, &pt, &B, err, sizeof err), 0);
+    assert_non_null(strstr(err, "solids[0]: overlaps a wall"));
+    /* two solids on one another */
+    assert_int_not_equal(build("  - {shape: circle, centre: [0.5, 0.3], diameter: 0.1, density: 1000}\n"
+                               "  - {shape: circle, centre: [0.52, 0.3], diameter: 0.1, density: 1000}\n",
+                               &m, &pt, &B, err, sizeof err), 0);
+    assert_non_null(strstr(err, "solids[1]: overlaps another solid"));
+    /* half in the water, half in the air */
+    assert_int_not_equal(build("  - {shape: circle, centre: [0.5, 0.5], diameter: 0.1, density: 1000}\n",
+                               &m, &pt, &B, err, sizeof err), 0);
+    assert_non_null(strstr(err, "of its volume lies in the fluid"));
+    /* a cluster whose file is missing, and one whose file is malformed */
+    assert_int_not_equal(build("  - {shape: cluster, file: /nonexistent/pts.csv, centre: [0.5, 0.3], density: 1000}\n",
+                               &m, &pt, &B, err, sizeof err), 0);
+    assert_non_null(strstr(err, "cannot open"));
+    FILE *f = fopen("bad_cluster.csv", "w");
+    fputs("# x, y\n0, 0\n0.02, 0, 7\n", f);
+    fclose(f);
+    char line[256];
+    snprintf(line, sizeof line, "  - {shape: cluster, file: %s/bad_cluster.csv, centre: [0.5, 0.7], density: 1000}\n",
+             getcwd((char[512]){0}, 512));
+    assert_int_not_equal(build(line, &m, &pt, &B, err, sizeof err), 0);
+    assert_non_null(strstr(err, "bad_cluster.csv:3: 2 finite coordinates expected"));
+    remove("bad_cluster.csv");
+}
+
+/* A circle in the water is the fluid lattice points inside it; mass, centre and inertia are
+ * those of the particles; body particles come last with contiguous ids and kind 2 + body. */
+static void test_discretised_body(void **state)
+{
+    sl_model m;
+    sl_particles pt;
+    sl_bodies B;
+    char err[1024];
+    if (build("  - {shape: circle, centre: [0.5, 0.25], diameter: 0.1, density: 1200}\n"
+              "  - {shape: ellipse, centre: [0.5, 0.7], semi_axes: [0.08, 0.04], angle: 0.5, density: 800}\n",
+              &m, &pt, &B, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    assert_int_equal(B.n, 2);
+    assert_int_equal(m.nbodies, 2);
+    assert_int_equal(m.n, pt.n);
+    assert_int_equal(B.id0 + B.np, pt.n);
+    const double dp = 0.02, cell = dp * dp;
+    for (size_t i = 0; i < pt.n; i++) {
+        assert_int_equal(pt.id[i], i);
+        int body = i >= B.id0 ? (i - B.id0 >= B.first[1]) : -1;
+        if (body >= 0) assert_int_equal(pt.kind[i], SL_KIND_BODY + body);
+        else assert_true(pt.kind[i] == SL_KIND_FLUID || pt.kind[i] == SL_KIND_BOUNDARY);
+    }
+    /* the circle: the water's lattice points (0.01 + 0.02 k) within 0.05 of (0.5, 0.25) */
+    size_t expect = 0;
+    for (int i = 0; i < 50; i++)
+        for (int j = 0; j < 25; j++) {
+            double x = 0.01 + 0.02 * i - 0.5, y = 0.01 + 0.02 * j - 0.25;
+            expect += x * x + y * y <= 0.05 * 0.05 * (1.0 + 1e-9);   /* 6 lie on the circle */
+        }
+    const sl_body *c = &B.b[0], *e = &B.b[1];
+    assert_int_equal(B.first[1] - B.first[0], expect);
+    assert_true(fabs(c->mass - 1200 * expect * cell) < 1e-12);
+    assert_true(fabs(c->x[0] - 0.5) < 1e-12 && fabs(c->x[1] - 0.25) < 1e-12);
+    /* the discrete area is the disc's to the lattice's resolution (~dp/d) */
+    assert_true(fabs(c->volume / c->volume_shape - 1.0) < 0.2);
+    /* inertia about z: that of a disc of the particles' area, M A / (2 pi), to the lattice's
+     * resolution (5 particles across here) */
+    double izz = c->mass * c->volume / (2.0 * M_PI);
+    printf("# circle inertia %.5g vs disc of the same area %.5g\n", c->inertia[8], izz);
+    assert_true(fabs(c->inertia[8] / izz - 1.0) < 0.1);
+    /* the ellipse stands in air, so it is its own lattice, turned by 0.5 rad about its centre */
+    assert_true(fabs(e->x[0] - 0.5) < 1e-12 && fabs(e->x[1] - 0.7) < 1e-12);
+    assert_true(fabs(e->q[0] - cos(0.25)) < 1e-12 && fabs(e->q[3] - sin(0.25)) < 1e-12);
+    assert_true(fabs(e->volume / e->volume_shape - 1.0) < 0.2);
+    printf("# circle: %zu particles, area %.4g vs %.4g; ellipse: %u particles\n", expect,
+           c->volume, c->volume_shape, B.first[2] - B.first[1]);
+    sl_particles_free(&pt);
+    sl_bodies_free(&B);
+}
+
+/* one free body with the given inertia (body frame, diagonal) */
+static void one_body(sl_bodies *B, double mass, const double I[3])
+{
+    memset(B, 0, sizeof *B);
+    B->n = 1;
+    B->dim = 3;
+    B->b = calloc(1, sizeof(sl_body));
+    B->first = calloc(2, sizeof(uint32_t));
+    sl_body *b = &B->b[0];
+    b->mass = mass;
+    b->volume = 1.0;
+    b->q[0] = 1.0;
+    for (int a = 0; a < 3; a++) {
+        b->inertia[4 * a] = I[a];
+        b->inv_inertia[4 * a] = 1.0 / I[a];
+    }
+}
+
+/* constant force and torque about a principal axis: both schemes are exact for x(t), v(t) */
+static void test_constant_force_exact(void **state)
+{
+    for (int scheme = 0; scheme < 2; scheme++) {
+        sl_bodies B;
+        one_body(&B, 2.0, (double[3]){1.0, 1.0, 0.5});
+        double sums[SL_BODY_SUMS] = {4.0, -2.0, 1.0, 0.0, 0.0, 0.3};
+        const double dt = 1e-3;
+        const int n = 1000;
+        for (int k = 0; k < n; k++) {
+            sl_bodies_set_forces(&B, sums);
+            if (scheme == 0) {
+                sl_bodies_predict(&B, dt);
+                sl_bodies_set_forces(&B, sums);
+                sl_bodies_correct(&B, dt);
+            } else {
+                sl_bodies_verlet(&B, dt, k == 0);
+            }
+        }
+        const sl_body *b = &B.b[0];
+        double t = n * dt, a[3] = {2.0, -1.0, 0.5};
+        for (int d = 0; d < 3; d++) {
+            assert_true(fabs(b->v[d] - a[d] * t) < 1e-12);
+            assert_true(fabs(b->x[d] - 0.5 * a[d] * t * t) < 1e-9);
+        }
+        /* omega_z = T t / I; the angle turned 0.5 alpha t^2 (error of the quaternion steps) */
+        double wz = 0.3 * t / 0.5, angle = 2.0 * atan2(b->q[3], b->q[0]);
+        assert_true(fabs(b->w[2] - wz) < 1e-12);
+        assert_true(fabs(angle - 0.5 * 0.6 * t * t) < 1e-5);
+        sl_bodies_free(&B);
+    }
+}
+
+/* spin about the intermediate axis of an asymmetric body, slightly perturbed, for 10 s;
+ * returns |E/E0 - 1| and the smallest body-frame omega_y seen (a tumble flips its sign) */
+static double free_rotation(int scheme, double dt, double *wy_min)
+{
+    sl_bodies B;
+    double I[3] = {1.0, 2.0, 3.0};
+    one_body(&B, 1.0, I);
+    sl_body *b = &B.b[0];
+    double w0[3] = {0.01, 2.0, 0.01};
+    for (int a = 0; a < 3; a++) b->L[a] = I[a] * w0[a];
+    double e0 = 0.0;
+    for (int a = 0; a < 3; a++) e0 += 0.5 * I[a] * w0[a] * w0[a];
+    double L0[3] = {b->L[0], b->L[1], b->L[2]};
+    double zero[SL_BODY_SUMS] = {0};
+    memcpy(b->w, w0, sizeof w0);
+    memcpy(b->L_n, b->L, sizeof b->L);
+    *wy_min = 10.0;
+    long n = lround(10.0 / dt);
+    for (long k = 0; k < n; k++) {
+        sl_bodies_set_forces(&B, zero);
+        if (scheme == 0) {
+            sl_bodies_predict(&B, dt);
+            sl_bodies_set_forces(&B, zero);
+            sl_bodies_correct(&B, dt);
+        } else {
+            sl_bodies_verlet(&B, dt, k == 0);
+        }
+        double R[9];
+        sl_quat_matrix(b->q, R);
+        double wy = R[1] * b->w[0] + R[4] * b->w[1] + R[7] * b->w[2];
+        if (wy < *wy_min) *wy_min = wy;
+    }
+    for (int a = 0; a < 3; a++) assert_true(fabs(b->L[a] - L0[a]) < 1e-12);
+    double e = 0.5 * (b->L[0] * b->w[0] + b->L[1] * b->w[1] + b->L[2] * b->w[2]);
+    sl_bodies_free(&B);
+    return fabs(e / e0 - 1.0);
+}
+
+/* torque-free: angular momentum is conserved exactly (the L update), the energy error shrinks
+ * at second order with dt, and the intermediate-axis spin is unstable (the body tumbles) */
+static void test_free_rotation(void **state)
+{
+    for (int scheme = 0; scheme < 2; scheme++) {
+        double wy1, wy2;
+        double e1 = free_rotation(scheme, 2e-3, &wy1), e2 = free_rotation(scheme, 1e-3, &wy2);
+        printf("# free rotation (%s), 10 s: |dE/E| = %.3e at dt 2e-3, %.3e at 1e-3 (order %.2f); "
+               "body-frame omega_y reaches %.3g\n", scheme ? "Verlet" : "symplectic", e1, e2,
+               log2(e1 / e2), wy2);
+        assert_true(e2 < 1e-3);
+        assert_true(log2(e1 / e2) > 1.7);
+        assert_true(wy2 < 0.0);
+    }
+}
+
+/* fully periodic still fluid, no gravity, a circle launched at 0.2 m/s: the body loses
+ * momentum to the fluid and the sum is conserved (m_k f_ka = -m_a f_ak, pair by pair). The
+ * kernel correction of the laminar term is off: it scales only the fluid side (fluid.h). */
+static const char *BOX =
+    "dimensions: 2\n"
+    "domain: {min: [0.0, 0.0], max: [0.4, 0.4], periodic: [true, true]}\n"
+    "fluid: {density: 1000.0, viscosity: 1.0e-4, sound_speed: 10.0}\n"
+    "numerics: {dp: 0.01, h_over_dp: 1.3, viscosity: laminar, density_diffusion: 0.1, cfl: 0.2,"
+    " precision: float64, kernel_correction: false}\n"
+    "run: {end_time: 1.0, density_tolerance: 0.1}\n"
+    "geometry:\n"
+    "  - fluid_block: {min: [0.0, 0.0], max: [0.4, 0.4]}\n"
+    "solids:\n"
+    "  - {shape: circle, centre: [0.2, 0.2], diameter: 0.08, density: 1500, velocity: [0.2, 0.1],"
+    " angular_velocity: 3.0}\n";
+
+static void total_momentum(sl_sim *s, double P[2])
+{
+    char err[512];
+    assert_int_equal(sl_sim_download(s, err, sizeof err), 0);
+    P[0] = P[1] = 0.0;
+    for (size_t i = 0; i < s->host.n; i++)
+        if (s->host.kind[i] == SL_KIND_FLUID) {
+            P[0] += s->model.mass * s->host.vx[i];
+            P[1] += s->model.mass * s->host.vy[i];
+        }
+    P[0] += s->bodies.b[0].mass * s->bodies.b[0].v[0];
+    P[1] += s->bodies.b[0].mass * s->bodies.b[0].v[1];
+}
+
+static void test_momentum_exchange(void **state)
+{
+    sl_scene sc;
+    sl_sim s;
+    char err[2048];
+    if (sl_scene_load_text("box.yaml", BOX, strlen(BOX), NULL, 0, &sc, err, sizeof err) != 0) fail_msg("%s", err);
+    sl_backend_request req = {SL_BACKEND_C, -1, -1};
+    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    double P0[2], P1[2];
+    total_momentum(&s, P0);
+    double pb0 = s.bodies.b[0].mass * s.bodies.b[0].v[0];
+    for (int k = 0; k < 400; k++)
+        if (sl_sim_step(&s, 0.0, err, sizeof err) != SL_STEP_OK) fail_msg("step %d: %s", k, err);
+    total_momentum(&s, P1);
+    double pb1 = s.bodies.b[0].mass * s.bodies.b[0].v[0];
+    printf("# periodic box, %ld steps to t = %.3g s: body x-momentum %.4g -> %.4g, total "
+           "(%.6g, %.6g) -> (%.6g, %.6g) kg m/s per m\n", s.step, s.t, pb0, pb1, P0[0], P0[1],
+           P1[0], P1[1]);
+    /* the body has given a good part of its momentum away ... */
+    assert_true(pb1 < 0.95 * pb0);
+    /* ... and none was lost: to the float64 rounding of the sums */
+    assert_true(fabs(P1[0] - P0[0]) < 1e-9 * fabs(pb0) && fabs(P1[1] - P0[1]) < 1e-9 * fabs(pb0));
+    sl_sim_destroy(&s);
+}
+
+/* A neutrally buoyant circle in the still tank: the fluid's force balances its weight on
+ * average, and it stays within a small fraction of its diameter of where it started (the
+ * tank's own start-up waves and DBC currents of ~1e-2 m/s move it a little). */
+static void test_neutral_buoyancy(void **state)
+{
+    sl_scene sc;
+    sl_sim s;
+    char err[2048];
+    if (load_tank("  - {shape: circle, centre: [0.5, 0.25], diameter: 0.1, density: 1000}\n", &sc,
+                  err, sizeof err) != 0)
+        fail_msg("%s", err);
+    sl_backend_request req = {SL_BACKEND_C, -1, -1};
+    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    const sl_body *b = &s.bodies.b[0];
+    double weight = b->mass * 9.81, fsum = 0.0, vmax = 0.0;
+    long n = 0;
+    while (s.t < 1.0) {
+        if (sl_sim_step(&s, 0.0, err, sizeof err) != SL_STEP_OK) fail_msg("%s", err);
+        fsum += b->f_fluid[1];
+        n++;
+        double v = hypot(b->v[0], b->v[1]);
+        vmax = v > vmax ? v : vmax;
+    }
+    double drift = hypot(b->x[0] - 0.5, b->x[1] - 0.25);
+    printf("# neutral circle, %ld steps to t = %.3g s: mean fluid force / weight = %.5f, "
+           "moved %.3g m (%.3g d), max |V| %.3g m/s\n", n, s.t, fsum / n / weight, drift,
+           drift / 0.1, vmax);
+    assert_true(fabs(fsum / n / weight - 1.0) < 5e-3);
+    assert_true(drift < 0.1 * 0.1);
+    assert_true(vmax < 0.05);
+    sl_sim_destroy(&s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_scene_refusals),
+        cmocka_unit_test(test_build_refusals),
+        cmocka_unit_test(test_discretised_body),
+        cmocka_unit_test(test_constant_force_exact),
+        cmocka_unit_test(test_free_rotation),
+        cmocka_unit_test(test_momentum_exchange),
+        cmocka_unit_test(test_neutral_buoyancy),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
