@@ -271,7 +271,7 @@ static const real_field REAL_FIELDS[] = {
     { "p", offsetof(sl_particles, p), "Pa", 0 },
 };
 #define N_REAL_FIELDS (sizeof REAL_FIELDS / sizeof REAL_FIELDS[0])
-#define KIND_MEANING "0 fluid, 1 fixed boundary"
+#define KIND_MEANING "0 fluid, 1 fixed boundary, 2 + b a particle of rigid body b"
 
 static double **field_slot(sl_particles *pt, const real_field *f) { return (double **)((char *)pt + f->off); }
 

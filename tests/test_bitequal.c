@@ -3,7 +3,8 @@
  * Every stage kernel on random valid input, in several model flavours (2D/3D, both kernels,
  * both viscosities, periodic axes, float32/float64, HBP rheology, mDBC walls); then 200 steps
  * of shipped scenes (a fixed set; every scene in cases/ for CUDA, or with
- * SLUICE_BITEQUAL_ALL_SCENES=1); then two runs on the same backend.
+ * SLUICE_BITEQUAL_ALL_SCENES=1); rigid bodies on random input and in a flowing scene; then
+ * two runs on the same backend.
  * Without a device for the chosen backend: OpenCL skips each test with the reason, CUDA exits
  * 77 (ctest: skipped) after printing why. */
 #include <stdarg.h>
@@ -203,6 +204,74 @@ static void test_2d_hbp_mdbc_f64(void **s) { check_flavour_with("2D cubic HBP mD
 static void test_3d_hbp_mdbc_f32(void **s) { check_flavour_with("3D Wendland HBP mDBC periodic-x float32", 3, (int[3]){1, 0, 0}, 0, 1, 0, MOD_HBP | MOD_MDBC); }
 static void test_3d_mdbc_artificial_f64(void **s) { check_flavour_with("3D Wendland artificial mDBC float64", 3, (int[3]){0, 0, 0}, 0, 0, 1, MOD_MDBC); }
 
+/* Rigid bodies on random input: 3 bodies own the particles of the 150 highest ids (kinds set
+ * before upload), random body-frame offsets and states; body_place, the forces on body
+ * particles and body_sums must give the same bytes on both backends. */
+static void check_bodies(const char *name, int dim, const int periodic[3], int visc, int float64,
+                         int modules)
+{
+    if (!have_cl) skip();
+    double dp = dim == 2 ? 1.0 / 40 : 1.0 / 12;
+    size_t n = dim == 2 ? 1500 : 1800, np = 150;
+    const int nb = 3;
+    sl_model m = tu_model(dim, periodic, 1.0, dp, n, 0, visc, float64);
+    add_modules(&m, modules);
+    m.nbodies = nb;
+    m.nbody_particles = np;
+    m.body_id0 = n - np;
+    sl_particles pt;
+    tu_random_particles(&m, &pt, 91 + (uint64_t)dim);
+    for (size_t i = 0; i < n; i++)
+        if (pt.id[i] >= n - np) pt.kind[i] = SL_KIND_BODY + (int)((pt.id[i] - (n - np)) * nb / np);
+    pair p;
+    char err[2048];
+    p.m = m;
+    sl_backend_request req = {candidate, -1, -1};
+    assert_int_equal(sl_backend_c_create(&m, &p.b[0], err, sizeof(err)), 0);
+    if (sl_backend_create(&req, &m, &p.b[1], err, sizeof(err)) != 0) fail_msg("%s", err);
+    for (int k = 0; k < 2; k++) assert_int_equal(p.b[k]->ops->upload(p.b[k], &pt, err, sizeof(err)), 0);
+    sl_particles_free(&pt);
+    if (modules & MOD_MDBC) {
+        const sl_field g[3] = {SL_F_GOX, SL_F_GOY, SL_F_GOZ};
+        for (int a = 0; a < dim; a++) fill_random_field(&p, g[a], 6 * dp, 0.0, 77 + (uint64_t)a);
+    }
+    uint32_t first[4] = {0, 50, 100, 150};
+    double r0[3 * 150], state[3 * SL_BODY_STATE], sums[2][3 * SL_BODY_SUMS];
+    uint64_t s = 5;
+    for (size_t k = 0; k < 3 * np; k++) r0[k] = dim == 2 && k % 3 == 2 ? 0.0 : 0.1 * (tu_rand(&s) - 0.5);
+    for (int b = 0; b < nb; b++) {
+        double *st = state + SL_BODY_STATE * b, q[4], len = 0;
+        for (int a = 0; a < 3; a++) {
+            st[a] = a < dim ? m.lo[a] + m.len[a] * (0.1 + 0.8 * tu_rand(&s)) : 0.0;
+            st[3 + a] = a < dim ? tu_rand(&s) - 0.5 : 0.0;
+            st[6 + a] = dim == 3 || a == 2 ? 4.0 * (tu_rand(&s) - 0.5) : 0.0;
+        }
+        for (int a = 0; a < 4; a++) q[a] = dim == 3 || a == 0 || a == 3 ? tu_rand(&s) - 0.5 : 0.0;
+        for (int a = 0; a < 4; a++) len += q[a] * q[a];
+        for (int a = 0; a < 4; a++) q[a] /= sqrt(len);
+        sl_quat_matrix(q, st + 9);
+    }
+    BOTH(bodies_upload(b_, first, r0, err, sizeof(err)));
+    BOTH(body_place(b_, state, err, sizeof(err)));
+    assert_same_bytes(&p, "body_place");
+    rates_both(&p, modules);
+    assert_same_bytes(&p, "forces with body particles");
+    for (int k = 0; k < 2; k++)
+        assert_int_equal(p.b[k]->ops->body_sums(p.b[k], sums[k], err, sizeof(err)), 0);
+    assert_memory_equal(sums[0], sums[1], sizeof(sums[0]));
+    BOTH(sym_predict(b_, 1e-3, err, sizeof(err)));
+    BOTH(body_place(b_, state, err, sizeof(err)));
+    assert_same_bytes(&p, "sym_predict and body_place");
+    printf("# %s: body_place, forces, body_sums byte-identical on C and %s (%d bodies, %zu of "
+           "%zu particles; F0 = %.6g N)\n", name, cand_name, nb, np, n, sums[0][0]);
+    free_pair(&p);
+}
+
+static void test_bodies_2d_artificial_f32(void **s) { check_bodies("bodies 2D artificial periodic-x float32", 2, (int[3]){1, 0, 0}, 0, 0, MOD_NONE); }
+static void test_bodies_2d_hbp_mdbc_f64(void **s) { check_bodies("bodies 2D HBP mDBC float64", 2, (int[3]){0, 0, 0}, 1, 1, MOD_HBP | MOD_MDBC); }
+static void test_bodies_3d_laminar_f32(void **s) { check_bodies("bodies 3D laminar periodic-xz float32", 3, (int[3]){1, 0, 1}, 1, 0, MOD_NONE); }
+static void test_bodies_3d_mdbc_f64(void **s) { check_bodies("bodies 3D artificial mDBC float64", 3, (int[3]){0, 0, 0}, 0, 1, MOD_MDBC); }
+
 /* ---- whole runs ---- */
 
 static void run_steps(const char *scene, int kind, long steps, sl_sim *s)
@@ -310,7 +379,7 @@ static int pick_candidate(int argc, char **argv)
 #define SL_MAX_TESTS 96
 static const char *const ci_scenes[] = {"dam_break_2d.yaml", "poiseuille_2d.yaml",
     "hydrostatic_2d.yaml", "dam_break_3d.yaml", "channel_hb_2d.yaml", "pipe_newtonian_3d.yaml",
-    "pipe_cmc_3d.yaml", "bench_dam_break_2d.yaml"};
+    "pipe_cmc_3d.yaml", "bench_dam_break_2d.yaml", "bodies_channel_2d.yaml"};
 
 int main(int argc, char **argv)
 {
@@ -328,8 +397,12 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_2d_hbp_mdbc_f64),
         cmocka_unit_test(test_3d_hbp_mdbc_f32),
         cmocka_unit_test(test_3d_mdbc_artificial_f64),
+        cmocka_unit_test(test_bodies_2d_artificial_f32),
+        cmocka_unit_test(test_bodies_2d_hbp_mdbc_f64),
+        cmocka_unit_test(test_bodies_3d_laminar_f32),
+        cmocka_unit_test(test_bodies_3d_mdbc_f64),
     };
-    int nt = 11;
+    int nt = 15;
     char *scenes[64];
     const char *all = getenv("SLUICE_BITEQUAL_ALL_SCENES");
     int nscenes;
