@@ -17,6 +17,15 @@
 #define SL_BODY_STATE 18
 #define SL_BODY_SUMS 6
 
+/* the lever arm Q r0 of body particle k (Q: the rotation matrix, row-major) */
+static INLINE void sl_body_arm(GLOBAL const REAL *Q, REAL bx, REAL by, REAL bz, REAL *dx,
+                               REAL *dy, REAL *dz)
+{
+    *dx = Q[0] * bx + Q[1] * by + Q[2] * bz;
+    *dy = Q[3] * bx + Q[4] * by + Q[5] * bz;
+    *dz = Q[6] * bx + Q[7] * by + Q[8] * bz;
+}
+
 static INLINE void k_body_slots(uint i, uint id0, GLOBAL const sl_u32 *kind,
                                 GLOBAL const sl_u32 *id, GLOBAL sl_u32 *slot)
 {
@@ -37,9 +46,8 @@ static INLINE void k_body_sum(uint b, CONST sl_params *P, GLOBAL const sl_u32 *f
         const uint i = slot[k];
         const REAL gx = m * ax[i], gy = m * ay[i], gz = three ? m * az[i] : R(0.0);
         const REAL bx = r0x[k], by = r0y[k], bz = three ? r0z[k] : R(0.0);
-        const REAL dx = Q[0] * bx + Q[1] * by + Q[2] * bz;
-        const REAL dy = Q[3] * bx + Q[4] * by + Q[5] * bz;
-        const REAL dz = Q[6] * bx + Q[7] * by + Q[8] * bz;
+        REAL dx, dy, dz;
+        sl_body_arm(Q, bx, by, bz, &dx, &dy, &dz);
         fx += gx;
         fy += gy;
         fz += gz;
@@ -65,9 +73,8 @@ static INLINE void k_body_place(uint k, CONST sl_params *P, GLOBAL const sl_u32 
     GLOBAL const REAL *s = state + SL_BODY_STATE * (kind[i] - (sl_u32)SL_KIND_BODY);
     GLOBAL const REAL *Q = s + 9;
     const REAL bx = r0x[k], by = r0y[k], bz = three ? r0z[k] : R(0.0);
-    const REAL dx = Q[0] * bx + Q[1] * by + Q[2] * bz;
-    const REAL dy = Q[3] * bx + Q[4] * by + Q[5] * bz;
-    const REAL dz = Q[6] * bx + Q[7] * by + Q[8] * bz;
+    REAL dx, dy, dz;
+    sl_body_arm(Q, bx, by, bz, &dx, &dy, &dz);
     const REAL px = s[0] + dx, py = s[1] + dy;
     x[i] = CFG(periodic_x) ? sl_wrap(px, P->lo[0], P->len[0]) : px;
     y[i] = CFG(periodic_y) ? sl_wrap(py, P->lo[1], P->len[1]) : py;

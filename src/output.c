@@ -770,6 +770,18 @@ static int ckpt_read_scalars(hid_t f, sl_checkpoint *k, char *names, size_t nlen
     return 0;
 }
 
+/* the length of a one-dimensional dataset */
+static int dataset_length(hid_t f, const char *name, hsize_t *len, h5ctx *c)
+{
+    hid_t d = chk(H5Dopen2(f, name, H5P_DEFAULT), c);
+    hid_t sp = d < 0 ? -1 : chk(H5Dget_space(d), c);
+    *len = 0;
+    if (sp >= 0) H5Sget_simple_extent_dims(sp, len, NULL);
+    if (sp >= 0) H5Sclose(sp);
+    if (d >= 0) H5Dclose(d);
+    return d < 0 || sp < 0 ? -1 : 0;
+}
+
 static int ckpt_read_fields(hid_t f, sl_checkpoint *k, char *names, h5ctx *c)
 {
     for (char *tok = strtok(names, ","); tok; tok = strtok(NULL, ",")) {
@@ -790,13 +802,9 @@ static int ckpt_read_fields(hid_t f, sl_checkpoint *k, char *names, h5ctx *c)
     if (read_dataset(f, "id", H5T_NATIVE_UINT32, k->id, k->n, c) != 0) return -1;
     if (read_dataset(f, "kind", H5T_NATIVE_UINT32, k->kind, k->n, c) != 0) return -1;
     if (H5Lexists(f, "bodies", H5P_DEFAULT) <= 0) return 0;
-    hid_t d = chk(H5Dopen2(f, "bodies", H5P_DEFAULT), c);
-    hid_t sp = d < 0 ? -1 : chk(H5Dget_space(d), c);
     hsize_t nb = 0;
-    if (sp >= 0) H5Sget_simple_extent_dims(sp, &nb, NULL);
-    if (sp >= 0) H5Sclose(sp);
-    if (d >= 0) H5Dclose(d);
-    if (d < 0 || nb == 0 || nb > k->n * 64) return h5_fail(c, "cannot read", "dataset", "bodies");
+    if (dataset_length(f, "bodies", &nb, c) != 0 || nb == 0 || nb > k->n * 64)
+        return h5_fail(c, "cannot read", "dataset", "bodies");
     k->nbody_values = (size_t)nb;
     k->bodies = malloc(k->nbody_values * sizeof(double));
     if (!k->bodies) return fail(c->err, c->errlen, "%s: out of memory", c->path);
@@ -805,13 +813,9 @@ static int ckpt_read_fields(hid_t f, sl_checkpoint *k, char *names, h5ctx *c)
 
 static int ckpt_read_series(hid_t f, sl_output *o, h5ctx *c)
 {
-    hid_t d = chk(H5Dopen2(f, "series_time", H5P_DEFAULT), c);
-    hid_t sp = d < 0 ? -1 : chk(H5Dget_space(d), c);
     hsize_t ns = 0;
-    if (sp >= 0) H5Sget_simple_extent_dims(sp, &ns, NULL);
-    if (sp >= 0) H5Sclose(sp);
-    if (d >= 0) H5Dclose(d);
-    if (d < 0 || ns > SL_OUTPUT_MAX_SNAPS) return h5_fail(c, "cannot read", "dataset", "series_time");
+    if (dataset_length(f, "series_time", &ns, c) != 0 || ns > SL_OUTPUT_MAX_SNAPS)
+        return h5_fail(c, "cannot read", "dataset", "series_time");
     size_t n = (size_t)ns;
     o->snap_time = malloc((n ? n : 1) * sizeof(double));
     o->snap_file = malloc((n ? n : 1) * sizeof(*o->snap_file));
