@@ -4,6 +4,7 @@
  * removed and the earlier file (if any) is left as it was. HDF5's own error printing is
  * silenced: failures are reported as "<path>: <what>: <reason>" in err. */
 #include "sluice/output.h"
+#include "sluice/contacts.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -686,6 +687,20 @@ static int ckpt_write_series(hid_t f, const sl_output *o, h5ctx *c)
     return rc == 0 ? 0 : (c->err[0] ? -1 : fail(c->err, c->errlen, "%s: cannot write the series", c->path));
 }
 
+/* "contacts": the number of contacts, then SL_CONTACT_PACKED values each */
+static int write_contacts(hid_t f, const sl_checkpoint *k, h5ctx *c)
+{
+    double *v = malloc((k->ncontact_values + 1) * sizeof(double));
+    if (!v) return fail(c->err, c->errlen, "%s: out of memory", c->path);
+    v[0] = (double)(k->ncontact_values / SL_CONTACT_PACKED);
+    if (k->ncontact_values) memcpy(v + 1, k->contacts, k->ncontact_values * sizeof(double));
+    int rc = write_dataset(f, "contacts", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v,
+                           k->ncontact_values + 1, "meaning",
+                           "DEM contacts: count, then (i, j, tangential spring xyz) each", c);
+    free(v);
+    return rc;
+}
+
 static int ckpt_write_contents(hid_t f, const sl_output *o, const sl_checkpoint *k, h5ctx *c)
 {
     if (ckpt_write_scalars(f, k, c) != 0) return -1;
@@ -705,6 +720,7 @@ static int ckpt_write_contents(hid_t f, const sl_output *o, const sl_checkpoint 
         write_dataset(f, "bodies", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, k->bodies, k->nbody_values,
                       "meaning", "rigid-body state, sl_bodies_pack", c) != 0)
         return -1;
+    if (k->has_contacts && write_contacts(f, k, c) != 0) return -1;
     return ckpt_write_series(f, o, c);
 }
 
@@ -782,6 +798,31 @@ static int dataset_length(hid_t f, const char *name, hsize_t *len, h5ctx *c)
     return d < 0 || sp < 0 ? -1 : 0;
 }
 
+static int read_contacts(hid_t f, sl_checkpoint *k, h5ctx *c)
+{
+    hsize_t nv = 0;
+    if (H5Lexists(f, "contacts", H5P_DEFAULT) <= 0) return 0;
+    if (dataset_length(f, "contacts", &nv, c) != 0 || nv == 0 || (nv - 1) % SL_CONTACT_PACKED != 0 ||
+        nv > (hsize_t)k->n * 64)
+        return h5_fail(c, "cannot read", "dataset", "contacts");
+    double *v = malloc((size_t)nv * sizeof(double));
+    if (!v) return fail(c->err, c->errlen, "%s: out of memory", c->path);
+    if (read_dataset(f, "contacts", H5T_NATIVE_DOUBLE, v, (size_t)nv, c) != 0) {
+        free(v);
+        return -1;
+    }
+    k->has_contacts = 1;
+    k->ncontact_values = (size_t)nv - 1;
+    k->contacts = malloc((k->ncontact_values ? k->ncontact_values : 1) * sizeof(double));
+    if (!k->contacts) {
+        free(v);
+        return fail(c->err, c->errlen, "%s: out of memory", c->path);
+    }
+    if (k->ncontact_values) memcpy(k->contacts, v + 1, k->ncontact_values * sizeof(double));
+    free(v);
+    return 0;
+}
+
 static int ckpt_read_fields(hid_t f, sl_checkpoint *k, char *names, h5ctx *c)
 {
     for (char *tok = strtok(names, ","); tok; tok = strtok(NULL, ",")) {
@@ -801,6 +842,7 @@ static int ckpt_read_fields(hid_t f, sl_checkpoint *k, char *names, h5ctx *c)
     if (!k->id || !k->kind) return fail(c->err, c->errlen, "%s: out of memory", c->path);
     if (read_dataset(f, "id", H5T_NATIVE_UINT32, k->id, k->n, c) != 0) return -1;
     if (read_dataset(f, "kind", H5T_NATIVE_UINT32, k->kind, k->n, c) != 0) return -1;
+    if (read_contacts(f, k, c) != 0) return -1;
     if (H5Lexists(f, "bodies", H5P_DEFAULT) <= 0) return 0;
     hsize_t nb = 0;
     if (dataset_length(f, "bodies", &nb, c) != 0 || nb == 0 || nb > k->n * 64)
@@ -844,6 +886,7 @@ void sl_checkpoint_free(sl_checkpoint *k)
     free(k->id);
     free(k->kind);
     free(k->bodies);
+    free(k->contacts);
     memset(k, 0, sizeof(*k));
 }
 

@@ -59,6 +59,12 @@ int sl_sim_create(sl_sim *s, const sl_scene *sc, const sl_backend_request *req, 
         return -1;
     }
     s->dt_visc = sl_setup_viscous_dt(&s->model);
+    s->dt_dem = INFINITY;
+    if (sl_contacts_init(&s->contacts, sc, &s->bodies, err, errlen) != 0) {
+        sl_bodies_free(&s->bodies);
+        sl_particles_free(&s->host);
+        return -1;
+    }
     if (create_bodies_buffers(s, err, errlen) != 0 ||
         sl_backend_create(req, &s->model, &s->b, err, errlen) != 0 ||
         s->b->ops->upload(s->b, &s->host, err, errlen) != 0 ||
@@ -87,6 +93,8 @@ void sl_sim_destroy(sl_sim *s)
     s->b = NULL;
     sl_particles_free(&s->host);
     sl_bodies_free(&s->bodies);
+    sl_contacts_free(&s->contacts);
+    sl_contacts_free(&s->contacts_good);
     free(s->bodies_good);
     free(s->body_buf);
     s->bodies_good = NULL;
@@ -96,7 +104,7 @@ void sl_sim_destroy(sl_sim *s)
 /* sort, wall state (mDBC), pressure, viscosity (rheology), interactions, the force on each
  * body: the rates at the current state. A stage whose module the scene does not use is not
  * called. */
-static int rates(sl_sim *s, char *err, size_t errlen)
+static int rates(sl_sim *s, double tau, char *err, size_t errlen)
 {
     sl_backend *b = s->b;
     const sl_model *m = &b->model;
@@ -108,6 +116,7 @@ static int rates(sl_sim *s, char *err, size_t errlen)
     if (s->bodies.n == 0) return 0;
     if (b->ops->body_sums(b, s->body_buf, err, errlen) != 0) return -1;
     sl_bodies_set_forces(&s->bodies, s->body_buf);
+    sl_contacts_forces(&s->contacts, &s->bodies, tau);
     return 0;
 }
 
@@ -117,6 +126,8 @@ static int choose_dt(sl_sim *s, double dt_cap, char *err, size_t errlen)
     if (s->b->ops->min_dtp(s->b, &dtp, err, errlen) != 0) return -1;
     double dt = s->model.cfl * dtp;
     if (s->dt_visc < dt) dt = s->dt_visc;
+    s->dt_dem = sl_contacts_dt(&s->contacts, dt);
+    if (s->dt_dem < dt) dt = s->dt_dem;
     if (dt_cap > 0.0 && dt_cap < dt) dt = dt_cap;
     if (!(dt > 0.0) || !isfinite(dt)) {
         snprintf(err, errlen, "step %ld (t = %.6g s): the time step limit is %g s (a non-finite "
@@ -181,19 +192,22 @@ static int integrate(sl_sim *s, double dt_cap, char *err, size_t errlen)
 {
     sl_backend *b = s->b;
     int rc;
-    if (rates(s, err, errlen) != 0) return SL_STEP_ERROR;
+    if (rates(s, 0.0, err, errlen) != 0) return SL_STEP_ERROR;
     if ((rc = choose_dt(s, dt_cap, err, errlen)) != 0) return rc;
     if (s->scene.integrator == SL_INTEG_VERLET) {
         int euler = s->step % s->scene.verlet_steps == 0;
         if (b->ops->verlet(b, s->dt, euler, err, errlen) != 0) return SL_STEP_ERROR;
         if (s->bodies.n) sl_bodies_verlet(&s->bodies, s->dt, euler);
+        sl_contacts_commit(&s->contacts, s->dt);
         return place_bodies(s, err, errlen) != 0 ? SL_STEP_ERROR : 0;
     }
     if (b->ops->sym_predict(b, s->dt, err, errlen) != 0) return SL_STEP_ERROR;
     if (s->bodies.n) sl_bodies_predict(&s->bodies, s->dt);
-    if (place_bodies(s, err, errlen) != 0 || rates(s, err, errlen) != 0) return SL_STEP_ERROR;
+    if (place_bodies(s, err, errlen) != 0 || rates(s, 0.5 * s->dt, err, errlen) != 0)
+        return SL_STEP_ERROR;
     if (b->ops->sym_correct(b, s->dt, err, errlen) != 0) return SL_STEP_ERROR;
     if (s->bodies.n) sl_bodies_correct(&s->bodies, s->dt);
+    sl_contacts_commit(&s->contacts, s->dt);
     return place_bodies(s, err, errlen) != 0 ? SL_STEP_ERROR : 0;
 }
 
@@ -208,6 +222,10 @@ int sl_sim_step(sl_sim *s, double dt_cap, char *err, size_t errlen)
     if (s->health.first_bad >= 0) return describe_failure(s, err, errlen);
     if (s->bodies.n)
         memcpy(s->bodies_good, s->bodies.b, (size_t)s->bodies.n * sizeof(sl_body));
+    if (s->contacts.on && sl_contacts_copy(&s->contacts_good, &s->contacts) != 0) {
+        snprintf(err, errlen, "step %ld: out of memory keeping %zu contacts", s->step, s->contacts.n);
+        return SL_STEP_ERROR;
+    }
     return s->b->ops->backup(s->b, err, errlen) != 0 ? SL_STEP_ERROR : SL_STEP_OK;
 }
 
@@ -222,6 +240,10 @@ int sl_sim_restore_last_good(sl_sim *s, char *err, size_t errlen)
     if (s->b->ops->restore(s->b, err, errlen) != 0) return -1;
     if (s->bodies.n == 0) return 0;
     memcpy(s->bodies.b, s->bodies_good, (size_t)s->bodies.n * sizeof(sl_body));
+    if (s->contacts.on && sl_contacts_copy(&s->contacts, &s->contacts_good) != 0) {
+        snprintf(err, errlen, "out of memory restoring %zu contacts", s->contacts_good.n);
+        return -1;
+    }
     return place_bodies(s, err, errlen);
 }
 
@@ -367,6 +389,13 @@ static int write_checkpoint(run_ctx *c, char *err, size_t errlen)
         if (k.bodies) sl_bodies_pack(&s->bodies, k.bodies);
         else rc = -1;
     }
+    if (rc == 0 && s->contacts.on) {
+        k.has_contacts = 1;
+        k.ncontact_values = s->contacts.n * SL_CONTACT_PACKED;
+        k.contacts = malloc((k.ncontact_values ? k.ncontact_values : 1) * sizeof(double));
+        if (k.contacts) sl_contacts_pack(&s->contacts, k.contacts);
+        else rc = -1;
+    }
     if (rc == 0) rc = sl_checkpoint_write(&c->out, &k, err, errlen);
     else if (!err[0]) snprintf(err, errlen, "checkpoint: out of memory");
     if (rc == 0) c->ckpt_t = s->t;
@@ -433,6 +462,17 @@ static int load_checkpoint(run_ctx *c, const sl_checkpoint *k, const char *path,
     if (s->bodies.n > 0) {
         sl_bodies_unpack(&s->bodies, k->bodies);
         memcpy(s->bodies_good, s->bodies.b, (size_t)s->bodies.n * sizeof(sl_body));
+    }
+    if (k->has_contacts != s->contacts.on) {
+        snprintf(err, errlen, "%s: %s contact state, the scene has %s contacts section", path,
+                 k->has_contacts ? "holds" : "holds no", s->contacts.on ? "a" : "no");
+        return -1;
+    }
+    if (s->contacts.on &&
+        (sl_contacts_unpack(&s->contacts, k->contacts, k->ncontact_values / SL_CONTACT_PACKED) != 0 ||
+         sl_contacts_copy(&s->contacts_good, &s->contacts) != 0)) {
+        snprintf(err, errlen, "%s: out of memory for its contacts", path);
+        return -1;
     }
     if (b->ops->write_ufield(b, SL_U_ID, k->id, err, errlen) != 0 ||
         b->ops->write_ufield(b, SL_U_KIND, k->kind, err, errlen) != 0 ||

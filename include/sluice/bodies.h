@@ -25,6 +25,10 @@
 
 typedef struct sl_body {
     sl_motion_kind motion;
+    int solid;                /* index of the scene's solids item it came from */
+    sl_shape_kind shape;      /* circle and sphere contacts use the analytic surface */
+    double semi[3];           /* semi-axes (circle, sphere: the radius on every axis) [m] */
+    sl_material material;     /* for contacts */
     double mass;              /* density x particles x dp^dim [kg] (per metre of depth in 2D) */
     double volume;            /* particles x dp^dim [m^dim] */
     double volume_shape;      /* the analytic shape's volume (cluster: = volume) [m^dim] */

@@ -50,6 +50,9 @@ typedef struct sl_checkpoint {
     uint32_t *id, *kind;
     size_t nbody_values;               /* bodies x SL_BODY_PACKED (0: no bodies) */
     double *bodies;                    /* sl_bodies_pack */
+    int has_contacts;                  /* the scene has contacts (dataset "contacts") */
+    size_t ncontact_values;            /* contacts x SL_CONTACT_PACKED (may be 0) */
+    double *contacts;                  /* sl_contacts_pack */
 } sl_checkpoint;
 
 int sl_checkpoint_write(const sl_output *o, const sl_checkpoint *c, char *err, size_t errlen);

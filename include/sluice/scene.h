@@ -9,6 +9,9 @@
 #define SL_MAX_PIECES 32
 #define SL_MAX_OVERRIDES 32
 #define SL_MAX_SOLIDS 64
+/* bodies a scene may make in all: explicit solids plus every copy of the items placed at random
+ * (`count` or `volume_fraction`); the loader refuses more */
+#define SL_MAX_PLACED 20000
 
 typedef enum {
     SL_PIECE_BOX = 0, SL_PIECE_FLUID_BLOCK = 1, SL_PIECE_CHANNEL = 2, SL_PIECE_PIPE = 3,
@@ -45,6 +48,38 @@ typedef enum {
  * moves with its initial velocity and angular velocity for ever */
 typedef enum { SL_MOTION_FREE = 0, SL_MOTION_FIXED = 1, SL_MOTION_PRESCRIBED = 2 } sl_motion_kind;
 
+/* DEM contact law (thesis 3.5; docs/bodies.md "Contacts") */
+typedef enum { SL_CONTACT_HERTZ = 0, SL_CONTACT_LINEAR = 1 } sl_contact_model;
+
+/* what a contact needs of a solid or of the walls */
+typedef struct sl_material {
+    double young_modulus;       /* `young_modulus` E [Pa], > 0 */
+    double poisson_ratio;       /* `poisson_ratio` nu [-], in [0, 0.5) */
+    double restitution;         /* `restitution` e [-], in (0, 1] */
+    double friction;            /* `friction` Coulomb mu [-], >= 0 */
+} sl_material;
+
+/* `contacts` section: present = DEM contacts between solids and with the walls are on */
+typedef struct sl_contacts_cfg {
+    int on;                     /* the section is present */
+    sl_contact_model model;     /* `contacts.model`: hertz (default) | linear */
+    double stiffness;           /* `contacts.stiffness` linear normal stiffness k_n [N/m]
+                                 * (2D: per metre of depth); required for linear only */
+    sl_material solids;         /* `contacts.solids`: every solid's material unless it sets its
+                                 * own keys */
+    sl_material walls;          /* `contacts.walls`: the walls' material (box, channel, pipe,
+                                 * obstacle faces) */
+} sl_contacts_cfg;
+
+/* random placement of one solids item (docs/bodies.md "Random placement") */
+typedef struct sl_placement {
+    int on;                     /* `count` or `volume_fraction` given (then no `centre`) */
+    int count;                  /* `count`: bodies to place (from volume_fraction if that is given) */
+    double volume_fraction;     /* `volume_fraction` of the region [-], 0 when count is given */
+    double lo[3], hi[3];        /* `region.min`, `region.max` [m] (default: the domain) */
+    unsigned long seed;         /* `seed` (default 1) */
+} sl_placement;
+
 typedef struct sl_solid {
     int line;                   /* line of the item in the scene file */
     sl_shape_kind shape;        /* `shape` */
@@ -57,6 +92,9 @@ typedef struct sl_solid {
     double velocity[3];         /* `velocity` [m/s] */
     double omega[3];            /* `angular_velocity` [rad/s]: omega[2] in 2D */
     char file[1024];            /* cluster: `file`, resolved against the scene's folder */
+    sl_material material;       /* `contacts.solids`, overridden by the item's own
+                                 * young_modulus, poisson_ratio, restitution, friction */
+    sl_placement placement;     /* random positions instead of `centre` */
 } sl_solid;
 
 /* Herschel-Bulkley-Papanastasiou fluid (thesis 3.2, docs/physics.md):
@@ -116,6 +154,9 @@ typedef struct sl_scene {
 
     int n_pieces;
     sl_piece pieces[SL_MAX_PIECES]; /* `geometry` list, in file order */
+
+    sl_contacts_cfg contacts;   /* `contacts` (on = 0: solids pass through each other and
+                                 * the walls are felt only through the fluid) */
 
     int n_solids;
     sl_solid solids[SL_MAX_SOLIDS]; /* `solids` list, in file order */

@@ -7,6 +7,7 @@
 #include <stddef.h>
 #include "sluice/backend.h"
 #include "sluice/bodies.h"
+#include "sluice/contacts.h"
 #include "sluice/scene.h"
 
 typedef struct sl_sim {
@@ -22,6 +23,9 @@ typedef struct sl_sim {
     sl_bodies bodies;         /* rigid bodies (n = 0 without solids) */
     sl_body *bodies_good;     /* their state after the last good step */
     double *body_buf;         /* SL_BODY_STATE doubles per body: state out, sums in */
+    sl_contacts contacts;     /* DEM contacts (on = 0 without a contacts section) */
+    sl_contacts contacts_good;/* the committed contacts after the last good step */
+    double dt_dem;            /* the contact limit of the last step (INFINITY: none) */
 } sl_sim;
 
 /* SL_STEP_BAD_DT: no usable time step, nothing was advanced (the state is the last good one) */
