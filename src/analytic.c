@@ -144,6 +144,19 @@ double sl_flow_ref_velocity(const sl_flow_ref *f, double s)
     return fsign(f->G) * u;
 }
 
+double sl_flow_ref_shear_rate(const sl_flow_ref *f, double s)
+{
+    hb_par p;
+    if (closed_params(f, &p) != 0 || isnan(s)) return NAN;
+    double h = f->half_width, a = fabs(f->G), c = slope_c(f);
+    s = fabs(s);
+    if (s > h) s = h;
+    if (a == 0.0 || c * a * h - p.tau_y <= 0.0) return 0.0; /* no flow */
+    double es = c * a * s - p.tau_y;                        /* tau - tau_y at s */
+    if (es <= 0.0) return 0.0;                              /* inside the plug */
+    return fsign(f->G) * pow(es / p.k, 1.0 / p.n);
+}
+
 /* the plug edge of a yield stress tau_y, clipped to the wall */
 static double plug_of(const sl_flow_ref *f, double tau_y)
 {

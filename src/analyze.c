@@ -1,6 +1,8 @@
 /* analyze.c: `sluice analyze profile RUN`: the time-averaged axial velocity profile of a
  * channel or pipe run in radial (or across-the-width) bins, against the closed-form and the
  * regularised exact steady profiles; flow rate, wall shear stress, plug size, Reynolds number.
+ * `sluice analyze trajectory RUN`: the bodies' paths from RUN/bodies.csv in r/R and x/D, slip
+ * and spin against the undisturbed steady profile, equilibrium radial position and settling.
  * What is computed and why: docs/analysis.md. */
 #include <dirent.h>
 #include <errno.h>
@@ -560,13 +562,23 @@ static void write_summary(sbuf *o, const char *run, const sl_scene *sc, const sl
 
 /* ---------------------------------------------------------------- the plot */
 
-static int run_plot(const char *csv, const char *png, const char *title, const char *geom,
+/* runs tools/NAME CSV PNG ARGS... (ARGS NULL-terminated, at most 16) with SLUICE_PYTHON,
+ * /usr/bin/python3 or python3; on failure the reason and the last line of its output */
+static int run_plot(const char *name, const char *csv, const char *png, const char *const *args,
                     char *err, size_t errlen)
 {
     char script[PATH_LEN];
-    snprintf(script, sizeof(script), "%s/tools/plot_profile.py", SLUICE_SOURCE_DIR);
+    const char *argv[24];
+    int na = 0;
+    snprintf(script, sizeof(script), "%s/tools/%s", SLUICE_SOURCE_DIR, name);
     const char *py = getenv("SLUICE_PYTHON");
     if (!py || !*py) py = access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
+    argv[na++] = py;
+    argv[na++] = script;
+    argv[na++] = csv;
+    argv[na++] = png;
+    for (int i = 0; args[i] && na < 23; i++) argv[na++] = args[i];
+    argv[na] = NULL;
     int fd[2];
     if (pipe(fd) != 0) return fail(err, errlen, 1, "%s: plot failed: pipe: %s", png, strerror(errno));
     fflush(stdout);
@@ -582,7 +594,7 @@ static int run_plot(const char *csv, const char *png, const char *title, const c
         dup2(fd[1], 2);
         close(fd[0]);
         close(fd[1]);
-        execlp(py, py, script, csv, png, "--geometry", geom, "--title", title, (char *)NULL);
+        execvp(py, (char *const *)argv);
         fprintf(stderr, "cannot run %s: %s\n", py, strerror(errno));
         _exit(127);
     }
@@ -750,19 +762,21 @@ int sl_analyze_profile_scene(const char *run, const sl_scene *sc, const sl_profi
         char title[256];
         snprintf(title, sizeof(title), "%s: %s %s, t = %.4g .. %.4g s", sc->name, pipe ? "pipe" : "channel",
                  sl_reference_name(f->kind), res->t_first, res->t_last);
-        rc = run_plot(csv, png, title, !pipe ? "channel" : op.semi ? "pipe-semi" : "pipe", err, errlen);
+        const char *args[] = { "--geometry", !pipe ? "channel" : op.semi ? "pipe-semi" : "pipe", "--title",
+                               title, NULL };
+        rc = run_plot("plot_profile.py", csv, png, args, err, errlen);
         if (rc == 0 && !op.quiet) printf("wrote %s\n", png);
     }
     if (rc != 0 && rc != 1) rc = 1;
     return rc;
 }
 
-int sl_analyze_profile(const char *run, const sl_profile_options *o, sl_profile_result *res,
-                       char *err, size_t errlen)
+/* RUN/scene.yaml, loaded with the overrides in RUN/overrides.txt, into *out (free() it) */
+static int load_run_scene(const char *run, sl_scene **out, char *err, size_t errlen)
 {
     char path[PATH_LEN];
     struct stat st;
-    memset(res, 0, sizeof(*res));
+    *out = NULL;
     if (stat(run, &st) != 0) return fail(err, errlen, 2, "%s: no such run folder (%s)", run, strerror(errno));
     if (!S_ISDIR(st.st_mode)) return fail(err, errlen, 2, "%s: not a run folder (not a directory)", run);
     join(path, run, "scene.yaml");
@@ -772,9 +786,507 @@ int sl_analyze_profile(const char *run, const sl_profile_options *o, sl_profile_
     sl_scene *sc = malloc(sizeof(*sc));
     int rc = sc ? read_overrides(run, ov, err, errlen) : fail(err, errlen, 1, "%s: out of memory", run);
     if (rc == 0 && sl_scene_load(path, ov->ptr, ov->n, sc, err, errlen) != 0) rc = 2;
+    free(ov);
+    if (rc != 0) {
+        free(sc);
+        return rc;
+    }
+    *out = sc;
+    return 0;
+}
+
+int sl_analyze_profile(const char *run, const sl_profile_options *o, sl_profile_result *res,
+                       char *err, size_t errlen)
+{
+    sl_scene *sc;
+    memset(res, 0, sizeof(*res));
+    int rc = load_run_scene(run, &sc, err, errlen);
     if (rc == 0) rc = sl_analyze_profile_scene(run, sc, o, res, err, errlen);
     free(sc);
-    free(ov);
+    return rc;
+}
+
+/* ---------------------------------------------------------------- analyze trajectory */
+
+#define BODIES_HEADER "t_s,step,body,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s," \
+    "q0,q1,q2,q3,fx_N,fy_N,fz_N,tx_N_m,ty_N_m,tz_N_m"
+#define BODIES_COLS 22
+#define MAX_BODY_ID 1000000
+/* the spin ratio is NAN where the undisturbed shear rate is below this fraction of its wall value
+ * (the centreline, a plug: there the ratio has no meaning) */
+#define SPIN_SHEAR_MIN 1e-3
+
+static const char *const body_col[BODIES_COLS] = {
+    "t_s", "step", "body", "x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s", "wx_rad_s", "wy_rad_s",
+    "wz_rad_s", "q0", "q1", "q2", "q3", "fx_N", "fy_N", "fz_N", "tx_N_m", "ty_N_m", "tz_N_m"
+};
+
+typedef struct body_row { double t, x[3], v[3], w[3], q[4]; int body; } body_row;
+
+void sl_trajectory_result_free(sl_trajectory_result *res)
+{
+    if (!res) return;
+    free(res->bodies);
+    res->bodies = NULL;
+    res->n_bodies = 0;
+}
+
+/* one data row of bodies.csv (NUL-terminated, no line end) into v[BODIES_COLS] */
+static int parse_body_row(const char *path, int line, const char *p, double *v, char *err, size_t errlen)
+{
+    int nf = 1;
+    for (const char *c = p; *c; c++) nf += *c == ',';
+    if (nf != BODIES_COLS)
+        return fail(err, errlen, 2, "%s:%d: malformed row: %d fields, expected %d as in the header", path,
+                    line, nf, BODIES_COLS);
+    const char *c = p;
+    for (int i = 0; i < BODIES_COLS; i++) {
+        char *e;
+        int flen = (int)strcspn(c, ",");
+        v[i] = strtod(c, &e);
+        while (*e == ' ' || *e == '\t') e++;
+        if (e == c || (*e != ',' && *e != '\0'))
+            return fail(err, errlen, 2, "%s:%d: malformed row: %s = '%.*s' is not a number", path, line,
+                        body_col[i], flen > 40 ? 40 : flen, c);
+        if (i <= 15 && !isfinite(v[i])) /* t, step, body, centre .. quaternion; not the force, torque */
+            return fail(err, errlen, 2, "%s:%d: malformed row: %s = '%.*s' is not finite", path, line,
+                        body_col[i], flen > 40 ? 40 : flen, c);
+        c = *e ? e + 1 : e;
+    }
+    if (v[1] != floor(v[1]) || v[1] < 0.0)
+        return fail(err, errlen, 2, "%s:%d: malformed row: step = %g is not a whole number >= 0", path, line, v[1]);
+    if (v[2] != floor(v[2]) || v[2] < 0.0 || v[2] >= MAX_BODY_ID)
+        return fail(err, errlen, 2, "%s:%d: malformed row: body = %g is not a body index 0 .. %d", path, line,
+                    v[2], MAX_BODY_ID - 1);
+    return 0;
+}
+
+/* RUN/bodies.csv: its rows in file order, and 1 + the largest body index */
+static int read_bodies(const char *path, body_row **rows_out, size_t *n_out, int *ids_out, char *err,
+                       size_t errlen)
+{
+    int missing;
+    *rows_out = NULL;
+    *n_out = 0;
+    *ids_out = 0;
+    char *text = slurp(path, &missing);
+    if (!text) {
+        if (missing)
+            return fail(err, errlen, 2, "%s: missing (the run wrote no body rows: no solids, or a run from "
+                        "before bodies.csv)", path);
+        return fail(err, errlen, 1, "%s: cannot read: %s", path, strerror(errno));
+    }
+    if (!*text) {
+        free(text);
+        return fail(err, errlen, 2, "%s:1: wrong header: the file is empty (expected '%s')", path, BODIES_HEADER);
+    }
+    body_row *rows = NULL;
+    double *last = NULL; /* per body: time of its previous row, NAN before its first */
+    size_t n = 0, cap = 0;
+    int cap_ids = 0, ids = 0, line = 0, rc = 0;
+    for (char *p = text; rc == 0 && *p;) {
+        char *end = strchr(p, '\n'), *next = end ? end + 1 : p + strlen(p);
+        if (end) *end = '\0';
+        line++;
+        size_t len = strlen(p);
+        while (len && (p[len - 1] == '\r' || p[len - 1] == ' ' || p[len - 1] == '\t')) p[--len] = '\0';
+        if (line == 1) {
+            if (strcmp(p, BODIES_HEADER) != 0)
+                rc = fail(err, errlen, 2, "%s:1: wrong header: expected '%s', got '%.80s%s'", path, BODIES_HEADER,
+                          p, len > 80 ? "..." : "");
+        } else if (len) {
+            double v[BODIES_COLS];
+            rc = parse_body_row(path, line, p, v, err, errlen);
+            int b = rc == 0 ? (int)v[2] : 0;
+            if (rc == 0 && b >= cap_ids) {
+                int nc = cap_ids ? cap_ids : 16;
+                while (nc <= b) nc *= 2;
+                double *t = realloc(last, (size_t)nc * sizeof(*t));
+                if (!t) rc = fail(err, errlen, 1, "%s: out of memory", path);
+                else {
+                    for (int i = cap_ids; i < nc; i++) t[i] = NAN;
+                    last = t;
+                    cap_ids = nc;
+                }
+            }
+            if (rc == 0 && !isnan(last[b]) && !(v[0] > last[b]))
+                rc = fail(err, errlen, 2, "%s:%d: malformed row: body %d at t = %.9g s is not after its previous "
+                          "row (t = %.9g s)", path, line, b, v[0], last[b]);
+            if (rc == 0 && n == cap) {
+                body_row *t = realloc(rows, (cap = cap ? 2 * cap : 1024) * sizeof(*t));
+                if (!t) rc = fail(err, errlen, 1, "%s: out of memory", path);
+                else rows = t;
+            }
+            if (rc == 0) {
+                body_row *r = &rows[n++];
+                last[b] = r->t = v[0];
+                r->body = b;
+                for (int k = 0; k < 3; k++) {
+                    r->x[k] = v[3 + k];
+                    r->v[k] = v[6 + k];
+                    r->w[k] = v[9 + k];
+                }
+                for (int k = 0; k < 4; k++) r->q[k] = v[12 + k];
+                if (b + 1 > ids) ids = b + 1;
+            }
+        }
+        p = next;
+    }
+    free(last);
+    free(text);
+    if (rc != 0) {
+        free(rows);
+        return rc;
+    }
+    *rows_out = rows;
+    *n_out = n;
+    *ids_out = ids;
+    return 0;
+}
+
+/* the undisturbed steady flow the bodies are compared with */
+typedef struct flow_model {
+    sl_flow_ref f;
+    int regularised;    /* 1: the exact regularised profile (sl_flow_hbp_velocity); 0: closed form f.kind */
+    double omega_wall;  /* |half the vorticity| at the wall: the scale of "the shear vanishes" */
+} flow_model;
+
+static double fm_velocity(const flow_model *m, double s)
+{
+    return m->regularised ? sl_flow_hbp_velocity(&m->f, s) : sl_flow_ref_velocity(&m->f, s);
+}
+
+/* -du/ds at s, signed like G */
+static double fm_shear(const flow_model *m, double s)
+{
+    if (!m->regularised) return sl_flow_ref_shear_rate(&m->f, s);
+    double h = m->f.half_width, c = m->f.geometry == SL_FLOW_PIPE ? 0.5 : 1.0;
+    s = fabs(s);
+    if (s > h) s = h;
+    return sl_hbp_shear_rate(&m->f, c * m->f.G * s);
+}
+
+/* per row: x/D, r/R, u_fluid, slip, spin ratio */
+typedef struct traj_row { double xd, rr, uf, slip, spin; } traj_row;
+
+static void derive_row(const flow_model *m, const body_row *b, double x0, traj_row *o)
+{
+    const sl_flow_ref *f = &m->f;
+    double R = f->half_width, dy = b->x[1] - f->centre[1], dz = b->x[2] - f->centre[2], s, wb, sg = 1.0;
+    if (f->geometry == SL_FLOW_CHANNEL) {
+        s = fabs(dy);
+        o->rr = dy / R;
+        wb = b->w[2];
+        sg = dy > 0.0 ? 1.0 : dy < 0.0 ? -1.0 : 0.0;
+    } else {
+        s = hypot(dy, dz);
+        o->rr = s / R;
+        /* the body's spin about e_theta = e_x x e_r, the axis of the fluid's vorticity there */
+        wb = s > 0.0 ? (b->w[2] * dy - b->w[1] * dz) / s : NAN;
+    }
+    o->xd = (b->x[0] - x0) / (2.0 * R);
+    o->uf = fm_velocity(m, s);
+    o->slip = b->v[0] - o->uf;
+    /* half the fluid vorticity about that axis: channel -du/dy / 2, pipe -du/dr / 2 */
+    double half = 0.5 * fm_shear(m, s) * sg;
+    o->spin = isfinite(half) && fabs(half) >= SPIN_SHEAR_MIN * m->omega_wall && half != 0.0 ? wb / half : NAN;
+}
+
+static void write_traj_csv(sbuf *o, const body_row *rows, const traj_row *d, size_t n)
+{
+    char v[20][32];
+    sb_printf(o, "t_s,body,x_m,y_m,z_m,x_over_D,r_over_R,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,"
+                 "q0,q1,q2,q3,u_fluid_m_s,slip_m_s,spin_ratio\n");
+    for (size_t i = 0; i < n && !o->oom; i++) {
+        const body_row *b = &rows[i];
+        const traj_row *r = &d[i];
+        sb_printf(o, "%s,%d,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", num(v[0], b->t), b->body,
+                  num(v[1], b->x[0]), num(v[2], b->x[1]), num(v[3], b->x[2]), num(v[4], r->xd), num(v[5], r->rr),
+                  num(v[6], b->v[0]), num(v[7], b->v[1]), num(v[8], b->v[2]), num(v[9], b->w[0]),
+                  num(v[10], b->w[1]), num(v[11], b->w[2]), num(v[12], b->q[0]), num(v[13], b->q[1]),
+                  num(v[14], b->q[2]), num(v[15], b->q[3]), num(v[16], r->uf), num(v[17], r->slip),
+                  num(v[18], r->spin));
+    }
+}
+
+/* the statistics of one body from its rows idx[0..n) (in time order) */
+static void body_stats(const body_row *rows, const traj_row *d, const size_t *idx, size_t n, int radial,
+                       double from, double band, sl_trajectory_body *B)
+{
+    const body_row *first = &rows[idx[0]], *lastr = &rows[idx[n - 1]];
+    memset(B, 0, sizeof(*B));
+    B->body = first->body;
+    B->rows = n;
+    B->t_first = first->t;
+    B->t_last = lastr->t;
+    for (int k = 0; k < 3; k++) {
+        B->x_first[k] = first->x[k];
+        B->x_last[k] = lastr->x[k];
+    }
+    B->r_first = d[idx[0]].rr;
+    B->r_last = d[idx[n - 1]].rr;
+    B->xd_last = d[idx[n - 1]].xd;
+    double sr = 0.0, srr = 0.0, ss = 0.0, sp = 0.0, sv[3] = { 0.0, 0.0, 0.0 };
+    size_t nw = 0, nsp = 0;
+    for (size_t i = 0; i < n; i++) {
+        const body_row *b = &rows[idx[i]];
+        const traj_row *r = &d[idx[i]];
+        if (!(b->t >= from)) continue;
+        nw++;
+        sr += r->rr;
+        ss += r->slip;
+        for (int k = 0; k < 3; k++) sv[k] += b->v[k];
+        if (isfinite(r->spin)) {
+            sp += r->spin;
+            nsp++;
+        }
+    }
+    B->window_rows = nw;
+    B->r_eq = B->r_std = B->slip = B->spin = B->t_settle = B->xd_settle = NAN;
+    for (int k = 0; k < 3; k++) B->v_mean[k] = nw ? sv[k] / (double)nw : NAN;
+    if (!nw) return;
+    if (!radial) return;
+    B->r_eq = sr / (double)nw;
+    for (size_t i = 0; i < n; i++)
+        if (rows[idx[i]].t >= from) srr += (d[idx[i]].rr - B->r_eq) * (d[idx[i]].rr - B->r_eq);
+    B->r_std = sqrt(srr / (double)nw);
+    B->slip = ss / (double)nw;
+    B->spin = nsp ? sp / (double)nsp : NAN;
+    /* settling: the first row of the trailing run of rows within the band */
+    size_t k = n;
+    while (k > 0 && fabs(d[idx[k - 1]].rr - B->r_eq) <= band) k--;
+    if (k < n) {
+        B->t_settle = rows[idx[k]].t;
+        B->xd_settle = d[idx[k]].xd;
+    }
+}
+
+static void write_traj_summary(sbuf *o, const char *run, const sl_scene *sc, const flow_model *m, int ducts,
+                               const sl_trajectory_result *res)
+{
+    char v[10][32];
+    const sl_flow_ref *f = &m->f;
+    int pipe = f->geometry == SL_FLOW_PIPE;
+    sb_printf(o, "sluice analyze trajectory %s\n", run);
+    if (!res->radial) {
+        sb_printf(o, "geometry: %d channel or pipe pieces in the scene: r/R, x/D, slip and spin ratio need exactly "
+                  "one; trajectory.csv has the positions and velocities only (those columns nan)\n", ducts);
+    } else if (pipe) {
+        sb_printf(o, "geometry: pipe, radius R = %.6g m (D = %.6g m), axis along x at (y, z) = (%.6g, %.6g) m; "
+                  "r/R = |(y, z) - axis| / R (unsigned)\n", f->half_width, 2.0 * f->half_width, f->centre[1],
+                  f->centre[2]);
+    } else {
+        sb_printf(o, "geometry: channel, half-width R = %.6g m (D = %.6g m), centreline y_c = %.6g m; "
+                  "r/R = (y - y_c) / R (signed: > 0 above the centreline)\n", f->half_width, 2.0 * f->half_width,
+                  f->centre[1]);
+    }
+    if (res->radial) {
+        const char *model = m->regularised ? "the exact steady profile of the regularised HBP model"
+                            : sl_reference_name(f->kind);
+        if (sc->reference != SL_REF_NONE)
+            sb_printf(o, "undisturbed fluid: the %s closed form (analysis.reference), the steady laminar profile "
+                      "of G = %.6g Pa/m; u_max = %s m/s\n", model, f->G, num(v[0], fm_velocity(m, 0.0)));
+        else
+            sb_printf(o, "undisturbed fluid: analysis.reference is none: slip and spin ratio are against the steady "
+                      "laminar profile (%s%s) of G = %.6g Pa/m, u_max = %s m/s, whether or not the run is fully "
+                      "developed\n", model, m->regularised ? "" : " closed form", f->G,
+                      num(v[0], fm_velocity(m, 0.0)));
+    }
+    sb_printf(o, "record: %zu rows, %d bodies, t = %.6g .. %.6g s\n", res->rows, res->n_bodies, res->t_first,
+              res->t_last);
+    sb_printf(o, "window: t >= %.6g s (%s)\n", res->from,
+              res->from_given ? "--from" : "the last 25 % of the record");
+    if (res->radial)
+        sb_printf(o, "settling: the first time after which |r/R - equilibrium r/R| stays <= %.6g "
+                  "(%.6g m)\n", res->band, res->band * f->half_width);
+    for (int i = 0; i < res->n_bodies; i++) {
+        const sl_trajectory_body *B = &res->bodies[i];
+        if (!res->radial) {
+            sb_printf(o, "body %d: %zu rows; centre from (%s, %s, %s) to (%s, %s, %s) m; mean velocity over the "
+                      "window (%s, %s, %s) m/s\n", B->body, B->rows, num(v[0], B->x_first[0]),
+                      num(v[1], B->x_first[1]), num(v[2], B->x_first[2]), num(v[3], B->x_last[0]),
+                      num(v[4], B->x_last[1]), num(v[5], B->x_last[2]), num(v[6], B->v_mean[0]),
+                      num(v[7], B->v_mean[1]), num(v[8], B->v_mean[2]));
+            continue;
+        }
+        char settle[128];
+        if (!B->window_rows) snprintf(settle, sizeof settle, "no rows in the window");
+        else if (isnan(B->t_settle)) snprintf(settle, sizeof settle, "not settled");
+        else snprintf(settle, sizeof settle, "settled at t = %s s (x/D = %s)", num(v[0], B->t_settle),
+                      num(v[1], B->xd_settle));
+        sb_printf(o, "body %d: r/R initial %s, final %s; equilibrium r/R %s (std %s over %zu rows); %s; "
+                  "final x/D %s; mean slip %s m/s; mean spin ratio %s\n", B->body, num(v[2], B->r_first),
+                  num(v[3], B->r_last), num(v[4], B->r_eq), num(v[5], B->r_std), B->window_rows, settle,
+                  num(v[6], B->xd_last), num(v[7], B->slip), num(v[8], B->spin));
+    }
+    if (res->radial) {
+        sb_printf(o, "all bodies: mean equilibrium |r/R| %s over %d bodies; spread max - min of |r/R_eq| %s R",
+                  num(v[0], res->eq_abs_mean), res->eq_bodies, num(v[1], res->eq_spread));
+        if (res->eq_bodies == 1) sb_printf(o, " (one body: no spread between bodies)\n");
+        else if (isfinite(res->eq_spread_dp))
+            sb_printf(o, " = %s dp (numerics.dp = %.6g m): %s one particle spacing\n", num(v[2], res->eq_spread_dp),
+                      sc->dp, res->eq_spread_dp < 1.0 ? "under" : "NOT under");
+        else sb_printf(o, "\n");
+        sb_printf(o, "reference: Segre & Silberberg (1962): neutrally buoyant spheres in a circular pipe at low Re "
+                  "migrate to r/R ~ 0.6 (a literature value for comparison, not computed from this run)\n");
+    }
+}
+
+int sl_analyze_trajectory_scene(const char *run, const sl_scene *sc, const sl_trajectory_options *o,
+                                sl_trajectory_result *res, char *err, size_t errlen)
+{
+    char path[PATH_LEN], csv[PATH_LEN], sum_path[PATH_LEN], png[PATH_LEN];
+    struct stat st;
+    memset(res, 0, sizeof(*res));
+    if (stat(run, &st) != 0) return fail(err, errlen, 2, "%s: no such run folder (%s)", run, strerror(errno));
+    if (!S_ISDIR(st.st_mode)) return fail(err, errlen, 2, "%s: not a run folder (not a directory)", run);
+    if (sc->n_solids == 0)
+        return fail(err, errlen, 2, "%s: the scene has no solids: no body trajectories to analyse", sc->path);
+    res->band = o->band > 0.0 ? o->band : SL_TRAJECTORY_BAND;
+    if (!isfinite(res->band)) return fail(err, errlen, 2, "%s: the settling band must be finite and > 0", run);
+    int ducts = 0;
+    for (int i = 0; i < sc->n_pieces; i++)
+        ducts += sc->pieces[i].kind == SL_PIECE_CHANNEL || sc->pieces[i].kind == SL_PIECE_PIPE;
+    flow_model m;
+    memset(&m, 0, sizeof(m));
+    res->radial = ducts == 1;
+    if (res->radial) {
+        if (sl_flow_ref_from_scene(sc, &m.f, err, errlen) != 0) return 2;
+        if (m.f.kind == SL_REF_NONE) { /* the steady profile of the fluid's own model */
+            if (sc->rheology.on) m.regularised = 1;
+            else m.f.kind = SL_REF_NEWTONIAN;
+        }
+        m.omega_wall = 0.5 * fabs(fm_shear(&m, m.f.half_width));
+        res->ref = m.f;
+        res->regularised = m.regularised;
+    }
+    join(csv, run, "trajectory.csv");
+    join(sum_path, run, "trajectory_summary.txt");
+    join(png, run, "trajectory.png");
+    if (!o->force) {
+        const char *outs[3] = { csv, sum_path, o->no_plot ? NULL : png };
+        for (int i = 0; i < 3; i++)
+            if (outs[i] && exists(outs[i]))
+                return fail(err, errlen, 2, "%s: exists (an earlier analysis; use --force to overwrite)", outs[i]);
+    }
+
+    body_row *rows;
+    size_t n;
+    int ids;
+    join(path, run, "bodies.csv");
+    int rc = read_bodies(path, &rows, &n, &ids, err, errlen);
+    if (rc != 0) return rc;
+    if (n == 0) {
+        free(rows);
+        return fail(err, errlen, 1, "%s: no rows (only the header)", path);
+    }
+    res->rows = n;
+    res->t_first = INFINITY;
+    res->t_last = -INFINITY;
+    for (size_t i = 0; i < n; i++) {
+        if (rows[i].t < res->t_first) res->t_first = rows[i].t;
+        if (rows[i].t > res->t_last) res->t_last = rows[i].t;
+    }
+    res->from_given = !isnan(o->from);
+    res->from = res->from_given ? o->from : res->t_first + (1.0 - SL_TRAJECTORY_TAIL) * (res->t_last - res->t_first);
+    size_t in_window = 0;
+    for (size_t i = 0; i < n; i++) in_window += rows[i].t >= res->from;
+    if (!in_window) {
+        free(rows);
+        return fail(err, errlen, 1, "%s: no row with t >= %g s (%zu rows, t = %g .. %g s)", path, res->from, n,
+                    res->t_first, res->t_last);
+    }
+
+    /* the rows of each body, in file (= time) order */
+    size_t *count = calloc((size_t)ids + 1, sizeof(size_t)), *idx = malloc(n * sizeof(size_t));
+    double *x0 = malloc((size_t)ids * sizeof(double));
+    traj_row *d = malloc(n * sizeof(traj_row));
+    if (!count || !idx || !x0 || !d) {
+        free(count); free(idx); free(x0); free(d); free(rows);
+        return fail(err, errlen, 1, "%s: out of memory", run);
+    }
+    for (size_t i = 0; i < n; i++) count[rows[i].body + 1]++;
+    for (int b = 0; b < ids; b++) count[b + 1] += count[b]; /* count[b]: start of body b */
+    for (size_t i = n; i-- > 0;) x0[rows[i].body] = rows[i].x[0];
+    {
+        size_t *fill = malloc(((size_t)ids + 1) * sizeof(size_t));
+        if (!fill) {
+            free(count); free(idx); free(x0); free(d); free(rows);
+            return fail(err, errlen, 1, "%s: out of memory", run);
+        }
+        memcpy(fill, count, ((size_t)ids + 1) * sizeof(size_t));
+        for (size_t i = 0; i < n; i++) idx[fill[rows[i].body]++] = i;
+        free(fill);
+    }
+    for (size_t i = 0; i < n; i++) {
+        if (res->radial) derive_row(&m, &rows[i], x0[rows[i].body], &d[i]);
+        else d[i].xd = d[i].rr = d[i].uf = d[i].slip = d[i].spin = NAN;
+    }
+    for (int b = 0; b < ids; b++) res->n_bodies += count[b + 1] > count[b];
+    res->bodies = calloc((size_t)res->n_bodies, sizeof(*res->bodies));
+    if (!res->bodies) rc = fail(err, errlen, 1, "%s: out of memory", run);
+    for (int b = 0, k = 0; rc == 0 && b < ids; b++)
+        if (count[b + 1] > count[b])
+            body_stats(rows, d, idx + count[b], count[b + 1] - count[b], res->radial, res->from, res->band,
+                       &res->bodies[k++]);
+    res->eq_abs_mean = res->eq_spread = res->eq_spread_dp = NAN;
+    if (rc == 0 && res->radial) {
+        double sum = 0.0, lo = INFINITY, hi = -INFINITY;
+        for (int i = 0; i < res->n_bodies; i++) {
+            double e = fabs(res->bodies[i].r_eq);
+            if (!isfinite(e)) continue;
+            sum += e;
+            lo = fmin(lo, e);
+            hi = fmax(hi, e);
+            res->eq_bodies++;
+        }
+        if (res->eq_bodies) {
+            res->eq_abs_mean = sum / res->eq_bodies;
+            res->eq_spread = hi - lo;
+            if (sc->dp > 0.0) res->eq_spread_dp = res->eq_spread * m.f.half_width / sc->dp;
+        }
+    }
+
+    sbuf c = { 0 }, s = { 0 };
+    if (rc == 0) {
+        write_traj_csv(&c, rows, d, n);
+        write_traj_summary(&s, run, sc, &m, ducts, res);
+        if (c.oom || s.oom) rc = fail(err, errlen, 1, "%s: out of memory", run);
+    }
+    free(count); free(idx); free(x0); free(d); free(rows);
+    if (rc == 0 && sl_output_write_text(csv, c.s, err, errlen) != 0) rc = 1;
+    if (rc == 0 && sl_output_write_text(sum_path, s.s, err, errlen) != 0) rc = 1;
+    if (rc == 0 && !o->quiet) {
+        fputs(s.s, stdout);
+        printf("wrote %s, %s\n", csv, sum_path);
+    }
+    free(c.s);
+    free(s.s);
+    if (rc == 0 && !o->no_plot) {
+        char title[256], from[32], band[32];
+        snprintf(title, sizeof(title), "%s: %s, %d bodies, t = %.4g .. %.4g s", sc->name,
+                 !res->radial ? "no channel or pipe" : m.f.geometry == SL_FLOW_PIPE ? "pipe" : "channel",
+                 res->n_bodies, res->t_first, res->t_last);
+        snprintf(from, sizeof from, "%.17g", res->from);
+        snprintf(band, sizeof band, "%.17g", res->band);
+        const char *args[] = { "--geometry",
+                               !res->radial ? "none" : m.f.geometry == SL_FLOW_PIPE ? "pipe" : "channel",
+                               "--from", from, "--band", band, "--title", title, NULL };
+        rc = run_plot("plot_trajectory.py", csv, png, args, err, errlen);
+        if (rc == 0 && !o->quiet) printf("wrote %s\n", png);
+    }
+    if (rc != 0 && rc != 1) rc = 1;
+    return rc;
+}
+
+int sl_analyze_trajectory(const char *run, const sl_trajectory_options *o, sl_trajectory_result *res,
+                          char *err, size_t errlen)
+{
+    sl_scene *sc;
+    memset(res, 0, sizeof(*res));
+    int rc = load_run_scene(run, &sc, err, errlen);
+    if (rc == 0) rc = sl_analyze_trajectory_scene(run, sc, o, res, err, errlen);
+    free(sc);
     return rc;
 }
 
@@ -789,7 +1301,14 @@ static void analyze_usage(FILE *f)
                "  --bins N          bins (default analysis.bins); --semi: N/2 equal-area semi-annuli\n"
                "                    above and N/2 below the pipe axis\n"
                "  --force           overwrite an earlier analysis; --no-plot: no PNG\n"
-               "See docs/analysis.md.\n");
+               "       sluice analyze trajectory RUN [--from T] [--band B] [--force] [--no-plot] [--quiet]\n"
+               "  the bodies of RUN/bodies.csv: r/R against x/D and t, slip and spin ratio against the\n"
+               "  undisturbed steady profile, equilibrium r/R and settling time per body; writes\n"
+               "  RUN/trajectory.csv, RUN/trajectory_summary.txt, RUN/trajectory.png.\n"
+               "  --from T          equilibrium window t >= T [s] (default: the last 25 %% of the record)\n"
+               "  --band B          settling band |r/R - equilibrium| <= B (default %g)\n"
+               "  --force           overwrite an earlier analysis; --no-plot: no PNG; --quiet: no summary\n"
+               "See docs/analysis.md.\n", SL_TRAJECTORY_BAND);
 }
 
 static int parse_num(const char *opt, const char *v, double *out)
@@ -804,6 +1323,56 @@ static int parse_num(const char *opt, const char *v, double *out)
     return 0;
 }
 
+static int trajectory_main(int argc, char **argv)
+{
+    sl_trajectory_options o = { NAN, 0.0, 0, 0, 0 };
+    const char *run = NULL;
+    for (int i = 2; i < argc; i++) {
+        const char *a = argv[i];
+        double v;
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) { analyze_usage(stdout); return 0; }
+        if (!strcmp(a, "--force")) o.force = 1;
+        else if (!strcmp(a, "--no-plot")) o.no_plot = 1;
+        else if (!strcmp(a, "--quiet")) o.quiet = 1;
+        else if (!strcmp(a, "--from") || !strcmp(a, "--band")) {
+            if (i + 1 >= argc) {
+                fprintf(stderr, "sluice analyze: %s needs a value\n", a);
+                return 2;
+            }
+            if (parse_num(a, argv[++i], &v) != 0) return 2;
+            if (!strcmp(a, "--band") && !(v > 0.0 && isfinite(v))) {
+                fprintf(stderr, "sluice analyze: --band: '%s' must be a finite number > 0 (in r/R)\n", argv[i]);
+                return 2;
+            }
+            if (!isfinite(v)) {
+                fprintf(stderr, "sluice analyze: --from: '%s' must be finite\n", argv[i]);
+                return 2;
+            }
+            if (!strcmp(a, "--band")) o.band = v;
+            else o.from = v;
+        } else if (a[0] == '-' && a[1]) {
+            fprintf(stderr, "sluice analyze: unknown option '%s' for trajectory\n", a);
+            analyze_usage(stderr);
+            return 2;
+        } else if (!run) run = a;
+        else {
+            fprintf(stderr, "sluice analyze: unexpected argument '%s'\n", a);
+            return 2;
+        }
+    }
+    if (!run) {
+        fprintf(stderr, "sluice analyze trajectory: no run folder given\n");
+        analyze_usage(stderr);
+        return 2;
+    }
+    sl_trajectory_result res;
+    char err[4096];
+    int rc = sl_analyze_trajectory(run, &o, &res, err, sizeof(err));
+    if (rc != 0) fprintf(stderr, "sluice analyze trajectory: %s\n", err);
+    sl_trajectory_result_free(&res);
+    return rc;
+}
+
 int sl_analyze_main(int argc, char **argv)
 {
     sl_profile_options o = { NAN, NAN, 0, 0, 0, 0, 0 };
@@ -812,8 +1381,9 @@ int sl_analyze_main(int argc, char **argv)
         analyze_usage(argc < 2 ? stderr : stdout);
         return argc < 2 ? 2 : 0;
     }
+    if (!strcmp(argv[1], "trajectory")) return trajectory_main(argc, argv);
     if (strcmp(argv[1], "profile") != 0) {
-        fprintf(stderr, "sluice analyze: unknown analysis '%s' (known: profile)\n", argv[1]);
+        fprintf(stderr, "sluice analyze: unknown analysis '%s' (known: profile, trajectory)\n", argv[1]);
         analyze_usage(stderr);
         return 2;
     }

@@ -4,6 +4,7 @@
  *   sluice devices                 list OpenCL platforms and devices, and CUDA devices
  *   sluice resume RUN [options]    continue a run from its checkpoint
  *   sluice analyze profile RUN     steady velocity profile of a run against the analytic one
+ *   sluice analyze trajectory RUN  bodies' paths: r/R, slip, spin, equilibrium position
  * Exit status: 0 success, 1 the run failed (health check, I/O, device), 2 bad command line or
  * scene, 128 + N stopped by signal N (SIGINT 130, SIGTERM 143) with a checkpoint written. */
 #include <math.h>
@@ -38,6 +39,7 @@ static void usage(FILE *f)
             "       sluice devices\n"
             "       sluice analyze profile RUN [--from T] [--to T] [--bins N] [--semi] [--force]\n"
             "                                  [--no-plot]\n"
+            "       sluice analyze trajectory RUN [--from T] [--band B] [--force] [--no-plot] [--quiet]\n"
             "       sluice --version | --help\n"
             "Scene keys: docs/scene.md. Output layout: docs/output.md. Analyses: docs/analysis.md.\n");
 }

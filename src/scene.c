@@ -31,7 +31,7 @@
 /* ---- schema: allowed keys per mapping ---- */
 static const char *const K_TOP[] = {"name", "dimensions", "domain", "fluid", "forces",
                                     "numerics", "run", "backend", "analysis", "geometry", "solids",
-                                    NULL};
+                                    "contacts", NULL};
 static const char *const K_DOMAIN[] = {"min", "max", "periodic", NULL};
 static const char *const K_FLUID[] = {"density", "viscosity", "sound_speed", "rheology", NULL};
 static const char *const K_RHEOLOGY[] = {"consistency", "flow_index", "yield_stress",
@@ -54,7 +54,16 @@ static const char *const K_PIPE[] = {"centre", "diameter", "layers", "fill", NUL
 static const char *const K_OBSTACLE[] = {"min", "max", "layers", NULL};
 static const char *const K_SOLID[] = {"shape", "centre", "diameter", "semi_axes", "angle",
                                       "axis", "file", "density", "velocity", "angular_velocity",
-                                      "motion", NULL};
+                                      "motion", "young_modulus", "poisson_ratio", "restitution",
+                                      "friction", "count", "volume_fraction", "region", "seed",
+                                      NULL};
+static const char *const K_REGION[] = {"min", "max", NULL};
+static const char *const K_CONTACTS[] = {"model", "stiffness", "solids", "walls", NULL};
+/* the keys of sl_material, in its order (bit k of a mask: K_MATERIAL[k] was given) */
+static const char *const K_MATERIAL[] = {"young_modulus", "poisson_ratio", "restitution",
+                                         "friction", NULL};
+static const char *const N_CONTACT[] = {"hertz", "linear", NULL};
+static const int V_CONTACT[] = {SL_CONTACT_HERTZ, SL_CONTACT_LINEAR};
 static const char *const N_SHAPE[] = {"circle", "sphere", "ellipse", "ellipsoid", "cluster", NULL};
 static const int V_SHAPE[] = {SL_SHAPE_CIRCLE, SL_SHAPE_SPHERE, SL_SHAPE_ELLIPSE,
                               SL_SHAPE_ELLIPSOID, SL_SHAPE_CLUSTER};
@@ -68,7 +77,8 @@ typedef struct section_keys { const char *name; const char *const *keys; } secti
 static const section_keys SECTIONS[] = {
     {"domain", K_DOMAIN}, {"fluid", K_FLUID}, {"fluid.rheology", K_RHEOLOGY},
     {"forces", K_FORCES}, {"numerics", K_NUMERICS}, {"run", K_RUN}, {"backend", K_BACKEND},
-    {"analysis", K_ANALYSIS}, {NULL, NULL}};
+    {"analysis", K_ANALYSIS}, {"contacts", K_CONTACTS}, {"contacts.solids", K_MATERIAL},
+    {"contacts.walls", K_MATERIAL}, {NULL, NULL}};
 
 static const char *const N_KERNEL[] = {"wendland", "cubic_spline", NULL};
 static const int V_KERNEL[] = {SL_KERNEL_WENDLAND, SL_KERNEL_CUBIC};
@@ -1686,7 +1696,180 @@ static int read_solid_motion(const ctx *c, const sect *ss, sl_solid *o)
     return 0;
 }
 
-static int read_solid(const ctx *c, const yaml_node_t *item, int i, const sl_scene *s, sl_solid *o)
+/* ---- contacts (DEM) ---- */
+
+/* the material keys present in mapping m (range-checked) into out; bit k of *mask is set for
+ * K_MATERIAL[k] */
+static int read_material_keys(const ctx *c, const sect *m, sl_material *out, int *mask)
+{
+    double *v[4] = {&out->young_modulus, &out->poisson_ratio, &out->restitution, &out->friction};
+    const rng r[4] = {GT(0.0), range(0.0, 0, 0.5, 1), range(0.0, 1, 1.0, 0), GE(0.0)};
+    for (int k = 0; k < 4; k++) {
+        if (!m->map || !find_pair(c, m->map, K_MATERIAL[k])) continue;
+        if (num_field(c, m, K_MATERIAL[k], 1, 0.0, r[k], v[k])) return -1;
+        *mask |= 1 << k;
+    }
+    return 0;
+}
+
+/* the material keys a contact law needs: hertz all four, linear restitution and friction (its
+ * stiffness is given) */
+static int material_needs(const sl_contacts_cfg *k)
+{
+    return k->model == SL_CONTACT_HERTZ ? 15 : 12;
+}
+
+/* contacts: on = 1 when the section is present; *solids_mask: the keys contacts.solids gives */
+static int read_contacts(const ctx *c, const sect *root, sl_scene *s, int *solids_mask)
+{
+    sect k, ms, mw;
+    sl_contacts_cfg *o = &s->contacts;
+    int model, wmask = 0;
+    char key[96];
+    *solids_mask = 0;
+    if (open_section(c, root, "contacts", K_CONTACTS, 0, &k)) return -1;
+    if (!k.map) return 0;
+    o->on = 1;
+    if (enum_field(c, &k, "model", N_CONTACT, V_CONTACT, &model)) return -1;
+    o->model = (sl_contact_model)model;
+    if (o->model == SL_CONTACT_HERTZ && find_pair(c, k.map, "stiffness"))
+        return fail(c, line_of_key(c, &k, "stiffness"), "contacts.stiffness", "only with model "
+                    "linear (hertz takes its stiffness from young_modulus and poisson_ratio)");
+    if (o->model == SL_CONTACT_LINEAR && !find_pair(c, k.map, "stiffness"))
+        return fail(c, k.line, "contacts.stiffness", "missing (required with model linear)");
+    if ((o->model == SL_CONTACT_LINEAR &&
+         num_field(c, &k, "stiffness", 1, 0.0, GT(0.0), &o->stiffness)) ||
+        open_section(c, &k, "solids", K_MATERIAL, 0, &ms) ||
+        read_material_keys(c, &ms, &o->solids, solids_mask) ||
+        open_section(c, &k, "walls", K_MATERIAL, 1, &mw) ||
+        read_material_keys(c, &mw, &o->walls, &wmask))
+        return -1;
+    int need = material_needs(o);
+    for (int i = 0; i < 4; i++) {
+        join_key(key, sizeof key, mw.name, K_MATERIAL[i]);
+        if ((need & (1 << i)) && !(wmask & (1 << i)))
+            return fail(c, mw.line, key, "missing (required with model %s)", N_CONTACT[model]);
+    }
+    return 0;
+}
+
+/* the solid's own material keys over contacts.solids (solids_mask: the keys that one gives);
+ * refused without a contacts section */
+static int read_solid_material(const ctx *c, const sect *ss, const sl_scene *s, int solids_mask,
+                               sl_solid *o)
+{
+    char key[96];
+    int mask = 0;
+    if (!s->contacts.on) {
+        for (int i = 0; i < 4; i++) {
+            join_key(key, sizeof key, ss->name, K_MATERIAL[i]);
+            if (find_pair(c, ss->map, K_MATERIAL[i]))
+                return fail(c, line_of_key(c, ss, K_MATERIAL[i]), key, "a contact material key, "
+                            "but the scene has no contacts section: add `contacts:` to switch "
+                            "DEM contacts on");
+        }
+        return 0;
+    }
+    o->material = s->contacts.solids;
+    if (read_material_keys(c, ss, &o->material, &mask)) return -1;
+    mask |= solids_mask;
+    int need = material_needs(&s->contacts);
+    for (int i = 0; i < 4; i++) {
+        join_key(key, sizeof key, ss->name, K_MATERIAL[i]);
+        if ((need & (1 << i)) && !(mask & (1 << i)))
+            return fail(c, ss->line, key, "missing: give it here or in contacts.solids (required "
+                        "with contacts.model %s)", N_CONTACT[s->contacts.model]);
+    }
+    return 0;
+}
+
+/* ---- where a solid goes: `centre`, or random placement (count / volume_fraction) ---- */
+
+/* centre, or count / volume_fraction with region and seed (the count from a volume fraction is
+ * set later by solid_count, once the size is known) */
+static int read_solid_where(const ctx *c, const sect *ss, const sl_scene *s, sl_solid *o)
+{
+    sl_placement *p = &o->placement;
+    char key[96];
+    int has_count = find_pair(c, ss->map, "count") != NULL;
+    int has_phi = find_pair(c, ss->map, "volume_fraction") != NULL;
+    const char *by = has_count ? "count" : "volume_fraction";
+    if (has_count && has_phi) {
+        join_key(key, sizeof key, ss->name, "volume_fraction");
+        return fail(c, line_of_key(c, ss, "volume_fraction"), key, "give either count or "
+                    "volume_fraction, not both");
+    }
+    if (!has_count && !has_phi) {
+        static const char *const only[] = {"region", "seed"};
+        for (int i = 0; i < 2; i++) {
+            join_key(key, sizeof key, ss->name, only[i]);
+            if (find_pair(c, ss->map, only[i]))
+                return fail(c, line_of_key(c, ss, only[i]), key, "only with count or "
+                            "volume_fraction (random placement)");
+        }
+        return vec_field(c, ss, "centre", 1, o->centre);
+    }
+    p->on = 1;
+    join_key(key, sizeof key, ss->name, "centre");
+    if (find_pair(c, ss->map, "centre"))
+        return fail(c, line_of_key(c, ss, "centre"), key, "not with %s: the bodies are placed at "
+                    "random in `region` (default: the whole domain)", by);
+    join_key(key, sizeof key, ss->name, "volume_fraction");
+    if (has_phi && o->shape == SL_SHAPE_CLUSTER)
+        return fail(c, line_of_key(c, ss, "volume_fraction"), key, "not for a cluster (its "
+                    "volume is known only from its points): give count");
+    int seed;
+    if (int_field(c, ss, "count", 0, GE(1.0), &p->count) ||
+        num_field(c, ss, "volume_fraction", 0, 0.0, range(0.0, 1, 0.6, 1), &p->volume_fraction) ||
+        int_field(c, ss, "seed", 1, GE(0.0), &seed))
+        return -1;
+    p->seed = (unsigned long)seed;
+    sect rg;
+    if (open_section(c, ss, "region", K_REGION, 0, &rg)) return -1;
+    if (!rg.map) {
+        memcpy(p->lo, s->domain_lo, sizeof p->lo);
+        memcpy(p->hi, s->domain_hi, sizeof p->hi);
+        return 0;
+    }
+    if (vec_field(c, &rg, "min", 1, p->lo) || vec_field(c, &rg, "max", 1, p->hi)) return -1;
+    for (int a = 0; a < c->dim; a++) {
+        for (int end = 0; end < 2; end++) {
+            double v = end ? p->hi[a] : p->lo[a];
+            join_key(key, sizeof key, rg.name, K_REGION[end]);
+            if (!inside(s, a, v, v))
+                return fail(c, line_of_key(c, &rg, K_REGION[end]), key, "outside the domain "
+                            "(%c = %g, domain [%g, %g])", AXES[a], v, s->domain_lo[a],
+                            s->domain_hi[a]);
+        }
+        join_key(key, sizeof key, rg.name, "max");
+        if (!(p->hi[a] > p->lo[a]))
+            return fail(c, line_of_key(c, &rg, "max"), key, "must be > %s.min on every axis "
+                        "(axis %c: max %g <= min %g)", rg.name, AXES[a], p->hi[a], p->lo[a]);
+    }
+    return 0;
+}
+
+/* volume_fraction: count = round(phi x region volume / shape volume), at least 1 */
+static int solid_count(const ctx *c, const sect *ss, sl_solid *o)
+{
+    sl_placement *p = &o->placement;
+    char key[96];
+    if (!p->on || p->volume_fraction == 0.0) return 0;
+    double region = 1.0, shape = c->dim == 2 ? PI * o->semi[0] * o->semi[1]
+                                             : 4.0 / 3.0 * PI * o->semi[0] * o->semi[1] * o->semi[2];
+    for (int a = 0; a < c->dim; a++) region *= p->hi[a] - p->lo[a];
+    double n = floor(p->volume_fraction * region / shape + 0.5);
+    join_key(key, sizeof key, ss->name, "volume_fraction");
+    if (!(n <= SL_MAX_PLACED))
+        return fail(c, line_of_key(c, ss, "volume_fraction"), key, "%g of the region makes %.3g "
+                    "bodies (limit %d): lower it, shrink the region or enlarge the solid",
+                    p->volume_fraction, n, SL_MAX_PLACED);
+    p->count = n < 1.0 ? 1 : (int)n;
+    return 0;
+}
+
+static int read_solid(const ctx *c, const yaml_node_t *item, int i, const sl_scene *s,
+                      int solids_mask, sl_solid *o)
 {
     sect ss;
     char buf[80];
@@ -1702,36 +1885,60 @@ static int read_solid(const ctx *c, const yaml_node_t *item, int i, const sl_sce
     char key[96];
     if (field_get(c, &ss, "shape", 1, &shape)) return -1;
     if (enum_field(c, &ss, "shape", N_SHAPE, V_SHAPE, (int *)&o->shape) ||
-        solid_shape_fits_dim(c, &ss, o) || vec_field(c, &ss, "centre", 1, o->centre) ||
+        solid_shape_fits_dim(c, &ss, o) || read_solid_where(c, &ss, s, o) ||
         num_field(c, &ss, "density", 1, 0.0, GT(0.0), &o->density) ||
         (o->shape == SL_SHAPE_CLUSTER ? read_solid_file(c, &ss, o) : read_solid_size(c, &ss, s, o)) ||
-        read_solid_orientation(c, &ss, o) || read_solid_motion(c, &ss, o))
+        read_solid_orientation(c, &ss, o) || read_solid_motion(c, &ss, o) ||
+        solid_count(c, &ss, o) || read_solid_material(c, &ss, s, solids_mask, o))
         return -1;
     join_key(key, sizeof key, ss.name, "file");
     if (o->shape != SL_SHAPE_CLUSTER && find_pair(c, item, "file"))
         return fail(c, line_of_key(c, &ss, "file"), key, "only a cluster reads a file");
     join_key(key, sizeof key, ss.name, "centre");
-    for (int a = 0; a < c->dim; a++)
+    for (int a = 0; a < c->dim && !o->placement.on; a++)
         if (!inside(s, a, o->centre[a], o->centre[a]))
             return fail(c, line_of_key(c, &ss, "centre"), key, "outside the domain (%c = %g, "
                         "domain [%g, %g])", AXES[a], o->centre[a], s->domain_lo[a], s->domain_hi[a]);
     return 0;
 }
 
-static int read_solids(const ctx *c, const sect *root, sl_scene *s)
+static int read_solids(const ctx *c, const sect *root, sl_scene *s, int solids_mask)
 {
     field f;
-    char buf[80];
+    char buf[80], key[96];
+    long bodies = 0;
     if (field_get(c, root, "solids", 0, &f)) return -1;
     if (!f.node) return 0;
     if (f.node->type != YAML_SEQUENCE_NODE)
         return fail(c, f.line, f.key, "must be a list of solids (got %s)", describe(f.node, buf, sizeof buf));
     long n = (long)(f.node->data.sequence.items.top - f.node->data.sequence.items.start);
     if (n > SL_MAX_SOLIDS) return fail(c, f.line, f.key, "at most %d solids (got %ld)", SL_MAX_SOLIDS, n);
-    for (int i = 0; i < (int)n; i++)
-        if (read_solid(c, node_at(c, f.node->data.sequence.items.start[i]), i, s, &s->solids[i])) return -1;
+    for (int i = 0; i < (int)n; i++) {
+        const yaml_node_t *item = node_at(c, f.node->data.sequence.items.start[i]);
+        sl_solid *o = &s->solids[i];
+        if (read_solid(c, item, i, s, solids_mask, o)) return -1;
+        bodies += o->placement.on ? o->placement.count : 1;
+        if (bodies <= SL_MAX_PLACED) continue;
+        sect ss;
+        ss.map = item;
+        ss.line = o->line;
+        snprintf(ss.name, sizeof ss.name, "solids[%d]", i);
+        const char *by = o->placement.volume_fraction > 0.0 ? "volume_fraction" : "count";
+        snprintf(key, sizeof key, "solids[%d]%s%s", i, o->placement.on ? "." : "",
+                 o->placement.on ? by : "");
+        return fail(c, o->placement.on ? line_of_key(c, &ss, by) : o->line, key, "solids[0] to "
+                    "solids[%d] make %ld bodies, more than the limit %d (SL_MAX_PLACED)", i,
+                    bodies, SL_MAX_PLACED);
+    }
     s->n_solids = (int)n;
     return 0;
+}
+
+/* contacts first: the solids take their default material from contacts.solids */
+static int read_bodies(const ctx *c, const sect *root, sl_scene *s)
+{
+    int solids_mask;
+    return read_contacts(c, root, s, &solids_mask) || read_solids(c, root, s, solids_mask) ? -1 : 0;
 }
 
 static int read_scene(ctx *c, sl_scene *s)
@@ -1745,7 +1952,7 @@ static int read_scene(ctx *c, sl_scene *s)
            read_fluid(c, &root, s, &flu) || read_forces(c, &root, s, &frc) ||
            read_numerics(c, &root, s, &num) || read_run(c, &root, s) ||
            read_backend(c, &root, s) || read_analysis(c, &root, s, &ana) ||
-           read_geometry(c, &root, s) || read_solids(c, &root, s) ||
+           read_geometry(c, &root, s) || read_bodies(c, &root, s) ||
            check_derived(c, &dom, &flu, &frc, &num, s) ||
            check_axes(c, &dom, s) || check_pieces(c, s) || check_reference(c, &ana, s) ||
            check_count(c, &num, s) || check_grid(c, &dom, s) ? -1 : 0;

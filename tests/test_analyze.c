@@ -1,6 +1,7 @@
 /* test_analyze.c: the analytic steady profiles (src/analytic.c) against the tables of
- * validation.md 1c, the regularised exact profile, and `sluice analyze profile`
- * (src/analyze.c) on synthetic run folders whose fluid carries an analytic velocity field. */
+ * validation.md 1c, the regularised exact profile, `sluice analyze profile` (src/analyze.c) on
+ * synthetic run folders whose fluid carries an analytic velocity field, and `sluice analyze
+ * trajectory` on synthetic bodies.csv files with a designed approach to equilibrium. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -834,6 +835,442 @@ static void test_profile_plot(void **state)
     free(tmp);
 }
 
+/* ---------------------------------------------------------------- analyze trajectory */
+
+/* the synthetic run: a channel 0 <= y <= 0.01 m (R = 0.005 m, y_c = 0.005 m, D = 0.01 m),
+ * Newtonian, G = rho0 f = 1000 Pa/m, mu = 1 Pa s, and two bodies approaching r/R = +-0.3
+ * exponentially: r/R(t) = eq + (r0 - eq) exp(-t / tau), rows every 0.01 s for 0 <= t <= 1 s */
+#define TJ_R 0.005
+#define TJ_YC 0.005
+#define TJ_G 1000.0
+#define TJ_MU 1.0
+#define TJ_ROWS 101
+
+typedef struct tj_body { double r0, eq, tau, x0, U, slip, spin; } tj_body;
+static const tj_body tj_bodies[2] = {
+    { 0.1, 0.3, 0.05, 0.005, 0.04, -0.002, 0.8 },
+    { -0.5, -0.3, 0.08, 0.015, 0.03, 0.001, 1.2 },
+};
+
+static const char *tj_scene_text(int solids)
+{
+    static char buf[2048];
+    snprintf(buf, sizeof buf,
+             "name: traj\n"
+             "dimensions: 2\n"
+             "domain: {min: [0.0, -0.002], max: [0.02, 0.012], periodic: [true, false]}\n"
+             "fluid: {density: 1000.0, viscosity: 1.0e-3, sound_speed: 1.0}\n"
+             "forces: {gravity: [0.0, 0.0], body_force: [1.0, 0.0]}\n"
+             "numerics: {dp: 0.0005}\n"
+             "run: {end_time: 1.0, output_interval: 0.1, body_interval: 0.01}\n"
+             "analysis: {reference: newtonian}\n"
+             "geometry:\n"
+             "  - channel: {y_min: 0.0, y_max: 0.01, layers: 3, fill: true}\n"
+             "%s",
+             solids ? "solids:\n"
+                      "  - {shape: circle, centre: [0.005, 0.0055], diameter: 0.002, density: 1000.0}\n"
+                      "  - {shape: circle, centre: [0.015, 0.0025], diameter: 0.002, density: 1000.0}\n"
+                    : "");
+    return buf;
+}
+
+static double tj_u(double s) { return TJ_G * (TJ_R * TJ_R - s * s) / (2.0 * TJ_MU); }
+
+static double tj_rr(const tj_body *b, double t) { return b->eq + (b->r0 - b->eq) * exp(-t / b->tau); }
+
+/* RUN/scene.yaml and RUN/bodies.csv of the synthetic run */
+static void tj_write_run(const char *run, int solids)
+{
+    char path[4096];
+    mkdir(run, 0755);
+    snprintf(path, sizeof path, "%s/scene.yaml", run);
+    spit(path, tj_scene_text(solids));
+    snprintf(path, sizeof path, "%s/bodies.csv", run);
+    FILE *f = fopen(path, "wb");
+    assert_non_null(f);
+    fputs("t_s,step,body,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,q0,q1,q2,q3,"
+          "fx_N,fy_N,fz_N,tx_N_m,ty_N_m,tz_N_m\n", f);
+    for (int i = 0; i < TJ_ROWS; i++) {
+        double t = i / 100.0;
+        for (int k = 0; k < 2; k++) {
+            const tj_body *b = &tj_bodies[k];
+            double rr = tj_rr(b, t), s = fabs(rr) * TJ_R;
+            double vy = -(b->r0 - b->eq) / b->tau * exp(-t / b->tau) * TJ_R;
+            double half = 0.5 * TJ_G * s / TJ_MU * (rr > 0 ? 1.0 : -1.0); /* -du/dy / 2 */
+            double th = 0.3 * t;
+            fprintf(f, "%.17g,%d,%d,%.17g,%.17g,0,%.17g,%.17g,0,0,0,%.17g,%.17g,0,0,%.17g,0,0,0,0,0,0\n", t,
+                    10 * i, k, b->x0 + b->U * t, TJ_YC + rr * TJ_R, tj_u(s) + b->slip, vy, b->spin * half,
+                    cos(0.5 * th), sin(0.5 * th));
+        }
+    }
+    fclose(f);
+}
+
+static sl_trajectory_options tj_quiet(void)
+{
+    sl_trajectory_options o = { NAN, 0.0, 0, 1, 1 };
+    return o;
+}
+
+/* field i (0-based) of CSV line `line` (0 = the header) of text */
+static double csv_field(const char *text, int line, int field)
+{
+    const char *p = text;
+    for (int l = 0; l < line && p; l++) {
+        p = strchr(p, '\n');
+        if (p) p++;
+    }
+    assert_non_null(p);
+    for (int i = 0; i < field; i++) {
+        p = strchr(p, ',');
+        assert_non_null(p);
+        p++;
+    }
+    return strtod(p, NULL);
+}
+
+static void test_trajectory_channel(void **state)
+{
+    (void)state;
+    char *tmp = tu_make_tmpdir("sluice_test_traj"), run[1024], err[ERRLEN], path[4096];
+    snprintf(run, sizeof run, "%s/run", tmp);
+    tj_write_run(run, 1);
+    sl_trajectory_options o = tj_quiet();
+    sl_trajectory_result r;
+    int rc = sl_analyze_trajectory(run, &o, &r, err, sizeof err);
+    if (rc) printf("# %s\n", err);
+    assert_int_equal(rc, 0);
+    assert_true(r.radial);
+    assert_int_equal(r.ref.geometry, SL_FLOW_CHANNEL);
+    assert_int_equal(r.regularised, 0);
+    assert_int_equal(r.rows, 2 * TJ_ROWS);
+    assert_int_equal(r.n_bodies, 2);
+    assert_true(r.t_first == 0.0 && r.t_last == 1.0);
+    assert_true(fabs(r.from - 0.75) < 1e-15 && !r.from_given); /* the last 25 % */
+    assert_true(r.band == SL_TRAJECTORY_BAND);
+    for (int k = 0; k < 2; k++) {
+        const tj_body *b = &tj_bodies[k];
+        const sl_trajectory_body *B = &r.bodies[k];
+        /* settling designed: |r/R - eq| = |r0 - eq| exp(-t/tau) reaches the band at t* */
+        double t_star = b->tau * log(fabs(b->r0 - b->eq) / SL_TRAJECTORY_BAND);
+        printf("# body %d: r/R %.4f -> %.6f, eq %.7f (std %.2e, %zu rows), settled %.3f s (designed %.4f s), "
+               "x/D %.3f, slip %.6f, spin %.6f\n", k, B->r_first, B->r_last, B->r_eq, B->r_std, B->window_rows,
+               B->t_settle, t_star, B->xd_settle, B->slip, B->spin);
+        assert_int_equal(B->body, k);
+        assert_int_equal(B->rows, TJ_ROWS);
+        assert_int_equal(B->window_rows, 26);
+        assert_true(fabs(B->r_first - b->r0) < 1e-12);
+        assert_true(fabs(B->r_eq - b->eq) < 1e-3);
+        assert_true(B->r_std < 1e-3);
+        assert_true(B->t_settle >= t_star && B->t_settle - t_star <= 0.01 + 1e-12);
+        assert_true(fabs(B->xd_settle - b->U * B->t_settle / (2.0 * TJ_R)) < 1e-12);
+        assert_true(fabs(B->xd_last - b->U / (2.0 * TJ_R)) < 1e-12);
+        assert_true(fabs(B->slip - b->slip) < 1e-12);
+        assert_true(fabs(B->spin - b->spin) < 1e-9);
+    }
+    assert_int_equal(r.eq_bodies, 2);
+    assert_true(fabs(r.eq_abs_mean - 0.3) < 1e-3);
+    assert_true(r.eq_spread < 1e-3);
+    assert_true(fabs(r.eq_spread_dp - r.eq_spread * TJ_R / 0.0005) < 1e-12);
+    sl_trajectory_result_free(&r);
+
+    /* the CSV: one row per body per time, in the order of bodies.csv */
+    snprintf(path, sizeof path, "%s/trajectory.csv", run);
+    char *csv = tu_slurp(path);
+    assert_non_null(csv);
+    static const char *traj_header = "t_s,body,x_m,y_m,z_m,x_over_D,r_over_R,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,"
+                                     "wy_rad_s,wz_rad_s,q0,q1,q2,q3,u_fluid_m_s,slip_m_s,spin_ratio\n";
+    assert_true(!strncmp(csv, traj_header, strlen(traj_header)));
+    int lines = 0;
+    for (char *p = csv; *p; p++) lines += *p == '\n';
+    assert_int_equal(lines, 1 + 2 * TJ_ROWS);
+    static const int at[3] = { 0, 5, 50 }; /* t = 0, 0.05, 0.5 */
+    for (int j = 0; j < 3; j++)
+        for (int k = 0; k < 2; k++) {
+            const tj_body *b = &tj_bodies[k];
+            int line = 1 + 2 * at[j] + k;
+            double t = at[j] / 100.0, rr = tj_rr(b, t), u = tj_u(fabs(rr) * TJ_R);
+            assert_true(fabs(csv_field(csv, line, 0) - t) < 1e-12);
+            assert_int_equal((int)csv_field(csv, line, 1), k);
+            assert_true(fabs(csv_field(csv, line, 5) - b->U * t / (2.0 * TJ_R)) < 1e-7);
+            assert_true(fabs(csv_field(csv, line, 6) - rr) < 1e-7);
+            assert_true(fabs(csv_field(csv, line, 17) - u) < 1e-8 * u); /* %.9g */
+            assert_true(fabs(csv_field(csv, line, 18) - b->slip) < 1e-9);
+            assert_true(fabs(csv_field(csv, line, 19) - b->spin) < 1e-7);
+        }
+    free(csv);
+    snprintf(path, sizeof path, "%s/trajectory_summary.txt", run);
+    char *sum = tu_slurp(path);
+    assert_non_null(sum);
+    assert_non_null(strstr(sum, "geometry: channel, half-width R = 0.005 m (D = 0.01 m)"));
+    assert_non_null(strstr(sum, "undisturbed fluid: the newtonian closed form"));
+    assert_non_null(strstr(sum, "window: t >= 0.75 s (the last 25 % of the record)"));
+    assert_non_null(strstr(sum, "body 0: r/R initial 0.1, "));
+    assert_non_null(strstr(sum, "settled at t = 0.12 s (x/D = 0.48)"));
+    assert_non_null(strstr(sum, "body 1: r/R initial -0.5, "));
+    assert_non_null(strstr(sum, "settled at t = 0.19 s"));
+    assert_non_null(strstr(sum, "under one particle spacing"));
+    assert_non_null(strstr(sum, "Segre & Silberberg"));
+    assert_non_null(strstr(sum, "r/R ~ 0.6"));
+    free(sum);
+    assert_false(file_exists(run, "trajectory.png"));
+
+    /* a band too narrow for the tail, and a window from the options */
+    o.force = 1;
+    o.band = 1e-9;
+    o.from = 0.5;
+    assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 0);
+    assert_true(r.from_given && r.from == 0.5);
+    assert_int_equal(r.bodies[0].window_rows, 51);
+    assert_true(isnan(r.bodies[0].t_settle) && isnan(r.bodies[1].t_settle));
+    sl_trajectory_result_free(&r);
+    sum = tu_slurp(path);
+    assert_non_null(strstr(sum, "not settled"));
+    assert_non_null(strstr(sum, "window: t >= 0.5 s (--from)"));
+    free(sum);
+
+    /* the command line */
+    char *ok[] = { "analyze", "trajectory", run, "--from", "0.6", "--band", "0.05", "--force", "--no-plot",
+                   "--quiet", NULL };
+    assert_int_equal(sl_analyze_main(10, ok), 0);
+    tu_rm_rf(tmp);
+    free(tmp);
+}
+
+/* a pipe (r/R unsigned, spin about e_theta) and a scene without a channel or pipe (positions only),
+ * on scenes filled in C */
+static void test_trajectory_pipe_and_no_duct(void **state)
+{
+    (void)state;
+    char *tmp = tu_make_tmpdir("sluice_test_traj"), run[1024], err[ERRLEN], path[4096];
+    snprintf(run, sizeof run, "%s/run", tmp);
+    assert_int_equal(mkdir(run, 0755), 0);
+    sl_scene *s = malloc(sizeof(*s));
+    assert_non_null(s);
+    pipe_scene(s, 0.0, 0.0, 0.01); /* R = 0.01, G = 1000 Pa/m, mu = 1 Pa s */
+    s->n_solids = 1;
+    /* r = 0.005 (r/R 0.5) with e_r = (0, 0.6, -0.8), e_theta = (0, 0.8, 0.6); half the vorticity
+     * -du/dr / 2 = G r / (4 mu) = 1.25 1/s; the spin 0.7 of it about e_theta plus 3 rad/s about e_r
+     * (not counted); then a row on the axis, where the shear vanishes */
+    double u = 1000.0 * (1e-4 - 0.25e-4) / 4.0, h = 1.25;
+    char body[2048];
+    snprintf(body, sizeof body,
+             "t_s,step,body,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,q0,q1,q2,q3,"
+             "fx_N,fy_N,fz_N,tx_N_m,ty_N_m,tz_N_m\n"
+             "0,0,0,0.001,0.003,-0.004,%.17g,0,0,0.1,%.17g,%.17g,1,0,0,0,0,0,0,0,0,0\r\n"
+             "\n"
+             "1,10,0,0.041,0,0,0.02,0,0,0,0,5,1,0,0,0,nan,0,0,0,0,0\n",
+             u + 0.003, 0.7 * h * 0.8 + 3.0 * 0.6, 0.7 * h * 0.6 - 3.0 * 0.8);
+    snprintf(path, sizeof path, "%s/bodies.csv", run);
+    spit(path, body);
+    sl_trajectory_options o = tj_quiet();
+    sl_trajectory_result r;
+    int rc = sl_analyze_trajectory_scene(run, s, &o, &r, err, sizeof err);
+    if (rc) printf("# %s\n", err);
+    assert_int_equal(rc, 0);
+    assert_int_equal(r.ref.geometry, SL_FLOW_PIPE);
+    assert_int_equal(r.n_bodies, 1);
+    assert_true(fabs(r.bodies[0].r_first - 0.5) < 1e-12 && r.bodies[0].r_last == 0.0);
+    assert_true(fabs(r.bodies[0].xd_last - 0.04 / 0.02) < 1e-12);
+    assert_true(isnan(r.bodies[0].spin)); /* the window (t >= 0.75) has only the axis row */
+    sl_trajectory_result_free(&r);
+    snprintf(path, sizeof path, "%s/trajectory.csv", run);
+    char *csv = tu_slurp(path);
+    assert_true(fabs(csv_field(csv, 1, 6) - 0.5) < 1e-12);
+    assert_true(fabs(csv_field(csv, 1, 17) - u) < 1e-12);
+    assert_true(fabs(csv_field(csv, 1, 18) - 0.003) < 1e-12);
+    assert_true(fabs(csv_field(csv, 1, 19) - 0.7) < 1e-9);
+    assert_non_null(strstr(csv, ",nan\n")); /* the spin ratio on the axis */
+    free(csv);
+
+    /* the steady profile of the fluid's own model when analysis.reference is none */
+    s->reference = SL_REF_NONE;
+    set_rheology(s, 1.0, 1.0, 0.0, 0.0, 0.0); /* HBP reduced to Newtonian mu = 1: the same numbers */
+    o.force = 1;
+    assert_int_equal(sl_analyze_trajectory_scene(run, s, &o, &r, err, sizeof err), 0);
+    assert_int_equal(r.regularised, 1);
+    sl_trajectory_result_free(&r);
+    csv = tu_slurp(path);
+    assert_true(fabs(csv_field(csv, 1, 17) - u) < 1e-9 * u);
+    assert_true(fabs(csv_field(csv, 1, 19) - 0.7) < 1e-6);
+    free(csv);
+    snprintf(path, sizeof path, "%s/trajectory_summary.txt", run);
+    char *sum = tu_slurp(path);
+    assert_non_null(strstr(sum, "analysis.reference is none: slip and spin ratio are against the steady laminar profile"));
+    free(sum);
+
+    /* no channel or pipe: positions and velocities only */
+    s->pieces[0].kind = SL_PIECE_BOX;
+    assert_int_equal(sl_analyze_trajectory_scene(run, s, &o, &r, err, sizeof err), 0);
+    assert_false(r.radial);
+    assert_true(isnan(r.bodies[0].r_eq) && isnan(r.eq_abs_mean));
+    assert_true(r.bodies[0].x_last[0] == 0.041 && r.bodies[0].v_mean[0] == 0.02);
+    sl_trajectory_result_free(&r);
+    sum = tu_slurp(path);
+    assert_non_null(strstr(sum, "r/R, x/D, slip and spin ratio need exactly one"));
+    assert_null(strstr(sum, "Segre"));
+    free(sum);
+    snprintf(path, sizeof path, "%s/trajectory.csv", run);
+    csv = tu_slurp(path);
+    assert_true(isnan(csv_field(csv, 1, 6)));
+    free(csv);
+    free(s);
+    tu_rm_rf(tmp);
+    free(tmp);
+}
+
+static void test_trajectory_refusals(void **state)
+{
+    (void)state;
+    char *tmp = tu_make_tmpdir("sluice_test_traj"), run[1024], err[ERRLEN], path[4096], bodies[4096];
+    snprintf(run, sizeof run, "%s/run", tmp);
+    sl_trajectory_options o = tj_quiet();
+    sl_trajectory_result r;
+    static const char *header = "t_s,step,body,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,"
+                                "q0,q1,q2,q3,fx_N,fy_N,fz_N,tx_N_m,ty_N_m,tz_N_m\n";
+    static const char *good = "0,0,0,0.005,0.0055,0,0,0,0,0,0,0,1,0,0,0,0,0,0,0,0,0\n";
+    char text[4096];
+
+    /* no run folder, no scene copy */
+    assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 2);
+    assert_non_null(strstr(err, "no such run folder"));
+    assert_int_equal(mkdir(run, 0755), 0);
+    assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 2);
+    assert_non_null(strstr(err, "scene.yaml"));
+
+    /* a scene without solids */
+    snprintf(path, sizeof path, "%s/scene.yaml", run);
+    spit(path, tj_scene_text(0));
+    assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 2);
+    assert_non_null(strstr(err, "scene.yaml: the scene has no solids"));
+
+    /* bodies.csv missing, empty, with a wrong header, with malformed rows */
+    spit(path, tj_scene_text(1));
+    snprintf(bodies, sizeof bodies, "%s/bodies.csv", run);
+    assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 2);
+    assert_non_null(strstr(err, bodies));
+    assert_non_null(strstr(err, "missing"));
+    spit(bodies, "");
+    assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 2);
+    assert_non_null(strstr(err, "bodies.csv:1: wrong header"));
+    spit(bodies, "t_s,step,body,x_m,y_m,z_m\n0,0,0,0,0,0\n");
+    assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 2);
+    assert_non_null(strstr(err, "bodies.csv:1: wrong header: expected 't_s,step,body,x_m,"));
+    struct { const char *row; const char *msg; } bad[] = {
+        { "0.01,1,0,abc,0.0055,0,0,0,0,0,0,0,1,0,0,0,0,0,0,0,0,0\n", "bodies.csv:4: malformed row: x_m = 'abc' is not a number" },
+        { "0.01,1,0,0.005,0.0055,0,0,0,0,0,0,0,1,0,0,0,0,0,0,0,0\n", "bodies.csv:4: malformed row: 21 fields, expected 22" },
+        { "0.01,1,0,0.005,nan,0,0,0,0,0,0,0,1,0,0,0,0,0,0,0,0,0\n", "bodies.csv:4: malformed row: y_m = 'nan' is not finite" },
+        { "0.01,1,-1,0.005,0.0055,0,0,0,0,0,0,0,1,0,0,0,0,0,0,0,0,0\n", "bodies.csv:4: malformed row: body = -1" },
+        { "0.01,1.5,0,0.005,0.0055,0,0,0,0,0,0,0,1,0,0,0,0,0,0,0,0,0\n", "bodies.csv:4: malformed row: step = 1.5" },
+        { "0,1,0,0.005,0.0055,0,0,0,0,0,0,0,1,0,0,0,0,0,0,0,0,0\n", "bodies.csv:4: malformed row: body 0 at t = 0 s is not after" },
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        /* line 2: a good row of body 0, line 3: body 1, line 4: the bad row */
+        snprintf(text, sizeof text, "%s%s0,0,1,0.015,0.0025,0,0,0,0,0,0,0,1,0,0,0,0,0,0,0,0,0\n%s", header, good,
+                 bad[i].row);
+        spit(bodies, text);
+        assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 2);
+        if (!strstr(err, bad[i].msg)) printf("# got '%s', expected '%s'\n", err, bad[i].msg);
+        assert_non_null(strstr(err, bad[i].msg));
+        assert_false(file_exists(run, "trajectory.csv"));
+    }
+    /* a header and no rows; a window past the end */
+    spit(bodies, header);
+    assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 1);
+    assert_non_null(strstr(err, "no rows"));
+    snprintf(text, sizeof text, "%s%s", header, good);
+    spit(bodies, text);
+    o.from = 5.0;
+    assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 1);
+    assert_non_null(strstr(err, "no row with t >= 5 s"));
+    o.from = NAN;
+
+    /* an earlier analysis is never overwritten without force */
+    assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 0);
+    sl_trajectory_result_free(&r);
+    snprintf(path, sizeof path, "%s/trajectory.csv", run);
+    spit(path, "earlier\n");
+    assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 2);
+    assert_non_null(strstr(err, path));
+    assert_non_null(strstr(err, "exists (an earlier analysis; use --force to overwrite)"));
+    char *c = tu_slurp(path);
+    assert_string_equal(c, "earlier\n");
+    free(c);
+    unlink(path);
+    snprintf(path, sizeof path, "%s/trajectory_summary.txt", run);
+    assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 2);
+    assert_non_null(strstr(err, path));
+    o.force = 1;
+    assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 0);
+    sl_trajectory_result_free(&r);
+    c = tu_slurp(path);
+    assert_true(!strncmp(c, "sluice analyze trajectory ", 26));
+    free(c);
+
+    /* the command line */
+    char *bad1[] = { "analyze", "trajectory", run, "--band", "0", NULL };
+    char *bad2[] = { "analyze", "trajectory", run, "--bins", "4", NULL };
+    char *bad3[] = { "analyze", "trajectory", NULL };
+    char *bad4[] = { "analyze", "trajectory", run, "--from", NULL };
+    char *bad5[] = { "analyze", "trajectory", run, "--from", "inf", NULL };
+    char *bad6[] = { "analyze", "trajectory", run, run, NULL };
+    char *bad7[] = { "analyze", "trajectory", run, "--quiet", "--no-plot", NULL }; /* exists, no --force */
+    assert_int_equal(sl_analyze_main(5, bad1), 2);
+    assert_int_equal(sl_analyze_main(5, bad2), 2);
+    assert_int_equal(sl_analyze_main(2, bad3), 2);
+    assert_int_equal(sl_analyze_main(4, bad4), 2);
+    assert_int_equal(sl_analyze_main(5, bad5), 2);
+    assert_int_equal(sl_analyze_main(4, bad6), 2);
+    assert_int_equal(sl_analyze_main(5, bad7), 2);
+    tu_rm_rf(tmp);
+    free(tmp);
+}
+
+static void test_trajectory_plot(void **state)
+{
+    (void)state;
+    char *tmp = tu_make_tmpdir("sluice_test_traj"), run[1024], err[ERRLEN];
+    snprintf(run, sizeof run, "%s/run", tmp);
+    tj_write_run(run, 1);
+    sl_trajectory_options o = tj_quiet();
+    sl_trajectory_result r;
+    o.no_plot = 0;
+    /* a plot that fails: the reason is given, the CSV and the summary stay, the status is 1 */
+    setenv("SLUICE_PYTHON", "/bin/false", 1);
+    assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 1);
+    unsetenv("SLUICE_PYTHON");
+    sl_trajectory_result_free(&r);
+    assert_non_null(strstr(err, "plot failed"));
+    assert_non_null(strstr(err, "trajectory.png"));
+    assert_true(file_exists(run, "trajectory.csv") && file_exists(run, "trajectory_summary.txt"));
+    assert_false(file_exists(run, "trajectory.png"));
+    if (!have_matplotlib()) {
+        printf("# /usr/bin/python3 without matplotlib: the PNG is not checked\n");
+    } else {
+        o.force = 1;
+        int rc = sl_analyze_trajectory(run, &o, &r, err, sizeof err);
+        if (rc) printf("# %s\n", err);
+        assert_int_equal(rc, 0);
+        sl_trajectory_result_free(&r);
+        assert_true(file_exists(run, "trajectory.png"));
+        assert_false(file_exists(run, ".trajectory.png.tmp"));
+        /* trajectory.png alone blocks a new analysis, unless --no-plot */
+        char path[4096];
+        snprintf(path, sizeof path, "%s/trajectory.csv", run);
+        unlink(path);
+        snprintf(path, sizeof path, "%s/trajectory_summary.txt", run);
+        unlink(path);
+        o.force = 0;
+        assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 2);
+        assert_non_null(strstr(err, "trajectory.png"));
+        o.no_plot = 1;
+        assert_int_equal(sl_analyze_trajectory(run, &o, &r, err, sizeof err), 0);
+        sl_trajectory_result_free(&r);
+    }
+    tu_rm_rf(tmp);
+    free(tmp);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -849,6 +1286,10 @@ int main(void)
         cmocka_unit_test(test_profile_errors),
         cmocka_unit_test(test_profile_scene_file),
         cmocka_unit_test(test_profile_plot),
+        cmocka_unit_test(test_trajectory_channel),
+        cmocka_unit_test(test_trajectory_pipe_and_no_duct),
+        cmocka_unit_test(test_trajectory_refusals),
+        cmocka_unit_test(test_trajectory_plot),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -354,6 +354,196 @@ static void test_neutral_buoyancy(void **state)
     sl_sim_destroy(&s);
 }
 
+/* ---- stiff hard cases with DEM contacts ---- */
+static const char *CONTACTS =
+    "contacts:\n"
+    "  solids: {young_modulus: 1.0e8, poisson_ratio: 0.3, restitution: 0.5, friction: 0.3}\n"
+    "  walls:  {young_modulus: 1.0e8, poisson_ratio: 0.3, restitution: 0.5, friction: 0.3}\n";
+
+/* the largest overlap of a touching pair, in units of dp, and the number of touching pairs */
+static double deepest_contact(const sl_sim *s, int *touching)
+{
+    double d = 0.0;
+    *touching = 0;
+    for (size_t k = 0; k < s->contacts.n; k++) {
+        (*touching)++;
+        if (s->contacts.c[k].delta > d) d = s->contacts.c[k].delta;
+    }
+    return d / s->scene.dp;
+}
+
+/* a body of density ratio 1.5 falls 0.1 m onto the floor of the tank and one starts on it: both
+ * come to rest on the floor, the run stays healthy and the DEM limit holds the step */
+static void test_settles_onto_wall(void **state)
+{
+    sl_scene sc;
+    sl_sim s;
+    char err[2048], text[4096];
+    snprintf(text, sizeof text, "%s%ssolids:\n"
+             "  - {shape: circle, centre: [0.3, 0.2], diameter: 0.1, density: 1500}\n"
+             "  - {shape: circle, centre: [0.7, 0.05], diameter: 0.1, density: 1500}\n", TANK, CONTACTS);
+    if (sl_scene_load_text("tank.yaml", text, strlen(text), NULL, 0, &sc, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    sl_backend_request req = {SL_BACKEND_C, -1, -1};
+    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    double dt_free = INFINITY, dt_contact = INFINITY, deepest = 0.0;
+    int touching = 0;
+    while (s.t < 1.0) {
+        if (sl_sim_step(&s, 0.0, err, sizeof err) != SL_STEP_OK) fail_msg("t = %g: %s", s.t, err);
+        if (s.t < 0.1 && s.dt < dt_free) dt_free = s.dt;
+        if (s.t > 0.5 && isfinite(s.dt_dem) && s.dt_dem < dt_contact) dt_contact = s.dt_dem;
+        if (s.t > 0.5) deepest = fmax(deepest, deepest_contact(&s, &touching));
+    }
+    deepest_contact(&s, &touching);
+    printf("# two circles of density ratio 1.5 on the floor at t = %.2f s: centres at y = %.5f, "
+           "%.5f m (r = 0.05), |V| %.2e, %.2e m/s; %d contacts, deepest overlap %.3f dp after "
+           "0.5 s; DEM limit %.3g s\n", s.t, s.bodies.b[0].x[1], s.bodies.b[1].x[1],
+           hypot(s.bodies.b[0].v[0], s.bodies.b[0].v[1]), hypot(s.bodies.b[1].v[0], s.bodies.b[1].v[1]),
+           touching, deepest, dt_contact);
+    for (int k = 0; k < 2; k++) {
+        assert_true(fabs(s.bodies.b[k].x[1] - 0.05) < 0.1 * sc.dp);   /* on the floor, not in it */
+        assert_true(hypot(s.bodies.b[k].v[0], s.bodies.b[k].v[1]) < 0.01);
+    }
+    assert_int_equal(touching, 2);
+    assert_true(deepest < 0.1);
+    assert_true(isfinite(dt_contact));
+    sl_sim_destroy(&s);
+}
+
+/* 40 % of a small periodic channel in circles denser than the liquid, placed at random: they
+ * settle into a bed with many contacts at once and the run stays healthy */
+static const char *DENSE =
+    "dimensions: 2\n"
+    "domain: {min: [0.0, -0.0115], max: [0.028, 0.0115], periodic: [true, false]}\n"
+    "fluid: {density: 1130.0, viscosity: 5.75e-6, sound_speed: 4.5}\n"
+    "forces: {gravity: [0.0, -9.81], body_force: [2.17e-3, 0.0]}\n"
+    "numerics: {dp: 0.0005, viscosity: laminar, walls: mdbc, density_diffusion: 0.1, cfl: 0.2}\n"
+    "run: {end_time: 1.0, output_interval: 0.1, density_tolerance: 0.1}\n"
+    "geometry:\n"
+    "  - channel: {y_min: -0.01, y_max: 0.01, layers: 3, fill: true}\n"
+    "solids:\n"
+    "  - {shape: circle, diameter: 0.004, density: 1500.0, volume_fraction: 0.4, seed: 8,\n"
+    "     region: {min: [0.0, -0.01], max: [0.028, 0.01]}}\n";
+
+static void test_dense_packing(void **state)
+{
+    sl_scene sc;
+    sl_sim s;
+    char err[2048], text[4096];
+    /* a stiffer solid than CONTACTS' (1 GPa): the overlaps under the bed's weight stay small */
+    snprintf(text, sizeof text, "%s%s", DENSE,
+             "contacts:\n"
+             "  solids: {young_modulus: 1.0e9, poisson_ratio: 0.3, restitution: 0.5, friction: 0.3}\n"
+             "  walls:  {young_modulus: 1.0e9, poisson_ratio: 0.3, restitution: 0.5, friction: 0.3}\n");
+    if (sl_scene_load_text("dense.yaml", text, strlen(text), NULL, 0, &sc, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    sl_backend_request req = {SL_BACKEND_C, -1, -1};
+    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    double deepest = 0.0, area = 0.0;
+    int touching = 0, most = 0;
+    long dem_steps = 0;
+    for (int k = 0; k < s.bodies.n; k++) area += 3.14159265358979 * 0.002 * 0.002;
+    while (s.t < 0.2) {
+        if (sl_sim_step(&s, 0.0, err, sizeof err) != SL_STEP_OK) fail_msg("t = %g: %s", s.t, err);
+        deepest = fmax(deepest, deepest_contact(&s, &touching));
+        if (touching > most) most = touching;
+        if (isfinite(s.dt_dem) && s.dt_dem <= s.dt) dem_steps++;
+    }
+    double lowest = INFINITY;
+    for (int k = 0; k < s.bodies.n; k++) lowest = fmin(lowest, s.bodies.b[k].x[1]);
+    printf("# dense channel: %d circles (%.1f %% of the area), t = %.2f s in %ld steps: up to %d "
+           "contacts at once, deepest overlap %.3f dp, lowest centre %.5f m (floor + r = -0.008), "
+           "max |rho/rho0 - 1| %.3g; the DEM limit set %ld steps\n", s.bodies.n,
+           100 * area / (0.028 * 0.02), s.t, s.step, most, deepest, lowest, s.max_rho_dev, dem_steps);
+    assert_int_equal(s.bodies.n, 18);
+    assert_true(most >= 5);
+    assert_true(deepest < 0.1);
+    assert_true(lowest > -0.008 - 0.1 * sc.dp);
+    sl_sim_destroy(&s);
+}
+
+/* the shipped dense case builds its 89 bodies */
+static void test_dense_case_builds(void **state)
+{
+    sl_scene sc;
+    sl_sim s;
+    char err[2048], path[1200];
+    snprintf(path, sizeof path, "%s/cases/dense_channel_2d.yaml", tu_source_dir());
+    if (sl_scene_load(path, NULL, 0, &sc, err, sizeof err) != 0) fail_msg("%s", err);
+    sl_backend_request req = {SL_BACKEND_C, -1, -1};
+    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    double area = 0.0;
+    for (int k = 0; k < s.bodies.n; k++) area += s.bodies.b[k].volume;
+    printf("# cases/dense_channel_2d.yaml: %d bodies, %.1f %% of the channel (discrete volume)\n",
+           s.bodies.n, 100 * area / (0.07 * 0.04));
+    assert_int_equal(s.bodies.n, 89);
+    assert_true(s.contacts.on);
+    sl_sim_destroy(&s);
+}
+
+/* ---- a fixed body in a flow: Stokes flow through a square array of cylinders ---- */
+/* A fixed circle of radius a in a fully periodic square cell of side L, the liquid driven by a
+ * body force f: the drag per cylinder of a flow driven by a mean pressure gradient G at mean
+ * (superficial: the cell average, the solid counting zero) velocity U is
+ * K_SA = F / (mu U) = 4 pi / (-ln(c)/2 - 0.738 + c - 0.887 c^2 + 2.038 c^3), c = pi a^2 / L^2
+ * (Hasimoto 1959; Sangani & Acrivos 1982, Int. J. Multiphase Flow 8:193), at Re = U a / nu << 1.
+ * F = G L^2 includes the gradient's push on the solid's own volume; a body force on the liquid
+ * alone is G = rho f acting on L^2 (1 - c), so the fluid force on the body is D = (1 - c) F and
+ * K = D / (mu U) is compared with (1 - c) K_SA. Steady after 1 s (the slowest viscous mode
+ * decays like exp(-4 pi^2 nu t / L^2), e^-40). */
+static double array_drag(int cells_per_side, double *U_out)
+{
+    const double L = 0.1, a = 0.02, nu = 0.01, rho = 1000.0, f = 0.35;
+    char text[2048], err[2048];
+    snprintf(text, sizeof text,
+             "dimensions: 2\n"
+             "domain: {min: [0.0, 0.0], max: [%g, %g], periodic: [true, true]}\n"
+             "fluid: {density: %g, viscosity: %g, sound_speed: 2.0}\n"
+             "forces: {body_force: [%g, 0.0]}\n"
+             "numerics: {dp: %.17g, viscosity: laminar, density_diffusion: 0.1, cfl: 0.2}\n"
+             "run: {end_time: 1.0, density_tolerance: 0.05}\n"
+             "geometry:\n"
+             "  - fluid_block: {min: [0.0, 0.0], max: [%g, %g]}\n"
+             "solids:\n"
+             "  - {shape: circle, centre: [%g, %g], diameter: %g, density: 1000, motion: fixed}\n",
+             L, L, rho, nu, f, L / cells_per_side, L, L, 0.5 * L, 0.5 * L, 2 * a);
+    sl_scene sc;
+    sl_sim s;
+    if (sl_scene_load_text("array.yaml", text, strlen(text), NULL, 0, &sc, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    sl_backend_request req = {SL_BACKEND_C, -1, -1};
+    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    while (s.t < 1.0)
+        if (sl_sim_step(&s, 0.0, err, sizeof err) != SL_STEP_OK) fail_msg("t = %g: %s", s.t, err);
+    assert_int_equal(sl_sim_download(&s, err, sizeof err), 0);
+    double flux = 0.0;
+    for (size_t i = 0; i < s.host.n; i++)
+        if (s.host.kind[i] == SL_KIND_FLUID) flux += s.host.vx[i] * sc.dp * sc.dp;
+    double U = flux / (L * L), D = s.bodies.b[0].f_fluid[0];
+    *U_out = U;
+    sl_sim_destroy(&s);
+    return D / (rho * nu * U);
+}
+
+static void test_fixed_cylinder_array(void **state)
+{
+    const double c = 3.14159265358979 * 0.02 * 0.02 / (0.1 * 0.1);
+    const double K_sa = 4.0 * 3.14159265358979 /
+                        (-0.5 * log(c) - 0.738 + c - 0.887 * c * c + 2.038 * c * c * c);
+    const double K_ref = (1.0 - c) * K_sa;
+    double U1, U2;
+    double K1 = array_drag(20, &U1), K2 = array_drag(40, &U2);
+    double e1 = fabs(K1 / K_ref - 1.0), e2 = fabs(K2 / K_ref - 1.0);
+    printf("# fixed cylinder in a periodic square array (c = %.4f, Re = U a / nu = %.3f): "
+           "K = D / (mu U) = %.3f at d = 8 dp, %.3f at d = 16 dp; (1 - c) K_SA = %.3f; errors "
+           "%.2f %%, %.2f %% (order %.2f; bench/cylinder_array.py goes finer)\n", c,
+           U2 * 0.02 / 0.01, K1, K2, K_ref, 100 * e1, 100 * e2, log2(e1 / e2));
+    /* the boundary's error is first order in dp: it must shrink at about that rate */
+    assert_true(e2 < e1);
+    assert_true(log2(e1 / e2) > 0.5);
+    assert_true(K2 < K_ref);   /* the body's no-slip is weak: too little drag, not too much */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -364,6 +554,10 @@ int main(void)
         cmocka_unit_test(test_free_rotation),
         cmocka_unit_test(test_momentum_exchange),
         cmocka_unit_test(test_neutral_buoyancy),
+        cmocka_unit_test(test_fixed_cylinder_array),
+        cmocka_unit_test(test_settles_onto_wall),
+        cmocka_unit_test(test_dense_packing),
+        cmocka_unit_test(test_dense_case_builds),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

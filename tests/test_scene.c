@@ -512,6 +512,184 @@ static void test_obstacle_pipe(void **state)
                        "t.yaml:8: geometry[1].obstacle: ", "overlaps geometry[0].pipe");
 }
 
+/* ---- DEM contacts and the solids' material and placement keys ---- */
+/* a 2D tank: `contacts` (text, may be empty) on line 9, `solids:` after it, items one a line */
+static size_t contacts_text(char *buf, size_t len, const char *contacts, const char *solids)
+{
+    int n = snprintf(buf, len, "dimensions: 2\ndomain: {min: [-0.1, -0.1], max: [1.1, 0.8]}\n"
+                     "fluid: {density: 1000, sound_speed: 25}\nnumerics: {dp: 0.02}\n"
+                     "run: {end_time: 1.0}\ngeometry:\n"
+                     "  - box: {min: [0, 0], max: [1, 0.6], open_top: true}\n"
+                     "  - fluid_block: {min: [0, 0], max: [1, 0.5]}\n%s%ssolids:\n%s", contacts,
+                     contacts[0] ? "\n" : "", solids);
+    assert_true(n > 0 && (size_t)n < len);
+    return (size_t)n;
+}
+
+static void contacts_ok(const char *contacts, const char *solids, const char *const *ov, int n,
+                        sl_scene *s)
+{
+    char text[4096], err[ERRLEN];
+    size_t len = contacts_text(text, sizeof text, contacts, solids);
+    int rc = sl_scene_load_text("t.yaml", text, len, ov, n, s, err, sizeof err);
+    if (rc != 0) print_error("unexpected error: %s\n", err);
+    assert_int_equal(rc, 0);
+}
+
+static void contacts_error(const char *contacts, const char *solids, const char *where,
+                           const char *what)
+{
+    char text[4096];
+    size_t len = contacts_text(text, sizeof text, contacts, solids);
+    expect_text_error(text, len, NULL, 0, (const char *[]){where, what, NULL});
+}
+
+#define HERTZ "contacts: {solids: {young_modulus: 1.0e6, poisson_ratio: 0.3, restitution: 0.8, " \
+              "friction: 0.4}, walls: {young_modulus: 2.0e9, poisson_ratio: 0.25, restitution: " \
+              "0.9, friction: 0.2}}"
+#define CIRCLE "  - {shape: circle, centre: [0.5, 0.3], diameter: 0.1, density: 1100}\n"
+
+static void test_contacts_valid(void **state)
+{
+    sl_scene s;
+    contacts_ok(HERTZ, CIRCLE
+                "  - {shape: circle, centre: [0.2, 0.3], diameter: 0.1, density: 1100, "
+                "restitution: 0.5, friction: 0}\n"
+                "  - {shape: circle, diameter: 0.06, density: 1100, volume_fraction: 0.1, "
+                "region: {min: [0.1, 0.1], max: [0.9, 0.4]}, seed: 5}\n"
+                "  - {shape: circle, diameter: 0.06, density: 1100, count: 4}\n", NULL, 0, &s);
+    const sl_contacts_cfg *k = &s.contacts;
+    assert_int_equal(k->on, 1);
+    assert_int_equal(k->model, SL_CONTACT_HERTZ);
+    assert_true(k->stiffness == 0.0);
+    assert_true(k->solids.young_modulus == 1.0e6 && k->solids.poisson_ratio == 0.3 &&
+                k->solids.restitution == 0.8 && k->solids.friction == 0.4);
+    assert_true(k->walls.young_modulus == 2.0e9 && k->walls.poisson_ratio == 0.25 &&
+                k->walls.restitution == 0.9 && k->walls.friction == 0.2);
+    assert_int_equal(s.n_solids, 4);
+    assert_memory_equal(&s.solids[0].material, &k->solids, sizeof k->solids);
+    const sl_material *m1 = &s.solids[1].material;
+    assert_true(m1->young_modulus == 1.0e6 && m1->poisson_ratio == 0.3 && m1->restitution == 0.5 &&
+                m1->friction == 0.0);
+    assert_int_equal(s.solids[0].placement.on, 0);
+    const sl_placement *p = &s.solids[2].placement;
+    assert_int_equal(p->on, 1);
+    assert_int_equal(p->count, (int)floor(0.1 * 0.8 * 0.3 / (M_PI * 0.03 * 0.03) + 0.5));
+    assert_int_equal(p->count, 8);
+    assert_true(p->volume_fraction == 0.1 && p->seed == 5);
+    assert_true(p->lo[0] == 0.1 && p->lo[1] == 0.1 && p->hi[0] == 0.9 && p->hi[1] == 0.4);
+    p = &s.solids[3].placement;
+    assert_true(p->on == 1 && p->count == 4 && p->volume_fraction == 0.0 && p->seed == 1);
+    assert_true(p->lo[0] == -0.1 && p->lo[1] == -0.1 && p->hi[0] == 1.1 && p->hi[1] == 0.8);
+    /* an override reaches the contacts section */
+    contacts_ok(HERTZ, CIRCLE, (const char *[]){"contacts.walls.friction=0.6"}, 1, &s);
+    assert_true(s.contacts.walls.friction == 0.6);
+    /* linear: the stiffness is given, restitution and friction suffice; E and nu stay 0 */
+    contacts_ok("contacts: {model: linear, stiffness: 1.0e4, walls: {restitution: 0.9, friction: 0.3}}",
+                "  - {shape: circle, centre: [0.5, 0.3], diameter: 0.1, density: 1100, "
+                "restitution: 0.7, friction: 0.1}\n", NULL, 0, &s);
+    assert_true(s.contacts.on && s.contacts.model == SL_CONTACT_LINEAR && s.contacts.stiffness == 1.0e4);
+    assert_true(s.contacts.walls.young_modulus == 0.0 && s.contacts.walls.poisson_ratio == 0.0);
+    assert_true(s.solids[0].material.restitution == 0.7 && s.solids[0].material.friction == 0.1 &&
+                s.solids[0].material.young_modulus == 0.0);
+    /* no section: contacts off */
+    contacts_ok("", CIRCLE, NULL, 0, &s);
+    assert_int_equal(s.contacts.on, 0);
+}
+
+static void test_contacts_refused(void **state)
+{
+    const char *walls = "walls: {young_modulus: 2.0e9, poisson_ratio: 0.25, restitution: 0.9, friction: 0.2}";
+    char c[512];
+    contacts_error("contacts: {damping: 1, walls: {}}", CIRCLE, "t.yaml:9: contacts.damping: ",
+                   "unknown key (allowed: model, stiffness, solids, walls)");
+    contacts_error("contacts: {walls: {shear_modulus: 1}}", CIRCLE, "contacts.walls.shear_modulus: ",
+                   "unknown key (allowed: young_modulus, poisson_ratio, restitution, friction)");
+    snprintf(c, sizeof c, "contacts: {model: dmt, %s}", walls);
+    contacts_error(c, CIRCLE, "t.yaml:9: contacts.model: ", "must be one of: hertz, linear (got 'dmt')");
+    contacts_error("contacts: {model: linear, walls: {restitution: 0.9, friction: 0.3}}", CIRCLE,
+                   "contacts.stiffness: ", "missing (required with model linear)");
+    snprintf(c, sizeof c, "contacts: {stiffness: 1.0e4, %s}", walls);
+    contacts_error(c, CIRCLE, "t.yaml:9: contacts.stiffness: ", "only with model linear");
+    contacts_error("contacts: {model: linear, stiffness: 0, walls: {restitution: 0.9, friction: 0.3}}",
+                   CIRCLE, "contacts.stiffness: ", "must be > 0 (got 0)");
+    contacts_error("contacts: {walls: {young_modulus: 2.0e9, poisson_ratio: 0.25, restitution: 0, "
+                   "friction: 0.2}}", CIRCLE, "contacts.walls.restitution: ", "must be > 0 (got 0)");
+    snprintf(c, sizeof c, "contacts: {solids: {restitution: 1.5}, %s}", walls);
+    contacts_error(c, CIRCLE, "contacts.solids.restitution: ", "must be <= 1 (got 1.5)");
+    snprintf(c, sizeof c, "contacts: {solids: {poisson_ratio: 0.5}, %s}", walls);
+    contacts_error(c, CIRCLE, "contacts.solids.poisson_ratio: ", "must be < 0.5 (got 0.5)");
+    snprintf(c, sizeof c, "contacts: {solids: {young_modulus: -1}, %s}", walls);
+    contacts_error(c, CIRCLE, "contacts.solids.young_modulus: ", "must be > 0 (got -1)");
+    contacts_error(HERTZ, "  - {shape: circle, centre: [0.5, 0.3], diameter: 0.1, density: 1100, "
+                   "friction: -0.1}\n", "t.yaml:11: solids[0].friction: ", "must be >= 0 (got -0.1)");
+    contacts_error("contacts: {model: hertz}", CIRCLE, "t.yaml:9: contacts.walls: ",
+                   "missing (required section)");
+    contacts_error("contacts: {walls: {young_modulus: 2.0e9, poisson_ratio: 0.25, restitution: 0.9}}",
+                   CIRCLE, "t.yaml:9: contacts.walls.friction: ", "missing (required with model hertz)");
+    contacts_error("contacts: {model: linear, stiffness: 1.0e4, walls: {friction: 0.3}}", CIRCLE,
+                   "contacts.walls.restitution: ", "missing (required with model linear)");
+    /* a solid without a complete material */
+    snprintf(c, sizeof c, "contacts: {solids: {restitution: 0.8, friction: 0.4}, %s}", walls);
+    contacts_error(c, CIRCLE "  - {shape: circle, centre: [0.2, 0.3], diameter: 0.1, density: 1100, "
+                   "young_modulus: 1.0e6}\n", "t.yaml:11: solids[0].young_modulus: ",
+                   "missing: give it here or in contacts.solids (required with contacts.model hertz)");
+    contacts_error(c, "  - {shape: circle, centre: [0.2, 0.3], diameter: 0.1, density: 1100, "
+                   "young_modulus: 1.0e6}\n", "t.yaml:11: solids[0].poisson_ratio: ", "missing: give it here");
+    contacts_error("contacts: {model: linear, stiffness: 1.0e4, walls: {restitution: 0.9, friction: 0.3}}",
+                   "  - {shape: circle, centre: [0.2, 0.3], diameter: 0.1, density: 1100, "
+                   "restitution: 0.5}\n", "solids[0].friction: ", "(required with contacts.model linear)");
+    /* material keys without contacts */
+    contacts_error("", "  - {shape: circle, centre: [0.5, 0.3], diameter: 0.1, density: 1100, "
+                   "restitution: 0.5}\n", "t.yaml:10: solids[0].restitution: ",
+                   "no contacts section: add `contacts:` to switch DEM contacts on");
+}
+
+static void test_placement_keys_refused(void **state)
+{
+    contacts_error("", "  - {shape: circle, diameter: 0.06, density: 1100, count: 3, "
+                   "volume_fraction: 0.1}\n", "t.yaml:10: solids[0].volume_fraction: ",
+                   "give either count or volume_fraction, not both");
+    contacts_error("", "  - {shape: circle, centre: [0.5, 0.3], diameter: 0.06, density: 1100, "
+                   "count: 3}\n", "t.yaml:10: solids[0].centre: ", "not with count: the bodies are "
+                   "placed at random in `region` (default: the whole domain)");
+    contacts_error("", "  - {shape: circle, diameter: 0.06, density: 1100, count: 3, "
+                   "region: {min: [0.1, 0.1], max: [1.5, 0.4]}}\n", "solids[0].region.max: ",
+                   "outside the domain (x = 1.5, domain [-0.1, 1.1])");
+    contacts_error("", "  - {shape: circle, diameter: 0.06, density: 1100, count: 3, "
+                   "region: {min: [0.1, -0.2], max: [0.9, 0.4]}}\n", "solids[0].region.min: ",
+                   "outside the domain (y = -0.2, domain [-0.1, 0.8])");
+    contacts_error("", "  - {shape: circle, diameter: 0.06, density: 1100, count: 3, "
+                   "region: {min: [0.1, 0.4], max: [0.9, 0.4]}}\n", "solids[0].region.max: ",
+                   "must be > solids[0].region.min on every axis (axis y: max 0.4 <= min 0.4)");
+    contacts_error("", "  - {shape: circle, diameter: 0.06, density: 1100, count: 3, "
+                   "region: {min: [0.1, 0.1]}}\n", "solids[0].region.max: ", "missing (required)");
+    contacts_error("", "  - {shape: circle, diameter: 0.06, density: 1100, count: 3, seed: -1}\n",
+                   "t.yaml:10: solids[0].seed: ", "must be >= 0 (got -1)");
+    contacts_error("", "  - {shape: circle, diameter: 0.06, density: 1100, count: 3, seed: 1.5}\n",
+                   "solids[0].seed: ", "must be an integer (got 1.5)");
+    contacts_error("", "  - {shape: circle, diameter: 0.06, density: 1100, count: 0}\n",
+                   "solids[0].count: ", "must be >= 1 (got 0)");
+    contacts_error("", "  - {shape: circle, diameter: 0.06, density: 1100, volume_fraction: 0.6}\n",
+                   "solids[0].volume_fraction: ", "must be < 0.6 (got 0.6)");
+    contacts_error("", "  - {shape: circle, diameter: 0.06, density: 1100, volume_fraction: 0}\n",
+                   "solids[0].volume_fraction: ", "must be > 0 (got 0)");
+    contacts_error("", "  - {shape: cluster, file: grain.csv, density: 1100, volume_fraction: 0.1}\n",
+                   "t.yaml:10: solids[0].volume_fraction: ", "not for a cluster (its volume is known "
+                   "only from its points): give count");
+    contacts_error("", "  - {shape: circle, centre: [0.5, 0.3], diameter: 0.06, density: 1100, "
+                   "region: {min: [0.1, 0.1], max: [0.9, 0.4]}}\n", "solids[0].region: ",
+                   "only with count or volume_fraction (random placement)");
+    contacts_error("", "  - {shape: circle, centre: [0.5, 0.3], diameter: 0.06, density: 1100, seed: 3}\n",
+                   "solids[0].seed: ", "only with count or volume_fraction");
+    contacts_error("", "  - {shape: circle, diameter: 0.06, density: 1100}\n", "solids[0].centre: ",
+                   "missing (required)");
+    contacts_error("", "  - {shape: circle, diameter: 0.06, density: 1100, count: 15000}\n"
+                   "  - {shape: circle, diameter: 0.06, density: 1100, count: 5001}\n",
+                   "t.yaml:11: solids[1].count: ", "solids[0] to solids[1] make 20001 bodies, more "
+                   "than the limit 20000 (SL_MAX_PLACED)");
+}
+
 /* a carriage return in an override, a newline in a quoted key: the message stays one line */
 static void test_fuzz_control_chars(void **state)
 {
@@ -644,6 +822,8 @@ int main(void)
         cmocka_unit_test(test_load_text),       cmocka_unit_test(test_override_malformed),
         cmocka_unit_test(test_obstacle_box),    cmocka_unit_test(test_obstacle_channel),
         cmocka_unit_test(test_obstacle_pipe),
+        cmocka_unit_test(test_contacts_valid),  cmocka_unit_test(test_contacts_refused),
+        cmocka_unit_test(test_placement_keys_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -38,6 +38,9 @@ int    sl_flow_ref_from_scene(const sl_scene *s, sl_flow_ref *f, char *err, size
 
 /* u(s), 0 <= s <= half_width (|s| is taken; s beyond the wall gives 0) [m/s]; NAN for SL_REF_NONE */
 double sl_flow_ref_velocity(const sl_flow_ref *f, double s);
+/* shear rate -du/ds of that closed form at s (|s| taken, clipped to the wall), signed like G
+ * (> 0 for a flow along +x); 0 in the plug; NAN for SL_REF_NONE [1/s] */
+double sl_flow_ref_shear_rate(const sl_flow_ref *f, double s);
 /* plug half-width y0 = tau_y/G or plug radius r0 = 2 tau_y/G, clipped to half_width; 0 when the
  * model has no yield stress (Newtonian, power law). SL_REF_NONE: from the fluid's tau_y. [m] */
 double sl_flow_ref_plug(const sl_flow_ref *f);

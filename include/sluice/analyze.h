@@ -3,7 +3,18 @@
  * Promise: reads the run folder (docs/output.md) and writes only RUN/profile.csv,
  * RUN/profile_summary.txt and RUN/profile.png, each atomically, and none of them when one
  * exists already unless force is set. Return codes: 0 ok, 1 the analysis failed (no snapshot in
- * the window, unreadable file, plot failed), 2 bad command line, run folder or scene. */
+ * the window, unreadable file, plot failed), 2 bad command line, run folder or scene.
+ *   sluice analyze trajectory RUN [--from T] [--band B] [--force] [--no-plot] [--quiet]
+ * Promise: reads RUN/scene.yaml (with RUN/overrides.txt) and RUN/bodies.csv (docs/bodies.md)
+ * and writes only RUN/trajectory.csv, RUN/trajectory_summary.txt and RUN/trajectory.png, each
+ * atomically, none of them when one exists already unless force is set (exactly as profile).
+ * With exactly one channel or pipe piece it gives r/R, x/D, the slip and the spin ratio against
+ * the undisturbed steady laminar profile, and per body the equilibrium r/R and the settling
+ * time; without one, positions and velocities only (those columns nan; not an error). Return
+ * codes: 0 ok; 1 no row in the window, no rows at all, an unreadable file, a failed write or
+ * plot; 2 bad command line, run folder or scene, a scene without solids, bodies.csv missing,
+ * with a wrong header or a malformed row (the message names file:line), or an earlier analysis
+ * without force. */
 #ifndef SLUICE_ANALYZE_H
 #define SLUICE_ANALYZE_H
 #include <stddef.h>
@@ -59,6 +70,57 @@ int sl_analyze_profile_scene(const char *run, const sl_scene *sc, const sl_profi
 int sl_analyze_profile(const char *run, const sl_profile_options *o, sl_profile_result *res,
                        char *err, size_t errlen);
 void sl_profile_result_free(sl_profile_result *res);
+
+#define SL_TRAJECTORY_BAND 0.02  /* default settling band, in r/R */
+#define SL_TRAJECTORY_TAIL 0.25  /* default window: this last fraction of the record's time span */
+
+typedef struct sl_trajectory_options {
+    double from;    /* window start [s]; NAN: the last SL_TRAJECTORY_TAIL of the record */
+    double band;    /* settling band in r/R; <= 0 or NAN: SL_TRAJECTORY_BAND */
+    int force;      /* overwrite trajectory.csv, trajectory_summary.txt, trajectory.png */
+    int no_plot;    /* do not run tools/plot_trajectory.py */
+    int quiet;      /* do not print the summary */
+} sl_trajectory_options;
+
+typedef struct sl_trajectory_body {
+    int body;                   /* index in bodies.csv */
+    size_t rows, window_rows;   /* its rows; those with t >= from */
+    double t_first, t_last;     /* [s] */
+    double x_first[3], x_last[3]; /* centre at its first and last row [m] */
+    double v_mean[3];           /* mean velocity over the window [m/s] */
+    /* channel or pipe only (else NAN): */
+    double r_first, r_last;     /* r/R at the first and last row */
+    double xd_last;             /* x/D at the last row ((x - x_first) / D) */
+    double r_eq, r_std;         /* mean and (population) std of r/R over the window */
+    double t_settle, xd_settle; /* first row after which |r/R - r_eq| <= band for good; NAN: not settled */
+    double slip;                /* mean of vx - u_fluid(r) over the window [m/s] */
+    double spin;                /* mean spin ratio over the window rows where it is finite */
+} sl_trajectory_body;
+
+typedef struct sl_trajectory_result {
+    int radial;                 /* 1: exactly one channel or pipe (r/R etc. computed) */
+    sl_flow_ref ref;            /* the undisturbed flow (radial): closed form ref.kind ... */
+    int regularised;            /* ... or, 1, the exact regularised HBP profile (reference none + rheology) */
+    size_t rows;                /* rows of bodies.csv */
+    double t_first, t_last;     /* record span [s] */
+    double from;                /* window start used [s] */
+    int from_given;             /* from came from the options */
+    double band;                /* settling band used (r/R) */
+    int n_bodies;               /* bodies with rows, in index order */
+    sl_trajectory_body *bodies;
+    int eq_bodies;              /* bodies with a finite r_eq */
+    double eq_abs_mean;         /* mean |r_eq| over them */
+    double eq_spread;           /* max - min |r_eq| (in R) */
+    double eq_spread_dp;        /* the same in numerics.dp (NAN without dp) */
+} sl_trajectory_result;
+
+/* The analysis on an already loaded scene, and from RUN/scene.yaml + RUN/overrides.txt. Call
+ * sl_trajectory_result_free whatever they return. */
+int sl_analyze_trajectory_scene(const char *run, const sl_scene *sc, const sl_trajectory_options *o,
+                                sl_trajectory_result *res, char *err, size_t errlen);
+int sl_analyze_trajectory(const char *run, const sl_trajectory_options *o, sl_trajectory_result *res,
+                          char *err, size_t errlen);
+void sl_trajectory_result_free(sl_trajectory_result *res);
 
 /* `sluice analyze ...`: argv[0] = "analyze". Prints messages; returns the exit status. */
 int sl_analyze_main(int argc, char **argv);
