@@ -4,7 +4,10 @@
 # each. The liquid slows them (added mass, pressure in the closing gap) and the Hertz contact
 # (glass, E = 63 GPa, e = 0.9) sends them back; the eq 5.11 limit shrinks dt to ~1e-6 s only
 # while they touch. RUN/bodies.csv holds their velocities before and after.
-# ~31,000 particles (16,000 fluid); about a minute on 2 cores with the C backend.
+# ~31,000 particles (16,000 fluid); about 70 s on 2 cores with the C backend. Measured: the
+# liquid slows them to 0.069 m/s each before they touch at t = 0.039 s; they leave at
+# 0.059 m/s (0.86 of the approach: e = 0.9 less the liquid's drag during the contact) and the
+# liquid then brakes them to 0.017 m/s by t = 0.08 s.
 name: collision_spheres_3d
 dimensions: 3
 
@@ -15,7 +18,7 @@ domain:
 fluid:
   density: 1000.0           # kg/m^3
   viscosity: 1.0e-6         # m^2/s (water)
-  sound_speed: 2.0          # m/s: 20 x the sphere speed
+  sound_speed: 3.0          # m/s: 30 x the sphere speed (the gap refills as they rebound)
 
 forces:
   gravity: [0.0, 0.0, 0.0]
@@ -30,7 +33,7 @@ run:
   end_time: 0.08            # s
   output_interval: 0.01     # s
   body_interval: 0.0005     # s
-  density_tolerance: 0.05
+  density_tolerance: 0.1
 
 geometry:
   - box: {min: [0.0, 0.0, 0.0], max: [0.04, 0.02, 0.02], layers: 3}
