@@ -7,14 +7,15 @@
  *              boundary needs no unwrapping.
  *  body_place: every body particle at R0 + Q r0 with velocity V + Omega x (Q r0) (3.65); its
  *              position compensation is cleared (the body's centre is kept in double on the
- *              host, src/bodies.c).
+ *              host, src/bodies.c); with mDBC its ghost offset, Q times the body-frame
+ *              mirror across the analytic surface (sl_body_ghost).
  * The per-body state (SL_BODY_STATE reals: centre, velocity, angular velocity, rotation matrix
  * row-major) is written by the host before body_place and body_sum. */
 #ifndef SL_BODIES_H
 #define SL_BODIES_H
 #include "integrate.h"
 
-#define SL_BODY_STATE 18
+#define SL_BODY_STATE 22
 #define SL_BODY_SUMS 6
 
 /* the lever arm Q r0 of body particle k (Q: the rotation matrix, row-major) */
@@ -60,13 +61,38 @@ static INLINE void k_body_sum(uint b, CONST sl_params *P, GLOBAL const sl_u32 *f
     s[3] = tx; s[4] = ty; s[5] = tz;
 }
 
+/* the mDBC ghost offset of a body particle at body-frame b (body frame too): b mirrored across
+ * the shape's surface along its normal, 2 d n, with d the depth below the surface to first order
+ * in the ellipsoid's implicit function F = sum b_a^2 / s_a^2 (exact for a sphere:
+ * d = (1 - sqrt F) sqrt F / |grad F / 2| = a - |b|); zero for a cluster and at the centre,
+ * where the particle shows its rigid velocity (mdbc.h) */
+static INLINE void sl_body_ghost(GLOBAL const REAL *s, int three, REAL bx, REAL by, REAL bz,
+                                 REAL *ox, REAL *oy, REAL *oz)
+{
+    *ox = R(0.0);
+    *oy = R(0.0);
+    *oz = R(0.0);
+    if (s[21] == R(0.0)) return;
+    const REAL ux = bx / (s[18] * s[18]), uy = by / (s[19] * s[19]);
+    const REAL uz = three ? bz / (s[20] * s[20]) : R(0.0);
+    const REAL F = bx * ux + by * uy + (three ? bz * uz : R(0.0));
+    const REAL g = sl_sqrt(ux * ux + uy * uy + uz * uz);
+    if (!(g > R(0.0))) return;
+    const REAL rf = sl_sqrt(F);
+    const REAL t = R(2.0) * ((R(1.0) - rf) * rf / g) / g;
+    *ox = t * ux;
+    *oy = t * uy;
+    *oz = t * uz;
+}
+
 static INLINE void k_body_place(uint k, CONST sl_params *P, GLOBAL const sl_u32 *slot,
                                 GLOBAL const sl_u32 *kind, GLOBAL const REAL *r0x,
                                 GLOBAL const REAL *r0y, GLOBAL const REAL *r0z,
                                 GLOBAL const REAL *state,
                                 GLOBAL REAL *x, GLOBAL REAL *y, GLOBAL REAL *z,
                                 GLOBAL REAL *vx, GLOBAL REAL *vy, GLOBAL REAL *vz,
-                                GLOBAL REAL *cx, GLOBAL REAL *cy, GLOBAL REAL *cz)
+                                GLOBAL REAL *cx, GLOBAL REAL *cy, GLOBAL REAL *cz,
+                                GLOBAL REAL *gox, GLOBAL REAL *goy, GLOBAL REAL *goz)
 {
     const int three = CFG(dim) == 3;
     const uint i = slot[k];
@@ -87,6 +113,14 @@ static INLINE void k_body_place(uint k, CONST sl_params *P, GLOBAL const sl_u32 
         z[i] = CFG(periodic_z) ? sl_wrap(pz, P->lo[2], P->len[2]) : pz;
         vz[i] = s[5] + (s[6] * dy - s[7] * dx);
         cz[i] = R(0.0);
+    }
+    if (CFG(walls) == SL_WALLS_MDBC) {
+        REAL ox, oy, oz, wx, wy, wz;
+        sl_body_ghost(s, three, bx, by, bz, &ox, &oy, &oz);
+        sl_body_arm(Q, ox, oy, oz, &wx, &wy, &wz);
+        gox[i] = wx;
+        goy[i] = wy;
+        if (three) goz[i] = wz;
     }
 }
 

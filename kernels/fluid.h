@@ -148,6 +148,12 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
                     lvx += l * (vxa - wvx[j]);
                     lvy += l * (vya - wvy[j]);
                     if (three) lvz += l * (vza - wvz[j]);
+                } else if (mdbc && body_a) {
+                    /* the body side of the same pair: its no-slip velocity (mdbc.h), so the
+                     * exchange stays antisymmetric */
+                    lvx += l * (wvx[i] - vx[j]);
+                    lvy += l * (wvy[i] - vy[j]);
+                    if (three) lvz += l * (wvz[i] - vz[j]);
                 } else {
                     lvx += l * dvx;
                     lvy += l * dvy;

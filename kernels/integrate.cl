@@ -58,8 +58,11 @@ SL_KERNEL body_place(CONST sl_params *P, uint np, GLOBAL const sl_u32 *slot,
                      GLOBAL const sl_u32 *kind, GLOBAL const REAL *r0x, GLOBAL const REAL *r0y,
                      GLOBAL const REAL *r0z, GLOBAL const REAL *state,
                      GLOBAL REAL *x, GLOBAL REAL *y, GLOBAL REAL *z,
-                     GLOBAL REAL *vx, GLOBAL REAL *vy, GLOBAL REAL *vz, SL_COMP_ARGS)
+                     GLOBAL REAL *vx, GLOBAL REAL *vy, GLOBAL REAL *vz, SL_COMP_ARGS,
+                     GLOBAL REAL *gox, GLOBAL REAL *goy, GLOBAL REAL *goz)
 {
     uint k = SL_GID;
-    if (k < np) k_body_place(k, P, slot, kind, r0x, r0y, r0z, state, x, y, z, vx, vy, vz, cx, cy, cz);
+    if (k < np)
+        k_body_place(k, P, slot, kind, r0x, r0y, r0z, state, x, y, z, vx, vy, vz, cx, cy, cz,
+                     gox, goy, goz);
 }

@@ -20,7 +20,10 @@
  * for vx, vy, vz beside rho; Shepard where the system is ill-conditioned) and v_wall = 0 for
  * fixed walls. A Shepard v_g alone is biased towards the interior next to a wall (the ghost's
  * support is cut by it), which adds wall friction: 2.4 % low flow rate at 20 particles across
- * the Newtonian channel. */
+ * the Newtonian channel.
+ * Body particles take part in the same way with their ghost offsets (kernels/bodies.h: mirrored
+ * across the body's analytic surface, rotating with it): they show 2 v_rigid - v_g, and keep
+ * their continuity density. A cluster's particles (no analytic surface) show v_rigid. */
 #ifndef SL_MDBC_H
 #define SL_MDBC_H
 #include "cells.h"
@@ -73,15 +76,17 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
                           GLOBAL REAL *wvx, GLOBAL REAL *wvy, GLOBAL REAL *wvz)
 {
     if (kind[i] == SL_KIND_FLUID) return;
-    if (CFG(bodies) && kind[i] >= (sl_u32)SL_KIND_BODY) {
-        /* a body particle keeps its continuity density and shows its rigid velocity */
-        wvx[i] = vx[i];
-        wvy[i] = vy[i];
-        if (CFG(dim) == 3) wvz[i] = vz[i];
-        return;
-    }
     const int three = CFG(dim) == 3, n = three ? 4 : 3;
     const REAL ox = gox[i], oy = goy[i], oz = three ? goz[i] : R(0.0);
+    /* a body particle keeps its continuity density; with a ghost (analytic shapes) it shows
+     * the no-slip velocity 2 v - v_g, else its rigid velocity */
+    const int body = CFG(bodies) && kind[i] >= (sl_u32)SL_KIND_BODY;
+    if (body && ox == R(0.0) && oy == R(0.0) && oz == R(0.0)) {
+        wvx[i] = vx[i];
+        wvy[i] = vy[i];
+        if (three) wvz[i] = vz[i];
+        return;
+    }
     REAL gx = x[i] + ox, gy = y[i] + oy, gz = three ? z[i] + oz : R(0.0);
     if (CFG(periodic_x)) gx = sl_wrap(gx, P->lo[0], P->len[0]);
     if (CFG(periodic_y)) gy = sl_wrap(gy, P->lo[1], P->len[1]);
@@ -128,6 +133,12 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
             vgy = b[2];
             vgz = three ? b[3] : R(0.0);
         }
+    }
+    if (body) {
+        wvx[i] = R(2.0) * vx[i] - vgx;
+        wvy[i] = R(2.0) * vy[i] - vgy;
+        if (three) wvz[i] = R(2.0) * vz[i] - vgz;
+        return;
     }
     rho[i] = sl_wall_density(P, rb);
     wvx[i] = -vgx;

@@ -184,6 +184,9 @@ void sl_bodies_state(const sl_bodies *B, double *state)
             s[6 + a] = b->w[a];
         }
         sl_quat_matrix(b->q, s + 9);
+        int analytic = b->shape != SL_SHAPE_CLUSTER;
+        for (int a = 0; a < 3; a++) s[18 + a] = analytic ? b->semi[a] : 0.0;
+        s[21] = analytic && b->semi[0] > 0.0 ? 1.0 : 0.0;
     }
 }
 

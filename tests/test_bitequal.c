@@ -250,6 +250,9 @@ static void check_bodies(const char *name, int dim, const int periodic[3], int v
         for (int a = 0; a < 4; a++) len += q[a] * q[a];
         for (int a = 0; a < 4; a++) q[a] /= sqrt(len);
         sl_quat_matrix(q, st + 9);
+        /* semi-axes; the last body has no analytic surface (a cluster: no mDBC ghost) */
+        for (int a = 0; a < 3; a++) st[18 + a] = 0.03 + 0.03 * tu_rand(&s);
+        st[21] = b < nb - 1 ? 1.0 : 0.0;
     }
     BOTH(bodies_upload(b_, first, r0, err, sizeof(err)));
     BOTH(body_place(b_, state, err, sizeof(err)));
@@ -270,6 +273,7 @@ static void check_bodies(const char *name, int dim, const int periodic[3], int v
 static void test_bodies_2d_artificial_f32(void **s) { check_bodies("bodies 2D artificial periodic-x float32", 2, (int[3]){1, 0, 0}, 0, 0, MOD_NONE); }
 static void test_bodies_2d_hbp_mdbc_f64(void **s) { check_bodies("bodies 2D HBP mDBC float64", 2, (int[3]){0, 0, 0}, 1, 1, MOD_HBP | MOD_MDBC); }
 static void test_bodies_3d_laminar_f32(void **s) { check_bodies("bodies 3D laminar periodic-xz float32", 3, (int[3]){1, 0, 1}, 1, 0, MOD_NONE); }
+static void test_bodies_2d_laminar_mdbc_f32(void **s) { check_bodies("bodies 2D laminar mDBC float32", 2, (int[3]){0, 0, 0}, 1, 0, MOD_MDBC); }
 static void test_bodies_3d_mdbc_f64(void **s) { check_bodies("bodies 3D artificial mDBC float64", 3, (int[3]){0, 0, 0}, 0, 1, MOD_MDBC); }
 
 /* ---- whole runs ---- */
@@ -401,8 +405,10 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_bodies_2d_hbp_mdbc_f64),
         cmocka_unit_test(test_bodies_3d_laminar_f32),
         cmocka_unit_test(test_bodies_3d_mdbc_f64),
+        cmocka_unit_test(test_bodies_2d_laminar_mdbc_f32),
     };
-    int nt = 15;
+    int nt = 0;
+    while (tests[nt].test_func) nt++;   /* the unit tests above; the scenes follow */
     char *scenes[64];
     const char *all = getenv("SLUICE_BITEQUAL_ALL_SCENES");
     int nscenes;

@@ -491,7 +491,7 @@ static void test_dense_case_builds(void **state)
  * alone is G = rho f acting on L^2 (1 - c), so the fluid force on the body is D = (1 - c) F and
  * K = D / (mu U) is compared with (1 - c) K_SA. Steady after 1 s (the slowest viscous mode
  * decays like exp(-4 pi^2 nu t / L^2), e^-40). */
-static double array_drag(int cells_per_side, double *U_out)
+static double array_drag(int cells_per_side, const char *walls, double *U_out)
 {
     const double L = 0.1, a = 0.02, nu = 0.01, rho = 1000.0, f = 0.35;
     char text[2048], err[2048];
@@ -500,13 +500,13 @@ static double array_drag(int cells_per_side, double *U_out)
              "domain: {min: [0.0, 0.0], max: [%g, %g], periodic: [true, true]}\n"
              "fluid: {density: %g, viscosity: %g, sound_speed: 2.0}\n"
              "forces: {body_force: [%g, 0.0]}\n"
-             "numerics: {dp: %.17g, viscosity: laminar, density_diffusion: 0.1, cfl: 0.2}\n"
+             "numerics: {dp: %.17g, viscosity: laminar, density_diffusion: 0.1, cfl: 0.2, walls: %s}\n"
              "run: {end_time: 1.0, density_tolerance: 0.05}\n"
              "geometry:\n"
              "  - fluid_block: {min: [0.0, 0.0], max: [%g, %g]}\n"
              "solids:\n"
              "  - {shape: circle, centre: [%g, %g], diameter: %g, density: 1000, motion: fixed}\n",
-             L, L, rho, nu, f, L / cells_per_side, L, L, 0.5 * L, 0.5 * L, 2 * a);
+             L, L, rho, nu, f, L / cells_per_side, walls, L, L, 0.5 * L, 0.5 * L, 2 * a);
     sl_scene sc;
     sl_sim s;
     if (sl_scene_load_text("array.yaml", text, strlen(text), NULL, 0, &sc, err, sizeof err) != 0)
@@ -531,17 +531,23 @@ static void test_fixed_cylinder_array(void **state)
     const double K_sa = 4.0 * 3.14159265358979 /
                         (-0.5 * log(c) - 0.738 + c - 0.887 * c * c + 2.038 * c * c * c);
     const double K_ref = (1.0 - c) * K_sa;
-    double U1, U2;
-    double K1 = array_drag(20, &U1), K2 = array_drag(40, &U2);
-    double e1 = fabs(K1 / K_ref - 1.0), e2 = fabs(K2 / K_ref - 1.0);
-    printf("# fixed cylinder in a periodic square array (c = %.4f, Re = U a / nu = %.3f): "
-           "K = D / (mu U) = %.3f at d = 8 dp, %.3f at d = 16 dp; (1 - c) K_SA = %.3f; errors "
-           "%.2f %%, %.2f %% (order %.2f; bench/cylinder_array.py goes finer)\n", c,
-           U2 * 0.02 / 0.01, K1, K2, K_ref, 100 * e1, 100 * e2, log2(e1 / e2));
-    /* the boundary's error is first order in dp: it must shrink at about that rate */
-    assert_true(e2 < e1);
-    assert_true(log2(e1 / e2) > 0.5);
-    assert_true(K2 < K_ref);   /* the body's no-slip is weak: too little drag, not too much */
+    double e[2][2], K[2][2], U;
+    for (int w = 0; w < 2; w++)
+        for (int r = 0; r < 2; r++) {
+            K[w][r] = array_drag(r ? 40 : 20, w ? "mdbc" : "dbc", &U);
+            e[w][r] = K[w][r] / K_ref - 1.0;
+        }
+    printf("# fixed cylinder in a periodic square array (c = %.4f, Re = U a / nu = %.3f), "
+           "K = D / (mu U) against (1 - c) K_SA = %.3f:\n"
+           "#   DBC  (rigid body velocity):  %.3f at d = 8 dp (%+.2f %%), %.3f at 16 dp (%+.2f %%), order %.2f\n"
+           "#   mDBC (mirrored, no-slip):    %.3f at d = 8 dp (%+.2f %%), %.3f at 16 dp (%+.2f %%)\n",
+           c, U * 0.02 / 0.01, K_ref, K[0][0], 100 * e[0][0], K[0][1], 100 * e[0][1],
+           log2(fabs(e[0][0] / e[0][1])), K[1][0], 100 * e[1][0], K[1][1], 100 * e[1][1]);
+    /* DBC: the rigid velocity is a weak no-slip, too little drag, first order in dp */
+    assert_true(e[0][1] < 0.0 && fabs(e[0][1]) < fabs(e[0][0]));
+    assert_true(log2(fabs(e[0][0] / e[0][1])) > 0.5);
+    /* mDBC: the body's ghost no-slip; the series' own uncertainty at this c is 1-2 % */
+    assert_true(fabs(e[1][0]) < 0.03 && fabs(e[1][1]) < 0.03);
 }
 
 int main(void)

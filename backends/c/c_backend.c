@@ -438,7 +438,8 @@ static int c_body_place(sl_backend *b, const double *state, char *err, size_t er
     c_body_slots(s);
     SL_LOOP(s->np, k_body_place(i, P, s->slot, s->u[SL_U_KIND], s->r0[0], s->r0[1], s->r0[2],
                                 s->bstate, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX],
-                                f[SL_F_VY], f[SL_F_VZ], f[SL_F_CX], f[SL_F_CY], f[SL_F_CZ]));
+                                f[SL_F_VY], f[SL_F_VZ], f[SL_F_CX], f[SL_F_CY], f[SL_F_CZ],
+                                f[SL_F_GOX], f[SL_F_GOY], f[SL_F_GOZ]));
     return 0;
 }
 

@@ -423,7 +423,8 @@ static int cu_body_place(sl_backend *b, const double *state, char *err, size_t e
     if (body_slots_run(s, err, errlen)) return -1;
     SL_LAUNCH(s, K_BODY_PLACE, body_place, np, s->params, np, s->slot, s->u[SL_U_KIND], s->r0x,
               s->r0y, s->r0z, s->bstate, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
-              f[SL_F_VZ], f[SL_F_CX], f[SL_F_CY], f[SL_F_CZ]);
+              f[SL_F_VZ], f[SL_F_CX], f[SL_F_CY], f[SL_F_CZ], f[SL_F_GOX], f[SL_F_GOY],
+              f[SL_F_GOZ]);
     return 0;
 }
 

@@ -544,9 +544,10 @@ static int cl_body_place(sl_backend *b, const double *state, char *err, size_t e
     karg a[] = {AMEM(s->params), AU32(np), AMEM(s->slot), AMEM(s->u[SL_U_KIND]), AMEM(s->r0[0]),
                 AMEM(s->r0[1]), AMEM(s->r0[2]), AMEM(s->bstate), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]),
                 AMEM(f[SL_F_Z]), AMEM(f[SL_F_VX]), AMEM(f[SL_F_VY]), AMEM(f[SL_F_VZ]),
-                AMEM(f[SL_F_CX]), AMEM(f[SL_F_CY]), AMEM(f[SL_F_CZ])};
+                AMEM(f[SL_F_CX]), AMEM(f[SL_F_CY]), AMEM(f[SL_F_CZ]), AMEM(f[SL_F_GOX]),
+                AMEM(f[SL_F_GOY]), AMEM(f[SL_F_GOZ])};
     if (rc == 0) rc = body_slots(s, err, errlen);
-    return rc == 0 ? launch(s, K_BODY_PLACE, np, a, 17, err, errlen) : -1;
+    return rc == 0 ? launch(s, K_BODY_PLACE, np, a, 20, err, errlen) : -1;
 }
 
 static int cl_body_sums(sl_backend *b, double *sums, char *err, size_t errlen)

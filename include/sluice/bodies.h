@@ -18,8 +18,10 @@
 #include "sluice/scene.h"
 
 /* per body, the state a backend places the particles from: centre (wrapped into periodic
- * axes), velocity, angular velocity, rotation matrix (row-major) */
-#define SL_BODY_STATE 18
+ * axes), velocity, angular velocity, rotation matrix (row-major), semi-axes and 1 when the
+ * shape is analytic (circle, sphere, ellipse, ellipsoid; 0 for a cluster): the mDBC ghost
+ * offsets of its particles come from that surface (kernels/bodies.h) */
+#define SL_BODY_STATE 22
 /* per body, what the backend returns: fluid force [N] and torque about the centre [N m] */
 #define SL_BODY_SUMS 6
 
