@@ -1,47 +1,48 @@
-# settling_sphere_3d.yaml: a sphere settling from rest in a viscous liquid at particle Re < 1
-# (validation.md 8a; docs/bodies.md). A sphere of d = 8 mm, rho_p = 1500 kg/m^3, in a
-# glycerol-like liquid (rho_f = 1260 kg/m^3, mu = 1 Pa s, nu = 7.94e-4 m^2/s) in a closed box
-# 40 x 40 x 60 mm (d/W = 0.2). Unbounded Stokes terminal velocity U = (rho_p - rho_f) g d^2 /
-# (18 mu) = 8.37 mm/s (Re = 0.084, Oseen correction 1.6 %); the box walls slow it a lot (for a
-# cylinder of D = 40 mm Haberman & Sayre give U/U_inf = 0.595; a square box of side 40 mm is
-# close to it, not equal). The velocity relaxes in tau = (rho_p + rho_f/2) d^2 / (18 mu) =
-# 7.6 ms, so end_time 0.1 s is 13 tau. dp = 1 mm (8 particles across the sphere, ~140 000
-# particles): a study, not a test; compare resolutions with --set numerics.dp=...
-# Status: not yet validated against the wall-corrected drag law (docs/bodies.md).
+# settling_sphere_3d.yaml: a sphere settling at particle Re << 1 (validation.md 8a; thesis 3.6;
+# docs/bodies.md). A sphere of d = 20 mm and 1500 kg/m^3 in a fully periodic cube of side
+# L = 50 mm of a viscous liquid (rho 1000 kg/m^3, nu 0.01 m^2/s, mu = 10 Pa s): the periodic
+# images make it a simple cubic array (volume fraction c = 0.0335), whose settling speed has a
+# closed form (Hasimoto 1959; Sangani & Acrivos 1982), the Stokes drag 6 pi mu a U times
+# K = 1 / (1 - 1.7601 c^1/3 + c - 1.5593 c^2 + ...) = 2.152 (with (1 - c) for a force on the
+# liquid alone: docs/bodies.md). Gravity g = 1 m/s^2 along -x, and a driving pressure gradient
+# (body force along +x, 1.0168 g) carries the weight of the liquid and of the sphere, so the total
+# momentum stays zero and the sphere falls through the liquid at a steady speed: ~5.4e-4 m/s,
+# Re = U a / nu ~ 5e-4, reached after ~0.1 s (the periodic cell's viscous time).
+# Measured at dp = 2.5 mm (8 particles across, 8000 particles, ~50 s on 2 cores): the relative
+# speed is 1.9 % above the drag law; `sluice analyze trajectory` does not apply (no channel or
+# pipe), the velocity is in RUN/bodies.csv. mDBC gives the body its no-slip (docs/bodies.md).
 name: settling_sphere_3d
 dimensions: 3
 
 domain:
-  min: [-0.004, -0.004, -0.004]   # m; room for the 3 wall layers
-  max: [0.044, 0.044, 0.064]
+  min: [0.0, 0.0, 0.0]
+  max: [0.05, 0.05, 0.05]
+  periodic: [true, true, true]
 
 fluid:
-  density: 1260.0           # kg/m^3
-  viscosity: 7.94e-4        # m^2/s (mu = 1 Pa s)
-  sound_speed: 11.0         # m/s: 10 x sqrt(2 g H) for the hydrostatic column
+  density: 1000.0           # kg/m^3
+  viscosity: 0.01           # m^2/s
+  sound_speed: 4.0          # m/s
 
 forces:
-  gravity: [0.0, 0.0, -9.81]
+  gravity: [-1.0, 0.0, 0.0]        # m/s^2
+  body_force: [1.0168, 0.0, 0.0]   # m/s^2: g (1 + (rho_p / rho - 1) c)
 
 numerics:
-  dp: 0.001                 # m
+  dp: 0.0025                # m
   viscosity: laminar
-  density_diffusion: 0.1
+  walls: mdbc
+  density_diffusion: 0.0
   cfl: 0.2
 
 run:
-  end_time: 0.1             # s
-  output_interval: 0.01     # s
-  body_interval: 0.001      # s
+  end_time: 0.3             # s
+  output_interval: 0.05     # s
+  body_interval: 0.01       # s
+  density_tolerance: 0.05
 
 geometry:
-  - box: {min: [0.0, 0.0, 0.0], max: [0.04, 0.04, 0.06], layers: 3}
-  - fluid_block: {min: [0.0, 0.0, 0.0], max: [0.04, 0.04, 0.06]}
-
-contacts:
-  model: hertz
-  solids: {young_modulus: 1.0e9, poisson_ratio: 0.3, restitution: 0.5, friction: 0.3}
-  walls:  {young_modulus: 1.0e9, poisson_ratio: 0.3, restitution: 0.5, friction: 0.3}
+  - fluid_block: {min: [0.0, 0.0, 0.0], max: [0.05, 0.05, 0.05]}
 
 solids:
-  - {shape: sphere, centre: [0.02, 0.02, 0.04], diameter: 0.008, density: 1500.0}
+  - {shape: sphere, centre: [0.025, 0.025, 0.025], diameter: 0.02, density: 1500.0}

@@ -96,6 +96,9 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
     const REAL diff_coef = R(2.0) * P->delta * h * P->c0;
     REAL accx = R(0.0), accy = R(0.0), accz = R(0.0), dsum = R(0.0), visc_max = R(0.0);
     REAL lvx = R(0.0), lvy = R(0.0), lvz = R(0.0), moment = R(0.0);   /* laminar term */
+    /* a fluid particle next to a body takes no kernel correction: the body particle's side
+     * of each pair is not rescaled, so the exchange stays antisymmetric (docs/bodies.md) */
+    int near_body = 0;
     const int cx = sl_cell_coord(xa, P->lo[0], P->inv_cell[0], P->ncell[0]);
     const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
     const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
@@ -144,21 +147,26 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
                         (f * r2) / (rhoa * rhob * (r2 + P->eta2));
                 else
                     l = m * R(4.0) * P->nu0 * (f * r2) / ((rhoa + rhob) * (r2 + P->eta2));
+                REAL tx, ty, tz = R(0.0);
                 if (mdbc && !fluid_b) {
-                    lvx += l * (vxa - wvx[j]);
-                    lvy += l * (vya - wvy[j]);
-                    if (three) lvz += l * (vza - wvz[j]);
+                    tx = l * (vxa - wvx[j]);
+                    ty = l * (vya - wvy[j]);
+                    if (three) tz = l * (vza - wvz[j]);
                 } else if (mdbc && body_a) {
                     /* the body side of the same pair: its no-slip velocity (mdbc.h), so the
                      * exchange stays antisymmetric */
-                    lvx += l * (wvx[i] - vx[j]);
-                    lvy += l * (wvy[i] - vy[j]);
-                    if (three) lvz += l * (wvz[i] - vz[j]);
+                    tx = l * (wvx[i] - vx[j]);
+                    ty = l * (wvy[i] - vy[j]);
+                    if (three) tz = l * (wvz[i] - vz[j]);
                 } else {
-                    lvx += l * dvx;
-                    lvy += l * dvy;
-                    lvz += l * dvz;
+                    tx = l * dvx;
+                    ty = l * dvy;
+                    tz = l * dvz;
                 }
+                lvx += tx;
+                lvy += ty;
+                lvz += tz;
+                if (CFG(bodies) && kind[j] >= (sl_u32)SL_KIND_BODY) near_body = 1;
                 if (CFG(kernel_corr)) moment += m / rhob * f * r2 * r2 / (r2 + P->eta2);
             }
         }
@@ -166,7 +174,7 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
 
     REAL dt_cv = h / (P->c0 + visc_max);
     if (CFG(visc) == SL_VISC_LAMINAR) {
-        if (CFG(kernel_corr) && fluid_a) {
+        if (CFG(kernel_corr) && fluid_a && !(CFG(bodies) && near_body)) {
             /* the second moment sum V F r^2 is -dim for an exact Laplacian; near free surfaces
              * (truncated support) the factor is held at 1.25 */
             const REAL dimr = three ? R(3.0) : R(2.0);

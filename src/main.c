@@ -209,9 +209,17 @@ static int cmd_check(cli *c)
     int rc = sl_sim_step(&s, 0.0, err, sizeof(err));
     size_t nf = sl_particles_count_kind(&s.host, SL_KIND_FLUID);
     printf("scene %s: OK (backend %s: %s)\n", sc.path, s.b->name, s.b->device);
-    printf("particles: %zu (%zu fluid, %zu fixed boundary), %dD, dp %.4g m, h %.4g m, cells %d x %d x %d\n",
-           s.model.n, nf, s.model.n - nf, s.model.dim, sc.dp, s.model.h, s.model.ncell[0],
-           s.model.ncell[1], s.model.ncell[2]);
+    size_t nbp = s.bodies.np;
+    char bodies[96] = "";
+    if (s.bodies.n > 0)
+        snprintf(bodies, sizeof bodies, ", %zu in %d bod%s", nbp, s.bodies.n, s.bodies.n == 1 ? "y" : "ies");
+    printf("particles: %zu (%zu fluid, %zu fixed boundary%s), %dD, dp %.4g m, h %.4g m, cells %d x %d x %d\n",
+           s.model.n, nf, s.model.n - nf - nbp, bodies, s.model.dim, sc.dp, s.model.h,
+           s.model.ncell[0], s.model.ncell[1], s.model.ncell[2]);
+    if (s.contacts.on)
+        printf("contacts: %s, %d walls (DEM, docs/bodies.md)\n",
+               s.contacts.model == SL_CONTACT_LINEAR ? "linear spring-dashpot" : "Hertz-Mindlin",
+               s.contacts.nwalls);
     print_memory(&s);
     print_modules(&s);
     if (rc == SL_STEP_OK)

@@ -550,6 +550,86 @@ static void test_fixed_cylinder_array(void **state)
     assert_true(fabs(e[1][0]) < 0.03 && fabs(e[1][1]) < 0.03);
 }
 
+/* ---- a sphere settling at Re << 1: a periodic array of spheres (3D) ---- */
+/* A sphere of 1500 kg/m^3 (d = 8 dp) in a fully periodic cube of side L = 2.5 d of liquid
+ * (rho 1000, nu 0.01 m^2/s), gravity g along -x and a pressure gradient (body force b along
+ * +x) that carries the weight of the liquid and of the sphere, so the total momentum stays put
+ * and the sphere settles through the liquid at a steady relative speed: the sedimentation of a
+ * simple cubic array. Its drag against the superficial relative velocity U = (V_f / L^3)
+ * (u_f - u_s) is K = F / (6 pi mu a U) = 1 / (1 - 1.7601 c^1/3 + c - 1.5593 c^2 + 3.9799 c^8/3
+ * - 3.0734 c^10/3), c = 4/3 pi a^3 / L^3 (Hasimoto 1959; Sangani & Acrivos 1982), times
+ * (1 - c) for a force on the liquid alone (as in 2D). Re = U a / nu ~ 5e-4. */
+static double cubic_array_k(double c)
+{
+    double c3 = cbrt(c);
+    return 1.0 / (1.0 - 1.7601 * c3 + c - 1.5593 * c * c + 3.9799 * pow(c, 8.0 / 3.0) -
+                  3.0734 * pow(c, 10.0 / 3.0));
+}
+
+/* the superficial speed of the liquid relative to body 0 along x, (V_f / V) (u_f - u_s); the
+ * liquid's mean velocity in *uf */
+static double relative_speed(sl_sim *s, double *uf)
+{
+    char err[512];
+    assert_int_equal(sl_sim_download(s, err, sizeof err), 0);
+    double sum = 0.0;
+    size_t nf = 0;
+    for (size_t i = 0; i < s->host.n; i++)
+        if (s->host.kind[i] == SL_KIND_FLUID) {
+            sum += s->host.vx[i];
+            nf++;
+        }
+    *uf = sum / (double)nf;
+    return (double)nf / (double)s->host.n * (*uf - s->bodies.b[0].v[0]);
+}
+
+static void test_settling_sphere_array(void **state)
+{
+    const double L = 0.05, a = 0.01, nu = 0.01, rho = 1000.0, rho_p = 1500.0, g = 1.0;
+    const double c = 4.0 / 3.0 * 3.14159265358979 * a * a * a / (L * L * L);
+    const double b = g * (1.0 + (rho_p / rho - 1.0) * c);   /* about: the analysis needs no more */
+    char text[2048], err[2048];
+    snprintf(text, sizeof text,
+             "dimensions: 3\n"
+             "domain: {min: [0, 0, 0], max: [%g, %g, %g], periodic: [true, true, true]}\n"
+             "fluid: {density: %g, viscosity: %g, sound_speed: 4.0}\n"
+             "forces: {gravity: [%g, 0, 0], body_force: [%.17g, 0, 0]}\n"
+             "numerics: {dp: %.17g, viscosity: laminar, density_diffusion: 0.0, cfl: 0.2, walls: mdbc}\n"
+             "run: {end_time: 1.0, density_tolerance: 0.05}\n"
+             "geometry:\n"
+             "  - fluid_block: {min: [0, 0, 0], max: [%g, %g, %g]}\n"
+             "solids:\n"
+             "  - {shape: sphere, centre: [%g, %g, %g], diameter: %g, density: %g}\n",
+             L, L, L, rho, nu, -g, b, L / 20, L, L, L, L / 2, L / 2, L / 2, 2 * a, rho_p);
+    sl_scene sc;
+    sl_sim s;
+    if (sl_scene_load_text("settling.yaml", text, strlen(text), NULL, 0, &sc, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    sl_backend_request req = {SL_BACKEND_C, -1, -1};
+    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    const sl_body *bd = &s.bodies.b[0];
+    double U_mid = 0.0, uf = 0.0, U = 0.0;
+    while (s.t < 0.15) {
+        if (sl_sim_step(&s, 0.0, err, sizeof err) != SL_STEP_OK) fail_msg("t = %g: %s", s.t, err);
+        if ((U_mid == 0.0 && s.t >= 0.1) || s.t >= 0.15) {
+            U = relative_speed(&s, &uf);
+            if (U_mid == 0.0) U_mid = U;
+        }
+    }
+    const double us = bd->v[0];
+    const double D = bd->f_fluid[0], K = D / (6.0 * 3.14159265358979 * rho * nu * a * U);
+    const double K_ref = (1.0 - c) * cubic_array_k(c);
+    const double U_ref = D / (6.0 * 3.14159265358979 * rho * nu * a * K_ref);
+    printf("# settling sphere, simple cubic array (c = %.4f, d = 8 dp), t = %.2f s: sphere %.4e m/s, "
+           "liquid %.3e m/s; relative superficial speed %.4e m/s (%.4e at t = 0.1 s) against "
+           "%.4e from the drag law (%+.2f %%); K %.4f vs (1 - c) K_SA %.4f; Re %.2e\n", c, s.t, us,
+           uf, U, U_mid, U_ref, 100 * (U / U_ref - 1), K, K_ref, U * a / nu);
+    assert_true(fabs(U / U_mid - 1.0) < 0.005);    /* terminal: steady */
+    assert_true(fabs(U / U_ref - 1.0) < 0.05);
+    assert_true(U * a / nu < 1.0);
+    sl_sim_destroy(&s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -561,6 +641,7 @@ int main(void)
         cmocka_unit_test(test_momentum_exchange),
         cmocka_unit_test(test_neutral_buoyancy),
         cmocka_unit_test(test_fixed_cylinder_array),
+        cmocka_unit_test(test_settling_sphere_array),
         cmocka_unit_test(test_settles_onto_wall),
         cmocka_unit_test(test_dense_packing),
         cmocka_unit_test(test_dense_case_builds),
