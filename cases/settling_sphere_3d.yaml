@@ -5,12 +5,16 @@
 # closed form (Hasimoto 1959; Sangani & Acrivos 1982), the Stokes drag 6 pi mu a U times
 # K = 1 / (1 - 1.7601 c^1/3 + c - 1.5593 c^2 + ...) = 2.152 (with (1 - c) for a force on the
 # liquid alone: docs/bodies.md). Gravity g = 1 m/s^2 along -x, and a driving pressure gradient
-# (body force along +x, 1.0168 g) carries the weight of the liquid and of the sphere, so the total
-# momentum stays zero and the sphere falls through the liquid at a steady speed: ~5.4e-4 m/s,
+# (body force along +x, 1.0168 g) carries the weight of the liquid and of the sphere, so the
+# total momentum stays zero and the sphere falls through the liquid at a steady speed, ~5.4e-4 m/s,
 # Re = U a / nu ~ 5e-4, reached after ~0.1 s (the periodic cell's viscous time).
 # Measured at dp = 2.5 mm (8 particles across, 8000 particles, ~50 s on 2 cores): the relative
-# speed is 1.9 % above the drag law; `sluice analyze trajectory` does not apply (no channel or
-# pipe), the velocity is in RUN/bodies.csv. mDBC gives the body its no-slip (docs/bodies.md).
+# speed is 3.8 % above the drag law (3.4 % at dp = 1.667 mm, 12 across: --set
+# numerics.dp=0.0016666666666666668). The lattice sphere's volume differs a little from the
+# analytic one, so the body force above leaves a tiny net force: liquid and sphere then drift
+# together, and the relative speed is unchanged;
+# the velocity is in RUN/bodies.csv (the relative speed needs the liquid's mean velocity from
+# the snapshots). mDBC gives the body its no-slip (docs/bodies.md).
 name: settling_sphere_3d
 dimensions: 3
 

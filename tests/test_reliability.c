@@ -91,7 +91,12 @@ static void assert_same_state(const char *a, const char *b, const char *what)
     }
     assert_memory_equal(x.id, y.id, x.n * 4);
     assert_memory_equal(x.kind, y.kind, x.n * 4);
-    printf("# %s: %zu particles, %d fields byte-identical at step %ld\n", what, x.n, x.nfields, x.step);
+    assert_true(x.nbody_values == y.nbody_values && x.ncontact_values == y.ncontact_values);
+    if (x.nbody_values) assert_memory_equal(x.bodies, y.bodies, x.nbody_values * sizeof(double));
+    if (x.ncontact_values)
+        assert_memory_equal(x.contacts, y.contacts, x.ncontact_values * sizeof(double));
+    printf("# %s: %zu particles, %d fields, %zu body and %zu contact values byte-identical at step "
+           "%ld\n", what, x.n, x.nfields, x.nbody_values, x.ncontact_values, x.step);
     sl_checkpoint_free(&x);
     sl_checkpoint_free(&y);
 }
@@ -130,6 +135,14 @@ static void test_resume_hbp_mdbc_c(void **s)
 {
     check_resume("channel_hb_2d.yaml", NULL, 0, SL_BACKEND_C, SL_BACKEND_C, 60, 150, 0.0005,
                  "channel_hb_2d (HBP, mDBC), C, stopped at 60");
+}
+
+/* solids with DEM contacts: stopped while two bodies touch (from step 57) and one rests on the
+ * floor, so the bodies' state and the tangential springs go through the checkpoint */
+static void test_resume_bodies_contacts_c(void **s)
+{
+    check_resume("bodies_channel_2d.yaml", NULL, 0, SL_BACKEND_C, SL_BACKEND_C, 90, 160, 0.002,
+                 "bodies_channel_2d (8 bodies, contacts), C, stopped at 90");
 }
 
 static void test_resume_opencl(void **s)
@@ -431,6 +444,7 @@ int main(void)
         cmocka_unit_test(test_resume_symplectic_c),
         cmocka_unit_test(test_resume_verlet_c),
         cmocka_unit_test(test_resume_hbp_mdbc_c),
+        cmocka_unit_test(test_resume_bodies_contacts_c),
         cmocka_unit_test(test_resume_opencl),
         cmocka_unit_test(test_resume_across_backends),
         cmocka_unit_test(test_resume_cuda),
