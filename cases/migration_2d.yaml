@@ -10,7 +10,11 @@
 # with --set, e.g. (r/R = 0.25): --set 'solids[0]...' is not an override path, so copy the file
 # and change centre[1] (y = r/R * 0.02 m). The run is long (30 s of flow, ~4e5 steps): the
 # trajectory is written to RUN/bodies.csv every run.body_interval.
-# Status: runs; the equilibrium position has not yet been validated (docs/bodies.md).
+# Status: runs; the equilibrium position has not yet been validated (docs/bodies.md). From rest
+# the flow develops on the viscous time D^2 / nu = 280 s: measured at dp = 0.7 mm, the
+# centreline speed is 12 % of u_max after 4.3 s and the circle has moved 0.0005 R. So 30 s
+# from rest (the thesis' run length) is still the start-up; a migration study needs the flow
+# started from its steady profile (not yet a scene option) or ~300 s of flow.
 name: migration_2d
 dimensions: 2
 
