@@ -14,7 +14,8 @@
 # the flow develops on the viscous time D^2 / nu = 280 s: measured at dp = 0.7 mm, the
 # centreline speed is 12 % of u_max after 4.3 s and the circle has moved 0.0005 R. So 30 s
 # from rest (the thesis' run length) is still the start-up; a migration study needs the flow
-# started from its steady profile (not yet a scene option) or ~300 s of flow.
+# started from its steady profile: add `initial_flow: steady` to the channel (and give the
+# circle the local fluid velocity, e.g. velocity: [0.0566, 0.0] at r/R = -0.5).
 name: migration_2d
 dimensions: 2
 

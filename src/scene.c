@@ -49,8 +49,10 @@ static const char *const K_PIECES[] = {"box", "fluid_block", "channel", "pipe", 
                                        NULL};
 static const char *const K_BOX[] = {"min", "max", "layers", "open_top", NULL};
 static const char *const K_BLOCK[] = {"min", "max", NULL};
-static const char *const K_CHANNEL[] = {"y_min", "y_max", "layers", "fill", NULL};
-static const char *const K_PIPE[] = {"centre", "diameter", "layers", "fill", NULL};
+static const char *const K_CHANNEL[] = {"y_min", "y_max", "layers", "fill", "initial_flow", NULL};
+static const char *const K_PIPE[] = {"centre", "diameter", "layers", "fill", "initial_flow", NULL};
+static const char *const N_INITIAL_FLOW[] = {"rest", "steady", NULL};
+static const int V_INITIAL_FLOW[] = {0, 1};
 static const char *const K_OBSTACLE[] = {"min", "max", "layers", NULL};
 static const char *const K_SOLID[] = {"shape", "centre", "diameter", "semi_axes", "angle",
                                       "axis", "file", "density", "velocity", "angular_velocity",
@@ -970,6 +972,19 @@ static int read_fluid_block(const ctx *c, const sect *ps, sl_piece *p)
     return check_corners(c, ps, p);
 }
 
+/* `initial_flow`: rest (default) or steady, the latter only for a filled channel or pipe */
+static int read_initial_flow(const ctx *c, const sect *ps, sl_piece *p)
+{
+    char key[96];
+    if (enum_field(c, ps, "initial_flow", N_INITIAL_FLOW, V_INITIAL_FLOW, &p->initial_steady))
+        return -1;
+    join_key(key, sizeof key, ps->name, "initial_flow");
+    if (p->initial_steady && !p->fill)
+        return fail(c, line_of_key(c, ps, "initial_flow"), key, "steady needs fill: true (the "
+                    "profile is the inside's)");
+    return 0;
+}
+
 static int read_channel(const ctx *c, const sect *ps, const sl_scene *s, sl_piece *p)
 {
     p->kind = SL_PIECE_CHANNEL;
@@ -977,7 +992,7 @@ static int read_channel(const ctx *c, const sect *ps, const sl_scene *s, sl_piec
     if (num_field(c, ps, "y_min", 1, 0.0, ANY, &p->lo[1]) ||
         num_field(c, ps, "y_max", 1, 0.0, ANY, &p->hi[1]) ||
         int_field(c, ps, "layers", 3, range(1.0, 0, 8.0, 0), &p->layers) ||
-        bool_field(c, ps, "fill", 1, &p->fill))
+        bool_field(c, ps, "fill", 1, &p->fill) || read_initial_flow(c, ps, p))
         return -1;
     p->lo[0] = s->domain_lo[0];
     p->hi[0] = s->domain_hi[0];
@@ -998,7 +1013,7 @@ static int read_pipe(const ctx *c, const sect *ps, const sl_scene *s, sl_piece *
     if (list_field(c, ps, "centre", 1, 2, yz) ||
         num_field(c, ps, "diameter", 1, 0.0, GT(0.0), &d) ||
         int_field(c, ps, "layers", 3, range(1.0, 0, 8.0, 0), &p->layers) ||
-        bool_field(c, ps, "fill", 1, &p->fill))
+        bool_field(c, ps, "fill", 1, &p->fill) || read_initial_flow(c, ps, p))
         return -1;
     join_key(key, sizeof key, ps->name, "diameter");
     if (d < 4.0 * s->dp)

@@ -14,6 +14,7 @@
 #include "params.h"
 #include "sph_kernel.h"
 #include "sluice/backend.h"
+#include "sluice/analytic.h"
 
 /* lattice points along an extent len, in floating point (no overflow): the nearest integer when
  * len is a multiple of dp within rounding, else floor(len / dp) */
@@ -545,6 +546,30 @@ static int check_periodic_cells(const sl_scene *sc, const sl_model *m, char *err
     return 0;
 }
 
+
+/* `initial_flow: steady`: the fluid of a filled channel or pipe starts with the steady profile
+ * the driving force gives (src/analytic.c: Newtonian closed form, or the exact profile of the
+ * regularised HBP model the solver runs), u along x as a function of the distance from the
+ * centreline or axis; everything else starts at rest */
+static int initial_flow(const sl_scene *sc, sl_particles *pt, char *err, size_t errlen)
+{
+    int any = 0;
+    for (int k = 0; k < sc->n_pieces; k++) any |= sc->pieces[k].initial_steady;
+    if (!any) return 0;
+    sl_flow_ref f;
+    if (sl_flow_ref_from_scene(sc, &f, err, errlen) != 0) return -1;
+    f.kind = SL_REF_NEWTONIAN;
+    for (size_t i = 0; i < pt->n; i++) {
+        if (pt->kind[i] != SL_KIND_FLUID) continue;
+        double s = f.geometry == SL_FLOW_CHANNEL
+                       ? fabs(pt->y[i] - f.centre[1])
+                       : hypot(pt->y[i] - f.centre[1], pt->z[i] - f.centre[2]);
+        if (s > f.half_width) continue;
+        pt->vx[i] = sc->rheology.on ? sl_flow_hbp_velocity(&f, s) : sl_flow_ref_velocity(&f, s);
+    }
+    return 0;
+}
+
 int sl_setup_build(const sl_scene *sc, sl_model *m, sl_particles *pt, char *err, size_t errlen)
 {
     fluid_region reg[SL_MAX_PIECES];
@@ -587,6 +612,10 @@ int sl_setup_build(const sl_scene *sc, sl_model *m, sl_particles *pt, char *err,
         return -1;
     }
     hydrostatic_density(m, pt, reg, nreg);
+    if (initial_flow(sc, pt, err, errlen) != 0) {
+        sl_particles_free(pt);
+        return -1;
+    }
     m->n = pt->n;
     return 0;
 oom:

@@ -34,6 +34,8 @@ typedef struct sl_piece {
     int layers;         /* box, channel, pipe, obstacle: boundary particle layers (>= 1) */
     int open_top;       /* box: no wall on the max side of the last axis */
     int fill;           /* channel, pipe: fill the inside with fluid */
+    int initial_steady; /* channel, pipe: `initial_flow: steady`, the fluid starts with the
+                         * steady laminar profile of the driving force (else at rest) */
     double centre[3];   /* pipe: a point of its axis; the axis is along x, so centre[1], centre[2] [m] */
     double radius;      /* pipe: inner radius (diameter / 2) [m] */
 } sl_piece;
