@@ -305,10 +305,11 @@ static int index_near(build *w, const double c[3], double rad)
                     ix->cand = p;
                     ix->capcand = cap;
                 }
+                if (n == 0) continue;
                 memcpy(ix->cand + ix->ncand, ix->idx + ix->start[ci], n * sizeof(size_t));
                 ix->ncand += n;
             }
-    qsort(ix->cand, ix->ncand, sizeof(size_t), cmp_size);
+    if (ix->ncand > 1) qsort(ix->cand, ix->ncand, sizeof(size_t), cmp_size);
     return 0;
 }
 
