@@ -62,9 +62,10 @@ static double normal_stiffness(sl_contact_model model, double stiffness, const s
     return model == SL_CONTACT_LINEAR ? stiffness : 4.0 / 3.0 * e_star(a, b) * sqrt(r_eff);
 }
 
-double sl_contact_normal_force(sl_contact_model model, double stiffness, const sl_material *a,
-                               const sl_material *b, double r_eff, double m_eff, double delta,
-                               double rate)
+/* normal force (positive pushes apart) from the overlap and its rate (positive closing) */
+static double normal_force(sl_contact_model model, double stiffness, const sl_material *a,
+                           const sl_material *b, double r_eff, double m_eff, double delta,
+                           double rate)
 {
     if (!(delta > 0.0)) return 0.0;
     double e = 0.5 * (a->restitution + b->restitution), zeta = damping_ratio(e);
@@ -363,8 +364,7 @@ static void apply(sl_contacts *C, sl_bodies *B, int i, int j, const touch *t, do
     for (int a = 0; a < 3; a++) c->vt[a] = vrel[a] + c->approach * t->n[a];
     c->kn = normal_stiffness(C->model, C->stiffness, mi, mj, t->r_eff);
     if (!(t->delta > 0.0)) return;   /* near: kept for the time-step limit only */
-    c->fn = sl_contact_normal_force(C->model, C->stiffness, mi, mj, t->r_eff, c->m_eff, t->delta,
-                                    c->approach);
+    c->fn = normal_force(C->model, C->stiffness, mi, mj, t->r_eff, c->m_eff, t->delta, c->approach);
     c->mu = 0.5 * (mi->friction + mj->friction);
     double zeta = damping_ratio(0.5 * (mi->restitution + mj->restitution));
     c->kt = C->model == SL_CONTACT_LINEAR ? 2.0 / 7.0 * c->kn
@@ -394,8 +394,6 @@ static void apply(sl_contacts *C, sl_bodies *B, int i, int j, const touch *t, do
             bj->t[a] += tj[a];
         }
     }
-    double ratio = t->delta / t->r_eff;
-    if (ratio > C->max_overlap_ratio) C->max_overlap_ratio = ratio;
 }
 
 static int takes_part(const sl_body *b) { return b->motion == SL_MOTION_FREE; }
@@ -404,7 +402,6 @@ void sl_contacts_forces(sl_contacts *C, sl_bodies *B, double tau)
 {
     if (!C->on) return;
     C->n_new = 0;
-    C->max_overlap_ratio = 0.0;
     for (int k = 0; k < B->n; k++) sl_quat_matrix(B->b[k].q, C->rot + 9 * k);
     for (int i = 0; i < B->n; i++) {
         touch t;

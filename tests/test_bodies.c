@@ -491,6 +491,21 @@ static void test_dense_case_builds(void **state)
  * alone is G = rho f acting on L^2 (1 - c), so the fluid force on the body is D = (1 - c) F and
  * K = D / (mu U) is compared with (1 - c) K_SA. Steady after 1 s (the slowest viscous mode
  * decays like exp(-4 pi^2 nu t / L^2), e^-40). */
+/* the sum of vx over the fluid particles (downloaded now) and their number */
+static double fluid_vx_sum(sl_sim *s, size_t *nf)
+{
+    char err[512];
+    assert_int_equal(sl_sim_download(s, err, sizeof err), 0);
+    double sum = 0.0;
+    *nf = 0;
+    for (size_t i = 0; i < s->host.n; i++)
+        if (s->host.kind[i] == SL_KIND_FLUID) {
+            sum += s->host.vx[i];
+            (*nf)++;
+        }
+    return sum;
+}
+
 static double array_drag(int cells_per_side, const char *walls, double *U_out)
 {
     const double L = 0.1, a = 0.02, nu = 0.01, rho = 1000.0, f = 0.35;
@@ -515,11 +530,8 @@ static double array_drag(int cells_per_side, const char *walls, double *U_out)
     if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
     while (s.t < 1.0)
         if (sl_sim_step(&s, 0.0, err, sizeof err) != SL_STEP_OK) fail_msg("t = %g: %s", s.t, err);
-    assert_int_equal(sl_sim_download(&s, err, sizeof err), 0);
-    double flux = 0.0;
-    for (size_t i = 0; i < s.host.n; i++)
-        if (s.host.kind[i] == SL_KIND_FLUID) flux += s.host.vx[i] * sc.dp * sc.dp;
-    double U = flux / (L * L), D = s.bodies.b[0].f_fluid[0];
+    size_t nf;
+    double U = fluid_vx_sum(&s, &nf) * sc.dp * sc.dp / (L * L), D = s.bodies.b[0].f_fluid[0];
     *U_out = U;
     sl_sim_destroy(&s);
     return D / (rho * nu * U);
@@ -570,16 +582,8 @@ static double cubic_array_k(double c)
  * liquid's mean velocity in *uf */
 static double relative_speed(sl_sim *s, double *uf)
 {
-    char err[512];
-    assert_int_equal(sl_sim_download(s, err, sizeof err), 0);
-    double sum = 0.0;
-    size_t nf = 0;
-    for (size_t i = 0; i < s->host.n; i++)
-        if (s->host.kind[i] == SL_KIND_FLUID) {
-            sum += s->host.vx[i];
-            nf++;
-        }
-    *uf = sum / (double)nf;
+    size_t nf;
+    *uf = fluid_vx_sum(s, &nf) / (double)nf;
     return (double)nf / (double)s->host.n * (*uf - s->bodies.b[0].v[0]);
 }
 

@@ -59,8 +59,6 @@ typedef struct sl_contacts {
     int *surface;             /* per body: offsets into surf (nbodies + 1) */
     int *surf;                /* body-particle indices (into the body table) on each body's surface */
     double *rot;              /* per body: rotation matrix of the present evaluation (9 each) */
-    double max_overlap_ratio; /* largest delta / (contact radius) seen in the last evaluation */
-    double total_pn;          /* sum of normal impulses of the run so far (diagnostic) */
 } sl_contacts;
 
 /* the walls from the scene's geometry, the bodies' surface particles; C->on = 0 when the scene
@@ -84,10 +82,5 @@ double sl_contacts_dt(const sl_contacts *C, double dt_hint);
 void sl_contacts_pack(const sl_contacts *C, double *out);
 int  sl_contacts_unpack(sl_contacts *C, const double *in, size_t n);
 
-/* one contact's law, exposed for the tests: normal force (positive pushes apart) from the
- * overlap and its rate for the pair's materials, effective radius and mass */
-double sl_contact_normal_force(sl_contact_model model, double stiffness, const sl_material *a,
-                               const sl_material *b, double r_eff, double m_eff, double delta,
-                               double rate);
 
 #endif
