@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# Inertial migration study (issue 4, thesis chapter 5): cases/migration_2d.yaml released at
+# several r/R, each run from the steady channel profile with the circle at the local fluid
+# velocity, two runs side by side (one OpenMP thread each), then `sluice analyze trajectory`
+# per run and bench/migration_summary.py over all of them.
+#
+#   bench/migration.sh [--dp M] [--c0 M_S] [--end S] [--diameter M] [--density KG_M3]
+#                      [--out DIR] [--jobs N] [R_OVER_R ...]
+#
+# Defaults: dp 0.7 mm (d = 5.7 dp), c0 0.75 m/s (10 u_max), 30 s, d 4 mm, density 1130,
+# positions -0.5 -0.25 0.1 0.25 0.5, out runs/migration, 2 jobs. A finished run
+# (RUN/trajectory_summary.txt present) is not run again, so the script can be re-entered.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+dp=0.0007 c0=0.75 end=30 diameter=0.004 density=1130.0 out=runs/migration jobs=2
+positions=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --dp) dp=$2; shift 2 ;;
+    --c0) c0=$2; shift 2 ;;
+    --end) end=$2; shift 2 ;;
+    --diameter) diameter=$2; shift 2 ;;
+    --density) density=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --jobs) jobs=$2; shift 2 ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    -*) echo "migration.sh: unknown option $1" >&2; exit 2 ;;
+    *) positions+=("$1"); shift ;;
+  esac
+done
+[ ${#positions[@]} -gt 0 ] || positions=(-0.5 -0.25 0.1 0.25 0.5)
+[ -x build/sluice ] || { echo "migration.sh: build/sluice missing (build first, README)" >&2; exit 1; }
+mkdir -p "$out"
+export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive
+
+R=0.02 nu=5.75e-6 f=2.17e-3   # as in cases/migration_2d.yaml
+tag_of() { awk -v p="$1" 'BEGIN { printf "%s%03d", (p < 0 ? "n" : "p"), (p < 0 ? -p : p) * 100 + 0.5 }'; }
+
+# One scene per release position: centre y = r/R * R, velocity the steady profile there.
+write_scene() {
+  local pos=$1 scene=$2
+  local y u
+  y=$(awk -v p="$pos" -v R=$R 'BEGIN { printf "%.6g", p * R }')
+  u=$(awk -v y="$y" -v R=$R -v nu=$nu -v f=$f 'BEGIN { printf "%.6g", f * (R*R - y*y) / (2*nu) }')
+  sed -e "s|^name: .*|name: migration_2d_$(tag_of "$pos")|" \
+      -e "s|^  sound_speed: .*|  sound_speed: $c0|" \
+      -e "s|^  dp: .*|  dp: $dp|" \
+      -e "s|^  end_time: .*|  end_time: $end|" \
+      -e "s|^  body_interval: .*|  body_interval: 0.05|" \
+      -e "s|fill: true}|fill: true, initial_flow: steady}|" \
+      -e "s|^  - {shape: circle.*|  - {shape: circle, centre: [0.01, $y], diameter: $diameter, density: $density, velocity: [$u, 0.0]}|" \
+      cases/migration_2d.yaml > "$scene"
+}
+
+run_one() {
+  local pos=$1 tag run
+  tag=$(tag_of "$pos"); run="$out/$tag"
+  if [ -f "$run/trajectory_summary.txt" ]; then echo "[$tag] done before, kept"; return 0; fi
+  mkdir -p "$out/scenes"
+  write_scene "$pos" "$out/scenes/$tag.yaml"
+  local t0=$SECONDS
+  if [ -d "$run" ] && [ -f "$run/checkpoint.h5" ]; then
+    build/sluice resume "$run" --quiet --until "$end" > "$out/$tag.log" 2>&1
+  else
+    build/sluice run "$out/scenes/$tag.yaml" --backend c --out "$run" --force --quiet \
+      --checkpoint-every 2 > "$out/$tag.log" 2>&1
+  fi
+  build/sluice analyze trajectory "$run" --from "$(awk -v e="$end" 'BEGIN { print e * 2 / 3 }')" \
+    --force --quiet >> "$out/$tag.log" 2>&1
+  echo "[$tag] r/R = $pos: $((SECONDS - t0)) s wall"
+}
+
+echo "migration.sh: dp $dp, c0 $c0, end $end s, d $diameter, density $density, jobs $jobs: ${positions[*]}"
+for pos in "${positions[@]}"; do
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+  run_one "$pos" &
+done
+wait
+/usr/bin/python3 bench/migration_summary.py "$out"
