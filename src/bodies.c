@@ -54,12 +54,15 @@ void sl_bodies_set_forces(sl_bodies *B, const double *sums)
         sl_body *b = &B->b[k];
         const double *s = sums + SL_BODY_SUMS * k;
         /* the driving body force stands for a pressure gradient, which pushes a solid as it
-         * pushes the fluid it displaces: rho0 V f (for a neutrally buoyant solid, M f) */
+         * pushes the fluid it displaces: rho0 V f (for a neutrally buoyant solid, M f); reduced
+         * gravity is the solid's weight less the buoyancy of a hydrostatic pressure the liquid,
+         * weightless, does not carry: (M - rho0 V) g */
         double displaced = B->rho0 * b->volume;
         for (int a = 0; a < 3; a++) {
             b->f_fluid[a] = s[a];
             b->t_fluid[a] = s[3 + a];
-            b->f[a] = s[a] + b->mass * B->gravity[a] + displaced * B->body_force[a];
+            b->f[a] = s[a] + b->mass * B->gravity[a] + displaced * B->body_force[a] +
+                      (b->mass - displaced) * B->reduced_gravity[a];
             b->t[a] = s[3 + a];
         }
         if (B->dim == 2) {

@@ -36,7 +36,7 @@ static const char *const K_DOMAIN[] = {"min", "max", "periodic", NULL};
 static const char *const K_FLUID[] = {"density", "viscosity", "sound_speed", "rheology", NULL};
 static const char *const K_RHEOLOGY[] = {"consistency", "flow_index", "yield_stress",
                                          "papanastasiou", "max_viscosity", NULL};
-static const char *const K_FORCES[] = {"gravity", "body_force", NULL};
+static const char *const K_FORCES[] = {"gravity", "body_force", "reduced_gravity", NULL};
 static const char *const K_NUMERICS[] = {"dp", "h_over_dp", "kernel", "viscosity", "alpha",
                                          "density_diffusion", "cfl", "viscous_dt_coef",
                                          "integrator", "verlet_steps", "precision", "walls",
@@ -832,11 +832,30 @@ static int read_fluid(const ctx *c, const sect *root, sl_scene *s, sect *f)
            read_rheology(c, f, &s->rheology) ? -1 : 0;
 }
 
+/* reduced_gravity replaces gravity (the liquid's weight is then carried by a hydrostatic
+ * pressure the run leaves out); both at once would count the solids' weight twice */
+static int check_reduced_gravity(const ctx *c, const sect *f, const sl_scene *s)
+{
+    int rg = 0, g = 0;
+    for (int a = 0; a < 3; a++) {
+        rg |= s->reduced_gravity[a] != 0.0;
+        g |= s->gravity[a] != 0.0;
+    }
+    if (rg && g)
+        return fail(c, line_of_key(c, f, "reduced_gravity"), "forces.reduced_gravity",
+                    "cannot be combined with a non-zero forces.gravity (reduced_gravity stands for "
+                    "gravity on the solids less their buoyancy, with the liquid weightless; give one "
+                    "or the other)");
+    return 0;
+}
+
 static int read_forces(const ctx *c, const sect *root, sl_scene *s, sect *f)
 {
     return open_section(c, root, "forces", K_FORCES, 0, f) ||
            vec_field(c, f, "gravity", 0, s->gravity) ||
-           vec_field(c, f, "body_force", 0, s->body_force) ? -1 : 0;
+           vec_field(c, f, "body_force", 0, s->body_force) ||
+           vec_field(c, f, "reduced_gravity", 0, s->reduced_gravity) ||
+           check_reduced_gravity(c, f, s) ? -1 : 0;
 }
 
 static int read_h_over_dp(const ctx *c, const sect *n, sl_scene *s)
@@ -1490,7 +1509,8 @@ static int check_inputs(const ctx *c, const sect *dom, const sect *fl, const sec
            check_input(c, fl, "sound_speed", &s->c0, 1, l) ||
            check_input(c, fl, "viscosity", &s->nu, 1, l) ||
            check_input(c, frc, "gravity", s->gravity, d, l) ||
-           check_input(c, frc, "body_force", s->body_force, d, l) ? -1 : 0;
+           check_input(c, frc, "body_force", s->body_force, d, l) ||
+           check_input(c, frc, "reduced_gravity", s->reduced_gravity, d, l) ? -1 : 0;
 }
 
 static int check_rheology_range(const ctx *c, const sect *fl, const sl_scene *s, double h,

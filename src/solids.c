@@ -922,6 +922,7 @@ int sl_solids_build(const sl_scene *sc, sl_model *m, sl_particles *pt, sl_bodies
     for (int a = 0; a < 3; a++) {
         B->gravity[a] = sc->gravity[a];
         B->body_force[a] = sc->body_force[a];
+        B->reduced_gravity[a] = sc->reduced_gravity[a];
         B->periodic[a] = sc->periodic[a];
         B->lo[a] = sc->domain_lo[a];
         B->len[a] = sc->domain_hi[a] - sc->domain_lo[a];

@@ -354,6 +354,54 @@ static void test_neutral_buoyancy(void **state)
     sl_sim_destroy(&s);
 }
 
+/* forces.reduced_gravity: a circle of density ratio 1.5 starts to fall from rest in the still
+ * liquid, weightless, of the tank, pulled by its weight less its buoyancy. Until drag and the
+ * vortices matter, potential flow gives a constant acceleration a0 = g (rho_r - 1) / (rho_r + 1)
+ * (the added mass of a circle is the displaced liquid's); the fall after 0.06 s (1.2 cm, a tenth
+ * of d) approaches a0 t as dp shrinks. */
+static double fall_speed(const char *dp)
+{
+    char text[4096], err[2048];
+    const char *set[] = {dp};
+    const char *forces = strstr(TANK, "forces:"), *rest = strstr(TANK, "numerics:");
+    snprintf(text, sizeof text, "%.*sforces: {reduced_gravity: [0.0, -9.81]}\n%s"
+             "solids:\n  - {shape: circle, centre: [0.5, 0.35], diameter: 0.1, density: 1500}\n",
+             (int)(forces - TANK), TANK, rest);
+    sl_scene sc;
+    sl_sim s;
+    if (sl_scene_load_text("tank.yaml", text, strlen(text), set, 1, &sc, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    sl_backend_request req = {SL_BACKEND_C, -1, -1};
+    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    while (s.t < 0.06)
+        if (sl_sim_step(&s, 0.06, err, sizeof err) != SL_STEP_OK) fail_msg("t = %g: %s", s.t, err);
+    double v = -s.bodies.b[0].v[1];
+    sl_sim_destroy(&s);
+    return v;
+}
+
+static void test_reduced_gravity(void **state)
+{
+    char text[4096], err[1024];
+    sl_scene sc;
+    const char *forces = strstr(TANK, "forces:"), *rest = strstr(TANK, "numerics:");
+    snprintf(text, sizeof text, "%.*sforces: {gravity: [0.0, -9.81], reduced_gravity: [0.0, -1.0]}\n%s",
+             (int)(forces - TANK), TANK, rest);
+    assert_int_not_equal(sl_scene_load_text("tank.yaml", text, strlen(text), NULL, 0, &sc, err,
+                                            sizeof err), 0);
+    if (!strstr(err, "forces.reduced_gravity: cannot be combined with a non-zero forces.gravity"))
+        fail_msg("unexpected message: %s", err);
+
+    double potential = 9.81 * 0.5 / 2.5 * 0.06;
+    double e20 = fall_speed("numerics.dp=0.02") / potential - 1.0,
+           e10 = fall_speed("numerics.dp=0.01") / potential - 1.0;
+    printf("# circle of density ratio 1.5 under reduced gravity, speed after 0.06 s against "
+           "potential flow a0 t = %.4f m/s: %+.2f %% (d = 5 dp), %+.2f %% (d = 10 dp)\n",
+           potential, 100 * e20, 100 * e10);
+    assert_true(fabs(e10) < 0.10);
+    assert_true(fabs(e10) < 0.75 * fabs(e20));
+}
+
 /* ---- stiff hard cases with DEM contacts ---- */
 static const char *CONTACTS =
     "contacts:\n"
@@ -644,6 +692,7 @@ int main(void)
         cmocka_unit_test(test_free_rotation),
         cmocka_unit_test(test_momentum_exchange),
         cmocka_unit_test(test_neutral_buoyancy),
+        cmocka_unit_test(test_reduced_gravity),
         cmocka_unit_test(test_fixed_cylinder_array),
         cmocka_unit_test(test_settling_sphere_array),
         cmocka_unit_test(test_settles_onto_wall),

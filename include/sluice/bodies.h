@@ -55,6 +55,7 @@ typedef struct sl_bodies {
     uint32_t *first;          /* n + 1 offsets into the body-particle table */
     double *r0;               /* 3 np: each body particle's offset from its centre, body frame [m] */
     double gravity[3], body_force[3], rho0;   /* from the model */
+    double reduced_gravity[3];                /* `forces.reduced_gravity`: on solids only */
     int periodic[3];
     double lo[3], len[3];
 } sl_bodies;

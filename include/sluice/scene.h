@@ -126,6 +126,7 @@ typedef struct sl_scene {
 
     double gravity[3];          /* `forces.gravity` [m/s^2] */
     double body_force[3];       /* `forces.body_force` [m/s^2] */
+    double reduced_gravity[3];  /* `forces.reduced_gravity` [m/s^2]: on solids only, (m - rho0 V) g */
 
     double dp;                  /* `numerics.dp` particle spacing [m] */
     double h_over_dp;           /* `numerics.h_over_dp` [-], >= 1 */
