@@ -5,15 +5,20 @@
 # per run and bench/migration_summary.py over all of them.
 #
 #   bench/migration.sh [--dp M] [--c0 M_S] [--end S] [--diameter M] [--density KG_M3]
-#                      [--out DIR] [--jobs N] [R_OVER_R ...]
+#                      [--re RE] [--gravity G] [--out DIR] [--jobs N] [R_OVER_R ...]
 #
-# Defaults: dp 0.7 mm (d = 5.7 dp), c0 0.75 m/s (10 u_max), 30 s, d 4 mm, density 1130,
-# positions -0.5 -0.25 0.1 0.25 0.5, out runs/migration, 2 jobs. A finished run
-# (RUN/trajectory_summary.txt present) is not run again, so the script can be re-entered.
+# Defaults: dp 0.7 mm (d = 5.7 dp), Re 350 (body force 2.17e-3 m/s^2 as in the case), c0
+# 10 u_max (0.75 m/s at Re 350), 30 s, d 4 mm, density 1130 (neutrally buoyant), no gravity,
+# positions -0.5 -0.25 0.1 0.25 0.5, out runs/migration, 2 jobs. --re sets the mean velocity
+# U = Re nu / D and the driving force 12 nu U / D^2. --gravity G pulls the solid down (-y) by
+# its weight less its buoyancy (forces.reduced_gravity; the liquid in the closed channel is
+# weightless) and adds DEM contacts (soft hydrogel-like solids, E = 1 MPa) for one that lands
+# on the wall. A finished run (RUN/trajectory_summary.txt present) is not run again, so the
+# script can be re-entered.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-dp=0.0007 c0=0.75 end=30 diameter=0.004 density=1130.0 out=runs/migration jobs=2
+dp=0.0007 c0= end=30 diameter=0.004 density=1130.0 out=runs/migration jobs=2 re= gravity=
 positions=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -22,9 +27,12 @@ while [ $# -gt 0 ]; do
     --end) end=$2; shift 2 ;;
     --diameter) diameter=$2; shift 2 ;;
     --density) density=$2; shift 2 ;;
+    --re) re=$2; shift 2 ;;
+    --gravity) gravity=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    -[0-9.]*) positions+=("$1"); shift ;;
     -*) echo "migration.sh: unknown option $1" >&2; exit 2 ;;
     *) positions+=("$1"); shift ;;
   esac
@@ -35,6 +43,10 @@ mkdir -p "$out"
 export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive
 
 R=0.02 nu=5.75e-6 f=2.17e-3   # as in cases/migration_2d.yaml
+if [ -n "$re" ]; then
+  f=$(awk -v re="$re" -v nu=$nu -v R=$R 'BEGIN { D = 2*R; printf "%.6g", 12 * nu * (re * nu / D) / (D*D) }')
+fi
+[ -n "$c0" ] || c0=$(awk -v f=$f -v nu=$nu -v R=$R 'BEGIN { printf "%.2g", 10 * f * R * R / (2 * nu) }')
 tag_of() { awk -v p="$1" 'BEGIN { printf "%s%03d", (p < 0 ? "n" : "p"), (p < 0 ? -p : p) * 100 + 0.5 }'; }
 
 # One scene per release position: centre y = r/R * R, velocity the steady profile there.
@@ -49,8 +61,15 @@ write_scene() {
       -e "s|^  end_time: .*|  end_time: $end|" \
       -e "s|^  body_interval: .*|  body_interval: 0.05|" \
       -e "s|fill: true}|fill: true, initial_flow: steady}|" \
+      -e "s|^  body_force: .*|  body_force: [$f, 0.0]|" \
       -e "s|^  - {shape: circle.*|  - {shape: circle, centre: [0.01, $y], diameter: $diameter, density: $density, velocity: [$u, 0.0]}|" \
       cases/migration_2d.yaml > "$scene"
+  if [ -n "$gravity" ]; then
+    sed -i "s|^  body_force: .*|&\n  reduced_gravity: [0.0, -$gravity]|" "$scene"
+    printf '%s\n' "" "contacts:" \
+      "  solids: {young_modulus: 1.0e6, poisson_ratio: 0.45, restitution: 0.5, friction: 0.3}" \
+      "  walls: {young_modulus: 1.0e6, poisson_ratio: 0.45, restitution: 0.5, friction: 0.3}" >> "$scene"
+  fi
 }
 
 run_one() {
@@ -71,7 +90,8 @@ run_one() {
   echo "[$tag] r/R = $pos: $((SECONDS - t0)) s wall"
 }
 
-echo "migration.sh: dp $dp, c0 $c0, end $end s, d $diameter, density $density, jobs $jobs: ${positions[*]}"
+echo "migration.sh: dp $dp, c0 $c0, body force $f, end $end s, d $diameter, density $density," \
+     "gravity ${gravity:-none}, jobs $jobs: ${positions[*]}"
 for pos in "${positions[@]}"; do
   while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
   run_one "$pos" &
