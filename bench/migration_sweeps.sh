@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The sweeps around the Re = 350 migration case (bench/migration.sh), one set after another:
+#   bench/migration_sweeps.sh resolution|density|reynolds|size [--jobs N]
+# resolution: d = 8 dp (dp 0.5 mm) released at r/R = -0.5 and -0.25, 30 s;
+# density:    rho_r = 1.05 (30 s) and 1.5 (6 s, it lands) under reduced gravity, from -0.25;
+# reynolds:   Re = 1000 (c0 10 u_max), from -0.5 and -0.25, 10 s;
+# size:       d = 10 mm (d/D = 0.25, 14 dp), from -0.5 and -0.1, 30 s.
+# Each writes runs/migration_sweeps/SET/... and its migration_summary.{txt,csv,png}.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+set_name=${1:?usage: migration_sweeps.sh resolution|density|reynolds|size [--jobs N]}
+shift
+jobs=(--jobs 1)
+[ "${1:-}" = --jobs ] && jobs=(--jobs "$2")
+out=runs/migration_sweeps
+case "$set_name" in
+  resolution) bench/migration.sh "${jobs[@]}" --dp 0.0005 --c0 0.75 --out $out/dp05 -0.5 -0.25 ;;
+  density)
+    bench/migration.sh "${jobs[@]}" --gravity 9.81 --density 1695 --end 6 --out $out/rho150 -0.25
+    bench/migration.sh "${jobs[@]}" --gravity 9.81 --density 1186.5 --out $out/rho105 -0.25 ;;
+  reynolds) bench/migration.sh "${jobs[@]}" --re 1000 --end 10 --out $out/re1000 -0.5 -0.25 ;;
+  size) bench/migration.sh "${jobs[@]}" --diameter 0.01 --out $out/d10 -0.5 -0.1 ;;
+  *) echo "migration_sweeps.sh: unknown set $set_name" >&2; exit 2 ;;
+esac
