@@ -5,7 +5,8 @@
 # per run and bench/migration_summary.py over all of them.
 #
 #   bench/migration.sh [--dp M] [--c0 M_S] [--end S] [--diameter M] [--density KG_M3]
-#                      [--re RE] [--gravity G] [--out DIR] [--jobs N] [R_OVER_R ...]
+#                      [--re RE] [--gravity G] [--aspect A] [--flow-index N] [--out DIR]
+#                      [--jobs N] [R_OVER_R ...]
 #
 # Defaults: dp 0.7 mm (d = 5.7 dp), Re 350 (body force 2.17e-3 m/s^2 as in the case), c0
 # 10 u_max (0.75 m/s at Re 350), 30 s, d 4 mm, density 1130 (neutrally buoyant), no gravity,
@@ -13,12 +14,17 @@
 # U = Re nu / D and the driving force 12 nu U / D^2. --gravity G pulls the solid down (-y) by
 # its weight less its buoyancy (forces.reduced_gravity; the liquid in the closed channel is
 # weightless) and adds DEM contacts (soft hydrogel-like solids, E = 1 MPa) for one that lands
-# on the wall. A finished run (RUN/trajectory_summary.txt present) is not run again, so the
-# script can be re-entered.
+# on the wall. --aspect A (< 1) releases an ellipse of the circle's area with semi-axes
+# r / sqrt(A) along x and r sqrt(A) along y. --flow-index N makes the liquid a power law
+# mu = K gdot^(N-1) with K set so that mu at the Newtonian wall shear rate 6 U / D is the
+# glycerol's 6.5 mPa s (so Re stays ~350 at the wall), driven to the same mean velocity U
+# (G = K (U (2N+1) / (N R^(1+1/N)))^N), capped at 20 x 6.5 mPa s near the centreline.
+# A finished run (RUN/trajectory_summary.txt present) is not run again, so the script can be
+# re-entered.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-dp=0.0007 c0= end=30 diameter=0.004 density=1130.0 out=runs/migration jobs=2 re= gravity=
+dp=0.0007 c0= end=30 diameter=0.004 density=1130.0 out=runs/migration jobs=2 re= gravity= aspect= flow_index=
 positions=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -29,9 +35,11 @@ while [ $# -gt 0 ]; do
     --density) density=$2; shift 2 ;;
     --re) re=$2; shift 2 ;;
     --gravity) gravity=$2; shift 2 ;;
+    --aspect) aspect=$2; shift 2 ;;
+    --flow-index) flow_index=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
     -[0-9.]*) positions+=("$1"); shift ;;
     -*) echo "migration.sh: unknown option $1" >&2; exit 2 ;;
     *) positions+=("$1"); shift ;;
@@ -46,15 +54,33 @@ R=0.02 nu=5.75e-6 f=2.17e-3   # as in cases/migration_2d.yaml
 if [ -n "$re" ]; then
   f=$(awk -v re="$re" -v nu=$nu -v R=$R 'BEGIN { D = 2*R; printf "%.6g", 12 * nu * (re * nu / D) / (D*D) }')
 fi
-[ -n "$c0" ] || c0=$(awk -v f=$f -v nu=$nu -v R=$R 'BEGIN { printf "%.2g", 10 * f * R * R / (2 * nu) }')
+rho=1130.0 mu=6.4975e-3 K= n=1
+if [ -n "$flow_index" ]; then
+  n=$flow_index
+  read -r K f < <(awk -v n=$n -v re="${re:-350}" -v nu=$nu -v R=$R -v mu=$mu -v rho=$rho 'BEGIN {
+    D = 2*R; U = re * nu / D; K = mu * (6*U/D)^(1-n)
+    printf "%.6g %.6g\n", K, K / rho * (U * (2*n+1) / (n * R^(1+1/n)))^n }')
+fi
+# steady profile u(y): plane Poiseuille of the power law (n = 1: f (R^2 - y^2) / (2 nu))
+u_at() { awk -v y="$1" -v n=$n -v f=$f -v R=$R -v nu=$nu -v K="${K:-0}" -v rho=$rho 'BEGIN {
+  if (y < 0) y = -y
+  if (n == 1) { printf "%.6g", f * (R*R - y*y) / (2*nu); exit }
+  printf "%.6g", n / (n+1) * (f * rho / K)^(1/n) * (R^(1+1/n) - y^(1+1/n)) }'; }
+[ -n "$c0" ] || c0=$(awk -v u="$(u_at 0)" 'BEGIN { printf "%.2g", 10 * u }')
 tag_of() { awk -v p="$1" 'BEGIN { printf "%s%03d", (p < 0 ? "n" : "p"), (p < 0 ? -p : p) * 100 + 0.5 }'; }
+
+shape_keys() {
+  if [ -z "$aspect" ]; then echo "shape: circle, diameter: $diameter"; return; fi
+  awk -v d=$diameter -v A=$aspect 'BEGIN { r = d / 2
+    printf "shape: ellipse, semi_axes: [%.6g, %.6g], angle: 0.0", r / sqrt(A), r * sqrt(A) }'
+}
 
 # One scene per release position: centre y = r/R * R, velocity the steady profile there.
 write_scene() {
   local pos=$1 scene=$2
   local y u
   y=$(awk -v p="$pos" -v R=$R 'BEGIN { printf "%.6g", p * R }')
-  u=$(awk -v y="$y" -v R=$R -v nu=$nu -v f=$f 'BEGIN { printf "%.6g", f * (R*R - y*y) / (2*nu) }')
+  u=$(u_at "$y")
   sed -e "s|^name: .*|name: migration_2d_$(tag_of "$pos")|" \
       -e "s|^  sound_speed: .*|  sound_speed: $c0|" \
       -e "s|^  dp: .*|  dp: $dp|" \
@@ -62,8 +88,11 @@ write_scene() {
       -e "s|^  body_interval: .*|  body_interval: 0.05|" \
       -e "s|fill: true}|fill: true, initial_flow: steady}|" \
       -e "s|^  body_force: .*|  body_force: [$f, 0.0]|" \
-      -e "s|^  - {shape: circle.*|  - {shape: circle, centre: [0.01, $y], diameter: $diameter, density: $density, velocity: [$u, 0.0]}|" \
+      -e "s|^  - {shape: circle.*|  - {$(shape_keys), centre: [0.01, $y], density: $density, velocity: [$u, 0.0]}|" \
       cases/migration_2d.yaml > "$scene"
+  if [ -n "$flow_index" ]; then
+    sed -i "s|^  viscosity: [0-9].*|  rheology: {consistency: $K, flow_index: $n, yield_stress: 0.0, max_viscosity: $(awk -v mu=$mu 'BEGIN { print 20 * mu }')}|" "$scene"
+  fi
   if [ -n "$gravity" ]; then
     sed -i "s|^  body_force: .*|&\n  reduced_gravity: [0.0, -$gravity]|" "$scene"
     printf '%s\n' "" "contacts:" \
@@ -91,7 +120,8 @@ run_one() {
 }
 
 echo "migration.sh: dp $dp, c0 $c0, body force $f, end $end s, d $diameter, density $density," \
-     "gravity ${gravity:-none}, jobs $jobs: ${positions[*]}"
+     "gravity ${gravity:-none}, aspect ${aspect:-1}, flow index $n${K:+ (K $K Pa s^n)}, jobs $jobs:" \
+     "${positions[*]}"
 for pos in "${positions[@]}"; do
   while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
   run_one "$pos" &

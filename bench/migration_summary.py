@@ -58,7 +58,11 @@ def summarise(out, frac, band):
         scene_path = os.path.join(out, "scenes", tag + ".yaml")
         text = open(scene_path).read()
         dp = scene_value(text, r"^\s+dp:\s*([0-9.eE+-]+)", "numerics.dp", scene_path)
-        d = scene_value(text, r"diameter:\s*([0-9.eE+-]+)", "solid diameter", scene_path)
+        if re.search(r"semi_axes:", text):   # an ellipse: the diameter of the circle of its area
+            m = re.search(r"semi_axes:\s*\[([0-9.eE+-]+),\s*([0-9.eE+-]+)\]", text)
+            d = 2.0 * math.sqrt(float(m.group(1)) * float(m.group(2)))
+        else:
+            d = scene_value(text, r"diameter:\s*([0-9.eE+-]+)", "solid diameter", scene_path)
         t, xd, r = read_run(run_dir)
         w = t >= t[-1] * (1.0 - frac)
         eq = float(np.mean(r[w]))

@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # The sweeps around the Re = 350 migration case (bench/migration.sh), one set after another:
-#   bench/migration_sweeps.sh resolution|density|reynolds|size [--jobs N]
+#   bench/migration_sweeps.sh resolution|density|reynolds|size|shape|rheology [--jobs N]
 # resolution: d = 8 dp (dp 0.5 mm) released at r/R = -0.5 and -0.25, 30 s;
 # density:    rho_r = 1.05 (30 s) and 1.5 (6 s, it lands) under reduced gravity, from -0.25;
 # reynolds:   Re = 1000 (c0 10 u_max), from -0.5 and -0.25, 10 s;
-# size:       d = 10 mm (d/D = 0.25, 14 dp), from -0.5 and -0.1, 30 s.
+# size:       d = 10 mm (d/D = 0.25, 14 dp), from -0.5 and -0.1, 20 s;
+# shape:      an ellipse of aspect ratio 0.5 and the circle's area, from -0.25, 30 s;
+# rheology:   a power law of index 0.6 (bench/migration.sh --flow-index), from -0.25, 30 s.
 # Each writes runs/migration_sweeps/SET/... and its migration_summary.{txt,csv,png}.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-set_name=${1:?usage: migration_sweeps.sh resolution|density|reynolds|size [--jobs N]}
+set_name=${1:?usage: migration_sweeps.sh resolution|density|reynolds|size|shape|rheology [--jobs N]}
 shift
 jobs=(--jobs 1)
 [ "${1:-}" = --jobs ] && jobs=(--jobs "$2")
@@ -19,6 +21,8 @@ case "$set_name" in
     bench/migration.sh "${jobs[@]}" --gravity 9.81 --density 1695 --end 6 --out $out/rho150 -0.25
     bench/migration.sh "${jobs[@]}" --gravity 9.81 --density 1186.5 --out $out/rho105 -0.25 ;;
   reynolds) bench/migration.sh "${jobs[@]}" --re 1000 --end 10 --out $out/re1000 -0.5 -0.25 ;;
-  size) bench/migration.sh "${jobs[@]}" --diameter 0.01 --out $out/d10 -0.5 -0.1 ;;
+  size) bench/migration.sh "${jobs[@]}" --diameter 0.01 --end 20 --out $out/d10 -0.5 -0.1 ;;
+  shape) bench/migration.sh "${jobs[@]}" --aspect 0.5 --out $out/ellipse05 -0.25 ;;
+  rheology) bench/migration.sh "${jobs[@]}" --flow-index 0.6 --out $out/n06 -0.25 ;;
   *) echo "migration_sweeps.sh: unknown set $set_name" >&2; exit 2 ;;
 esac
