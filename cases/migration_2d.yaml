@@ -4,36 +4,35 @@
 # (rho = 1130 kg/m^3, mu = 6.5 mPa s, nu = 5.75e-6 m^2/s) driven by a pressure gradient.
 # Re = rho U D / mu = 350 with U the mean velocity 0.0503 m/s; plane Poiseuille U = f D^2 /
 # (12 nu), so the body force f = 12 nu U / D^2 = 2.17e-3 m/s^2; u_max = 1.5 U = 0.075 m/s and
-# c0 = 1.5 m/s is 20 u_max. The particle (1130 kg/m^3) is neutrally buoyant; gravity is off, as
-# in a horizontal channel with a neutrally buoyant solid. dp = 0.4 mm: 10 particles across the
-# solid, 100 across the channel (18 200 particles). Release the other positions of the thesis
-# with --set, e.g. (r/R = 0.25): --set 'solids[0]...' is not an override path, so copy the file
-# and change centre[1] (y = r/R * 0.02 m). The run is long (30 s of flow, ~4e5 steps): the
-# trajectory is written to RUN/bodies.csv every run.body_interval.
-# Status: runs; the equilibrium position has not yet been validated (docs/bodies.md). From rest
-# the flow develops on the viscous time D^2 / nu = 280 s: measured at dp = 0.7 mm, the
-# centreline speed is 12 % of u_max after 4.3 s and the circle has moved 0.0005 R. So 30 s
-# from rest (the thesis' run length) is still the start-up; a migration study needs the flow
-# started from its steady profile: add `initial_flow: steady` to the channel (and give the
-# circle the local fluid velocity, e.g. velocity: [0.0566, 0.0] at r/R = -0.5).
+# c0 = 0.75 m/s is 10 u_max. The particle (1130 kg/m^3) is neutrally buoyant; gravity is off, as
+# in a horizontal channel with a neutrally buoyant solid (for a denser one use
+# forces.reduced_gravity, docs/bodies.md). dp = 0.5 mm: 8 particles across the solid, 80 across
+# the channel (12 000 particles; 30 s of flow is ~1.8e5 steps, ~35 min on one core).
+# From rest the flow would develop on the viscous time D^2 / nu = 280 s, longer than the run, so
+# the channel starts from its steady profile (initial_flow: steady) and the circle at the local
+# fluid velocity u(y) = f (R^2 - y^2) / (2 nu) = 0.0566 m/s at r/R = -0.5.
+# The study (five release positions, resolution, density, Reynolds and size sweeps):
+# bench/migration.sh and bench/migration_sweeps.sh, results in bench/results/migration_2d/.
+# The trajectory is written to RUN/bodies.csv every run.body_interval; then
+#   build/sluice analyze trajectory RUN --from 20
 name: migration_2d
 dimensions: 2
 
 domain:
-  min: [0.0, -0.0222]       # m; 3 wall layers of 0.4 mm below y = -0.02
+  min: [0.0, -0.0222]       # m; room for 3 wall layers below y = -0.02 down to dp = 0.7 mm
   max: [0.07, 0.0222]
   periodic: [true, false]
 
 fluid:
   density: 1130.0           # kg/m^3
   viscosity: 5.75e-6        # m^2/s
-  sound_speed: 1.5          # m/s
+  sound_speed: 0.75         # m/s, 10 u_max
 
 forces:
   body_force: [2.17e-3, 0.0]   # m/s^2
 
 numerics:
-  dp: 0.0004                # m
+  dp: 0.0005                # m
   viscosity: laminar
   walls: mdbc
   density_diffusion: 0.1
@@ -42,10 +41,10 @@ numerics:
 run:
   end_time: 30.0            # s
   output_interval: 1.0      # s
-  body_interval: 0.01       # s
+  body_interval: 0.05       # s
 
 geometry:
-  - channel: {y_min: -0.02, y_max: 0.02, layers: 3, fill: true}
+  - channel: {y_min: -0.02, y_max: 0.02, layers: 3, fill: true, initial_flow: steady}
 
 solids:
-  - {shape: circle, centre: [0.01, -0.01], diameter: 0.004, density: 1130.0}
+  - {shape: circle, centre: [0.01, -0.01], diameter: 0.004, density: 1130.0, velocity: [0.0566, 0.0]}
