@@ -2,8 +2,9 @@
 # The sweeps around the Re = 350 migration case (bench/migration.sh), one set after another:
 #   bench/migration_sweeps.sh resolution|density|reynolds|size|shape|rheology [--jobs N]
 # resolution: d = 8 dp (dp 0.5 mm) released at r/R = -0.5 and -0.25, 30 s;
-# density:    rho_r = 1.05 (20 s, c0 1.5 m/s) and 1.5 (3 s, c0 2 m/s: it sinks at ~0.1 m/s and
-#             lands) under reduced gravity, from -0.25;
+# density:    rho_r = 1.05 (20 s, c0 1.5 m/s) and 1.5 (3 s, c0 5 m/s: it sinks at ~0.1 m/s and
+#             lands; at c0 2 m/s the liquid squeezed out under it failed the health check)
+#             under reduced gravity, from -0.25;
 # reynolds:   Re = 1000 (c0 10 u_max), from -0.5 and -0.25, 10 s;
 # size:       d = 10 mm (d/D = 0.25, 14 dp), from -0.5 and -0.1, 20 s;
 # shape:      an ellipse of aspect ratio 0.5 and the circle's area, from -0.25, 30 s;
@@ -19,7 +20,7 @@ out=runs/migration_sweeps
 case "$set_name" in
   resolution) bench/migration.sh "${jobs[@]}" --dp 0.0005 --c0 0.75 --out $out/dp05 -0.5 -0.25 ;;
   density)
-    bench/migration.sh "${jobs[@]}" --gravity 9.81 --density 1695 --c0 2 --end 3 --out $out/rho150 -0.25
+    bench/migration.sh "${jobs[@]}" --gravity 9.81 --density 1695 --c0 5 --end 3 --out $out/rho150 -0.25
     bench/migration.sh "${jobs[@]}" --gravity 9.81 --density 1186.5 --c0 1.5 --end 20 --out $out/rho105 -0.25 ;;
   reynolds) bench/migration.sh "${jobs[@]}" --re 1000 --end 10 --out $out/re1000 -0.5 -0.25 ;;
   size) bench/migration.sh "${jobs[@]}" --diameter 0.01 --end 20 --out $out/d10 -0.5 -0.1 ;;
