@@ -52,6 +52,22 @@ static void expect_error(const char *rel, const char *const *ov, int n, const ch
 }
 
 /* ---- shipped cases ---- */
+/* the migration case starts from the steady profile with the circle at the fluid's velocity
+ * there, u(y) = f (R^2 - y^2) / (2 nu), and c0 is 10 u_max (bench/results/migration_2d) */
+static void test_migration_2d(void **state)
+{
+    sl_scene s;
+    load_ok("cases/migration_2d.yaml", NULL, 0, &s);
+    assert_int_equal(s.n_pieces, 1);
+    assert_true(s.pieces[0].initial_steady);
+    assert_int_equal(s.n_solids, 1);
+    const double R = 0.02, y = s.solids[0].centre[1];
+    double u = s.body_force[0] * (R * R - y * y) / (2.0 * s.nu), umax = s.body_force[0] * R * R / (2.0 * s.nu);
+    assert_true(fabs(s.solids[0].velocity[0] / u - 1.0) < 1e-3);
+    assert_true(fabs(s.c0 / (10.0 * umax) - 1.0) < 0.01);
+    assert_true(fabs(s.solids[0].density - s.rho0) < 1e-9);   /* neutrally buoyant */
+}
+
 static void test_dam_break_2d(void **state)
 {
     sl_scene s;
@@ -808,6 +824,7 @@ static void test_small_err_buffer(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_migration_2d),
         cmocka_unit_test(test_dam_break_2d),    cmocka_unit_test(test_dam_break_3d),
         cmocka_unit_test(test_bench_dam_break_3d),
         cmocka_unit_test(test_poiseuille_2d),   cmocka_unit_test(test_hydrostatic_2d),
