@@ -1,5 +1,3 @@
-# bench copy of cases/migration_2d.yaml: released at r/R = +0.25 (centre y = 0.005 m) at the
-# local fluid velocity, channel started with initial_flow: steady (README.md here).
 # migration_2d.yaml: inertial migration of one neutrally buoyant solid (thesis chapter 5, the
 # Re = 350 case). A circle of d = 4 mm (d/D = 0.1) released at r/R = -0.5 in a 2D channel of
 # D = 40 mm, periodic along x over L = 0.07 m (the thesis' pipe length), in 52 wt% glycerol-water
@@ -12,8 +10,13 @@
 # with --set, e.g. (r/R = 0.25): --set 'solids[0]...' is not an override path, so copy the file
 # and change centre[1] (y = r/R * 0.02 m). The run is long (30 s of flow, ~4e5 steps): the
 # trajectory is written to RUN/bodies.csv every run.body_interval.
-# Status: runs; the equilibrium position has not yet been validated (docs/bodies.md).
-name: migration_2d_p025
+# Status: runs; the equilibrium position has not yet been validated (docs/bodies.md). From rest
+# the flow develops on the viscous time D^2 / nu = 280 s: measured at dp = 0.7 mm, the
+# centreline speed is 12 % of u_max after 4.3 s and the circle has moved 0.0005 R. So 30 s
+# from rest (the thesis' run length) is still the start-up; a migration study needs the flow
+# started from its steady profile: add `initial_flow: steady` to the channel (and give the
+# circle the local fluid velocity, e.g. velocity: [0.0566, 0.0] at r/R = -0.5).
+name: migration_2d_n025
 dimensions: 2
 
 domain:
@@ -24,25 +27,25 @@ domain:
 fluid:
   density: 1130.0           # kg/m^3
   viscosity: 5.75e-6        # m^2/s
-  sound_speed: 1.5          # m/s
+  sound_speed: 0.75
 
 forces:
   body_force: [2.17e-3, 0.0]   # m/s^2
 
 numerics:
-  dp: 0.0004                # m
+  dp: 0.0007
   viscosity: laminar
   walls: mdbc
   density_diffusion: 0.1
   cfl: 0.2
 
 run:
-  end_time: 30.0            # s
+  end_time: 30
   output_interval: 1.0      # s
-  body_interval: 0.01       # s
+  body_interval: 0.05
 
 geometry:
   - channel: {y_min: -0.02, y_max: 0.02, layers: 3, fill: true, initial_flow: steady}
 
 solids:
-  - {shape: circle, centre: [0.01, 0.005], diameter: 0.004, density: 1130.0, velocity: [0.0708, 0.0]}
+  - {shape: circle, centre: [0.01, -0.005], diameter: 0.004, density: 1130.0, velocity: [0.0707609, 0.0]}
