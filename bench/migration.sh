@@ -6,7 +6,7 @@
 #
 #   bench/migration.sh [--dp M] [--c0 M_S] [--end S] [--diameter M] [--density KG_M3]
 #                      [--re RE] [--gravity G] [--aspect A] [--flow-index N] [--out DIR]
-#                      [--jobs N] [R_OVER_R ...]
+#                      [--jobs N] [--backend c|opencl|cuda] [R_OVER_R ...]
 #
 # Defaults: dp 0.7 mm (d = 5.7 dp), Re 350 (body force 2.17e-3 m/s^2 as in the case), c0
 # 10 u_max (0.75 m/s at Re 350), 30 s, d 4 mm, density 1130 (neutrally buoyant), no gravity,
@@ -24,7 +24,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-dp=0.0007 c0= end=30 diameter=0.004 density=1130.0 out=runs/migration jobs=2 re= gravity= aspect= flow_index=
+dp=0.0007 c0= end=30 diameter=0.004 density=1130.0 out=runs/migration jobs=2 re= gravity= aspect= flow_index= backend=c
 positions=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -36,6 +36,7 @@ while [ $# -gt 0 ]; do
     --re) re=$2; shift 2 ;;
     --gravity) gravity=$2; shift 2 ;;
     --aspect) aspect=$2; shift 2 ;;
+    --backend) backend=$2; shift 2 ;;
     --flow-index) flow_index=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
@@ -109,9 +110,9 @@ run_one() {
   write_scene "$pos" "$out/scenes/$tag.yaml"
   local t0=$SECONDS
   if [ -d "$run" ] && [ -f "$run/checkpoint.h5" ]; then
-    build/sluice resume "$run" --quiet --until "$end" > "$out/$tag.log" 2>&1
+    build/sluice resume "$run" --backend "$backend" --quiet --until "$end" > "$out/$tag.log" 2>&1
   else
-    build/sluice run "$out/scenes/$tag.yaml" --backend c --out "$run" --force --quiet \
+    build/sluice run "$out/scenes/$tag.yaml" --backend "$backend" --out "$run" --force --quiet \
       --checkpoint-every 2 > "$out/$tag.log" 2>&1
   fi
   build/sluice analyze trajectory "$run" --from "$(awk -v e="$end" 'BEGIN { print e * 2 / 3 }')" \
