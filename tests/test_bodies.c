@@ -361,14 +361,19 @@ static void test_neutral_buoyancy(void **state)
  * matter, potential flow gives a0 = g (rho_r - 1) / (rho_r + 1) (the added mass of a circle is
  * the displaced liquid's); the speed after 0.06 s (a fall of a tenth of d) is set against a0 t,
  * without artificial viscosity, which at alpha 0.05 adds about 8 % of drag by then. */
+/* the tank with its `forces` line replaced, then `tail` */
+static void tank_with_forces(char *text, size_t size, const char *forces_line, const char *tail)
+{
+    const char *forces = strstr(TANK, "forces:"), *rest = strstr(TANK, "numerics:");
+    snprintf(text, size, "%.*s%s\n%s%s", (int)(forces - TANK), TANK, forces_line, rest, tail);
+}
+
 static sl_sim fall(const char *dp, double until, long max_steps)
 {
     char text[4096], err[2048];
     const char *set[] = {dp, "numerics.alpha=0"};
-    const char *forces = strstr(TANK, "forces:"), *rest = strstr(TANK, "numerics:");
-    snprintf(text, sizeof text, "%.*sforces: {reduced_gravity: [0.0, -9.81]}\n%s"
-             "solids:\n  - {shape: circle, centre: [0.5, 0.35], diameter: 0.1, density: 1500}\n",
-             (int)(forces - TANK), TANK, rest);
+    tank_with_forces(text, sizeof text, "forces: {reduced_gravity: [0.0, -9.81]}",
+                     "solids:\n  - {shape: circle, centre: [0.5, 0.35], diameter: 0.1, density: 1500}\n");
     sl_scene sc;
     sl_sim s;
     if (sl_scene_load_text("tank.yaml", text, strlen(text), set, 2, &sc, err, sizeof err) != 0)
@@ -392,9 +397,8 @@ static void test_reduced_gravity(void **state)
 {
     char text[4096], err[1024];
     sl_scene sc;
-    const char *forces = strstr(TANK, "forces:"), *rest = strstr(TANK, "numerics:");
-    snprintf(text, sizeof text, "%.*sforces: {gravity: [0.0, -9.81], reduced_gravity: [0.0, -1.0]}\n%s",
-             (int)(forces - TANK), TANK, rest);
+    tank_with_forces(text, sizeof text,
+                     "forces: {gravity: [0.0, -9.81], reduced_gravity: [0.0, -1.0]}", "");
     assert_int_not_equal(sl_scene_load_text("tank.yaml", text, strlen(text), NULL, 0, &sc, err,
                                             sizeof err), 0);
     if (!strstr(err, "forces.reduced_gravity: cannot be combined with a non-zero forces.gravity"))
