@@ -1,5 +1,6 @@
 /* bench.c: the stage benchmark. For one scene and each backend: the median wall time of the cell
- * sort, the interaction (wall state, EOS, viscosity, forces), the integration and the whole step,
+ * sort, the interaction (wall state, EOS, viscosity, forces), the integration, the neighbour
+ * search alone (what a stored neighbour list could save per pass) and the whole step,
  * over several repeats after a warm-up, turned into particle-steps/s, neighbour interactions/s,
  * bytes and FLOPs per particle-step (bench/model.h) and their rates against the measured copy
  * bandwidth and add+mul peak of the host (bench/peaks.h). A benchmark, not a test.
@@ -16,8 +17,9 @@
 #include "model.h"
 #include "peaks.h"
 
-enum { ST_SORT, ST_INTERACTION, ST_INTEGRATION, ST_STEP, ST_COUNT };
-static const char *const stage_names[ST_COUNT] = {"sort", "interaction", "integration", "step"};
+enum { ST_SORT, ST_INTERACTION, ST_INTEGRATION, ST_SEARCH, ST_STEP, ST_COUNT };
+static const char *const stage_names[ST_COUNT] = {"sort", "interaction", "integration", "search",
+                                                  "step"};
 
 typedef struct bench_opts {
     int steps, warmup;
@@ -55,13 +57,21 @@ static int integration(sl_backend *b, int verlet, char *err, size_t len)
     return b->ops->sym_predict(b, 0.0, err, len) || b->ops->sym_correct(b, 0.0, err, len);
 }
 
-static int run_stage(sl_sim *s, int stage, char *err, size_t len)
+/* the neighbour search alone (count_neighbours: the same cell loop and distance test as every
+ * interaction pass, with a trivial body), into scratch counters; includes the read-back */
+static int search(sl_backend *b, uint32_t *scratch[3], char *err, size_t len)
+{
+    return b->ops->count_neighbours(b, scratch[0], scratch[1], scratch[2], err, len);
+}
+
+static int run_stage(sl_sim *s, int stage, uint32_t *scratch[3], char *err, size_t len)
 {
     sl_backend *b = s->b;
     int verlet = s->scene.integrator == SL_INTEG_VERLET;
     int rc = stage == ST_SORT          ? b->ops->sort(b, err, len)
              : stage == ST_INTERACTION ? interaction(b, err, len)
              : stage == ST_INTEGRATION ? integration(b, verlet, err, len)
+             : stage == ST_SEARCH      ? search(b, scratch, err, len)
                                        : sl_sim_step(s, 0.0, err, len);
     return rc != 0 || b->ops->finish(b, err, len) != 0 ? -1 : 0;
 }
@@ -90,9 +100,11 @@ static void report_stage(const bench_opts *o, const sl_sim *s, int stage, double
     const sl_stage_cost *c = stage == ST_SORT          ? &cost->sort
                              : stage == ST_INTERACTION ? &cost->interaction
                              : stage == ST_INTEGRATION ? &cost->integration
+                             : stage == ST_SEARCH      ? &cost->search
                                                        : &cost->step;
     double n = (double)s->model.n;
-    double pairs = n * nb * (stage == ST_STEP ? cost->passes : stage == ST_INTERACTION ? 1 : 0);
+    double pairs = n * nb * (stage == ST_STEP ? cost->passes
+                             : stage == ST_INTERACTION || stage == ST_SEARCH ? 1 : 0);
     double gbs = c->bytes * n / t / 1e9, gflops = c->flops * n / t / 1e9;
     /* the host's limits apply to the C loops and to OpenCL on the host CPU (PoCL) */
     int on_host = !strcmp(b->name, "c") || strstr(b->device, "Portable Computing Language");
@@ -132,13 +144,16 @@ static int bench_backend(const sl_scene *sc, int kind, const bench_opts *o)
     }
     int steps = o->steps, rc = -1;
     double *ts = calloc((size_t)steps * ST_COUNT, sizeof(double)), t[ST_COUNT], nb = 0;
-    if (!ts) goto done;
+    uint32_t *scratch[3];
+    for (int k = 0; k < 3; k++) scratch[k] = calloc(s.model.n, 4);
+    snprintf(err, sizeof(err), "out of memory");
+    if (!ts || !scratch[0] || !scratch[1] || !scratch[2]) goto done;
     for (int w = 0; w < o->warmup; w++)
         if (sl_sim_step(&s, 0.0, err, sizeof(err)) != 0) goto done;
     for (int k = 0; k < steps; k++)
         for (int st = 0; st < ST_COUNT; st++) {
             double t0 = sl_wall_time();
-            if (run_stage(&s, st, err, sizeof(err)) != 0) goto done;
+            if (run_stage(&s, st, scratch, err, sizeof(err)) != 0) goto done;
             ts[st * steps + k] = sl_wall_time() - t0;
         }
     if (mean_neighbours(&s, &nb, err, sizeof(err)) != 0) goto done;
@@ -153,6 +168,7 @@ static int bench_backend(const sl_scene *sc, int kind, const bench_opts *o)
 done:
     if (rc) fprintf(stderr, "bench: %s\n", err);
     free(ts);
+    for (int k = 0; k < 3; k++) free(scratch[k]);
     sl_sim_destroy(&s);
     return rc;
 }

@@ -29,6 +29,22 @@ static sl_stage_cost sort_cost(const sl_model *m, double R)
     return c;
 }
 
+/* the distance test of one pair candidate: image shift, dx, r^2, test */
+static double candidate_flops(int d)
+{
+    return 2.0 * d + (2.0 * d - 1.0) + 1.0;
+}
+
+/* the neighbour search of count_neighbours (kernels/cells.h): positions and cell tables in, three
+ * counters out; per hit one count and two checksum updates */
+static sl_stage_cost search_cost(const sl_model *m, double R, double neighbours,
+                                 double candidates)
+{
+    sl_stage_cost c = {m->dim * R + 2.0 * U32 * cells_per_particle(m) + 3.0 * U32,
+                       10.0 + candidates * candidate_flops(m->dim) + neighbours * 4.0};
+    return c;
+}
+
 /* the fluid interaction of one particle (kernels/fluid.h) and the EOS before it */
 static sl_stage_cost interaction_cost(const sl_model *m, double R, double neighbours,
                                       double candidates)
@@ -41,7 +57,7 @@ static sl_stage_cost interaction_cost(const sl_model *m, double R, double neighb
     if (m->rheology) bytes += R + (2.0 * d + 2.0) * R + U32 + 2.0 * R;   /* strain-rate pass */
     if (m->walls == SL_WALLS_MDBC) bytes += (2.0 * d + 1.0) * R + d * R + (d + 1.0) * R;
 
-    double per_candidate = 2.0 * d + (2.0 * d - 1.0) + 1.0;   /* image shift, dx, r^2, test */
+    double per_candidate = candidate_flops(d);
     double per_pair = 2.0 + 7.0                  /* q, kernel gradient */
                       + d + (2.0 * d - 1.0)       /* dv, v.r */
                       + 1.0 + 2.0 + 3.0 + 2.0     /* 1/rho_b, 1/(r^2+eta^2), mu, |mu| max */
@@ -77,12 +93,13 @@ static sl_stage_cost integration_cost(const sl_model *m, double R, int verlet)
     return c;
 }
 
-/* mean particles in the 3^dim stencil of cells, from the cell volume and the support's */
+/* mean particles in the (2 reach + 1)^dim stencil of cells, from the cell volume and the
+ * support's */
 static double stencil_candidates(const sl_model *m, double neighbours)
 {
     const double pi = 3.14159265358979323846;
-    double stencil = 1.0, support = m->support;
-    for (int a = 0; a < m->dim; a++) stencil *= 3.0 * m->cell_size[a];
+    double stencil = 1.0, support = m->support, width = 2.0 * sl_model_cell_reach(m) + 1.0;
+    for (int a = 0; a < m->dim; a++) stencil *= width * m->cell_size[a];
     double ball = m->dim == 2 ? pi * support * support : 4.0 / 3.0 * pi * pow(support, 3.0);
     return (neighbours + 1.0) * stencil / ball;
 }
@@ -95,6 +112,7 @@ void sl_bench_cost(const sl_model *m, int verlet, double neighbours, sl_step_cos
     out->candidates = stencil_candidates(m, neighbours);
     out->sort = sort_cost(m, R);
     out->interaction = interaction_cost(m, R, neighbours, out->candidates);
+    out->search = search_cost(m, R, neighbours, out->candidates);
     out->integration = integration_cost(m, R, verlet);
     /* health check (kind, x, v, rho), dt reduction (dtp per pass), last-good copy (sorted
      * fields and id/kind read and written) */

@@ -1,7 +1,9 @@
 /* cells.h: the cell sort of DESIGN.md 4.1, as kernel bodies.
  * Key = (cell index << 32) | persistent id, so the sorted order is a function of the positions
- * alone. Cells have edge >= 2h (the kernel support); periodic axes wrap the grid, and the
- * position shift of a wrapped neighbour cell is returned so distances use the nearest image. */
+ * alone. Cells have edge >= 2h / cell_reach (the kernel support 2h, or h), so the support of a
+ * particle lies in the cells up to cell_reach away along each axis; periodic axes wrap the grid,
+ * and the position shift of a wrapped neighbour cell is returned so distances use the nearest
+ * image. */
 #ifndef SL_CELLS_H
 #define SL_CELLS_H
 #include "params.h"
@@ -164,29 +166,33 @@ static INLINE void k_cell_sort_ids(uint c, GLOBAL const sl_u32 *cbeg, GLOBAL con
     }
 }
 
-/* Loop over the neighbour cells of (cx, cy, cz) in the one canonical order (z, y, x from -1 to
- * 1), particles in sorted order inside each cell. The body (the variadic part) sees one range
- * [jb_, je_) of sorted indices and its image offset sx, sy, sz. The three x-cells of a row are
- * adjacent in sorted order, so a row is one range (the same j in the same order as cell by cell);
- * only a row that wraps a periodic x axis goes cell by cell, each cell with its own shift. */
+/* Loop over the neighbour cells of (cx, cy, cz) in the one canonical order (z, y, x from
+ * -cell_reach to cell_reach), particles in sorted order inside each cell. The body (the variadic
+ * part) sees one range [jb_, je_) of sorted indices and its image offset sx, sy, sz. The x-cells
+ * of a row are adjacent in sorted order, so a row is one range (the same j in the same order as
+ * cell by cell); only a row that wraps a periodic x axis goes cell by cell, each cell with its own
+ * shift. A periodic axis holds at least 2 cell_reach + 1 cells (src/setup.c), so no cell is
+ * visited twice. */
 #define SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, ...)                                        \
-    for (int dz_ = (CFG(dim) == 3 ? -1 : 0); dz_ <= (CFG(dim) == 3 ? 1 : 0); dz_++) {             \
+    for (int dz_ = (CFG(dim) == 3 ? -CFG(cell_reach) : 0);                                         \
+         dz_ <= (CFG(dim) == 3 ? CFG(cell_reach) : 0); dz_++) {                                    \
         REAL sz = R(0.0);                                                                         \
         int nz_ = CFG(dim) == 3                                                                   \
             ? sl_stencil_axis(cz, dz_, P->ncell[2], CFG(periodic_z), P->len[2], &sz) : 0;         \
         if (nz_ < 0) continue;                                                                    \
-        for (int dy_ = -1; dy_ <= 1; dy_++) {                                                     \
+        for (int dy_ = -CFG(cell_reach); dy_ <= CFG(cell_reach); dy_++) {                         \
             REAL sy;                                                                              \
             int ny_ = sl_stencil_axis(cy, dy_, P->ncell[1], CFG(periodic_y), P->len[1], &sy);     \
             if (ny_ < 0) continue;                                                                \
             const int row_ = P->ncell[0] * (ny_ + P->ncell[1] * nz_);                             \
-            if (!CFG(periodic_x) || (cx >= 1 && cx + 1 < P->ncell[0])) {                          \
+            if (!CFG(periodic_x) ||                                                               \
+                (cx >= CFG(cell_reach) && cx + CFG(cell_reach) < P->ncell[0])) {                  \
                 const REAL sx = R(0.0);                                                           \
-                const sl_u32 jb_ = cbeg[row_ + (cx >= 1 ? cx - 1 : 0)];                           \
-                const sl_u32 je_ = cend[row_ + (cx + 1 < P->ncell[0] ? cx + 1 : cx)];             \
+                const sl_u32 jb_ = cbeg[row_ + sl_max(cx - CFG(cell_reach), 0)];                  \
+                const sl_u32 je_ = cend[row_ + sl_min(cx + CFG(cell_reach), P->ncell[0] - 1)];    \
                 __VA_ARGS__                                                                       \
             } else {                                                                              \
-                for (int dx_ = -1; dx_ <= 1; dx_++) {                                             \
+                for (int dx_ = -CFG(cell_reach); dx_ <= CFG(cell_reach); dx_++) {                 \
                     REAL sx;                                                                      \
                     int nx_ = sl_stencil_axis(cx, dx_, P->ncell[0], CFG(periodic_x), P->len[0],   \
                                               &sx);                                               \

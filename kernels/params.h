@@ -23,7 +23,7 @@ typedef struct sl_params {
     REAL eta2;         /* 0.01 h^2 [m^2] */
     REAL lo[3];        /* domain lower corner [m] */
     REAL len[3];       /* domain lengths [m] */
-    REAL cell_size[3]; /* cell edge per axis (>= 2h) [m] */
+    REAL cell_size[3]; /* cell edge per axis (>= 2h / cell_reach) [m] */
     REAL inv_cell[3];  /* 1 / cell_size [1/m] */
     /* fluid */
     REAL rho0;         /* reference density [kg/m^3] */
@@ -57,6 +57,7 @@ typedef struct sl_params {
     sl_i32 periodic_y;
     sl_i32 periodic_z;
     sl_i32 bodies;     /* rigid bodies present: body particles take the fluid force (fluid.h) */
+    sl_i32 cell_reach; /* 1: cells of edge >= 2h, 3^dim stencil; 2: edge >= h, 5^dim (cells.h) */
     sl_i32 ncell[3];   /* cells per axis */
     sl_i32 n;          /* particle count */
 } sl_params;

@@ -40,7 +40,7 @@ static const char *const K_FORCES[] = {"gravity", "body_force", "reduced_gravity
 static const char *const K_NUMERICS[] = {"dp", "h_over_dp", "kernel", "viscosity", "alpha",
                                          "density_diffusion", "cfl", "viscous_dt_coef",
                                          "integrator", "verlet_steps", "precision", "walls",
-                                         "kernel_correction", NULL};
+                                         "kernel_correction", "cell_size", NULL};
 static const char *const K_RUN[] = {"end_time", "output_interval", "density_tolerance",
                                     "body_interval", NULL};
 static const char *const K_BACKEND[] = {"type", "platform", "device", NULL};
@@ -82,6 +82,8 @@ static const section_keys SECTIONS[] = {
     {"analysis", K_ANALYSIS}, {"contacts", K_CONTACTS}, {"contacts.solids", K_MATERIAL},
     {"contacts.walls", K_MATERIAL}, {NULL, NULL}};
 
+static const char *const N_CELLS[] = {"auto", "2h", "h", NULL};
+static const int V_CELLS[] = {0, 1, 2};   /* sl_scene.cell_reach */
 static const char *const N_KERNEL[] = {"wendland", "cubic_spline", NULL};
 static const int V_KERNEL[] = {SL_KERNEL_WENDLAND, SL_KERNEL_CUBIC};
 static const char *const N_VISC[] = {"artificial", "laminar", NULL};
@@ -888,7 +890,8 @@ static int read_numerics_space(const ctx *c, const sect *n, sl_scene *s)
     if (num_field(c, n, "dp", 1, 0.0, GT(0.0), &s->dp) || read_h_over_dp(c, n, s) ||
         enum_field(c, n, "kernel", N_KERNEL, V_KERNEL, &s->kernel) || read_visc_model(c, n, s) ||
         enum_field(c, n, "walls", N_WALLS, V_WALLS, &walls) ||
-        bool_field(c, n, "kernel_correction", 1, &s->kernel_correction))
+        bool_field(c, n, "kernel_correction", 1, &s->kernel_correction) ||
+        enum_field(c, n, "cell_size", N_CELLS, V_CELLS, &s->cell_reach))
         return -1;
     s->walls = (sl_wall_model)walls;
     return num_field(c, n, "alpha", 0, 0.01, GE(0.0), &s->alpha) ||
@@ -1452,18 +1455,21 @@ static int check_count(const ctx *c, const sect *n, const sl_scene *s)
                 "coarsen numerics.dp or shrink the geometry", s->dp, count);
 }
 
-/* the neighbour grid: cells of edge >= 2h over the domain, counted before setup builds it */
+/* the neighbour grid: cells of edge >= 2h (or h with `numerics.cell_size: h`; `auto` takes h
+ * only where that stays within two cells per particle, src/setup.c) over the domain, counted
+ * before setup builds it */
 static int check_grid(const ctx *c, const sect *d, const sl_scene *s)
 {
-    double cells = 1.0, support = 2.0 * s->h_over_dp * s->dp;
+    int reach = s->cell_reach == 2 ? 2 : 1;
+    double cells = 1.0, edge = 2.0 * s->h_over_dp * s->dp / reach;
     for (int a = 0; a < s->dim; a++) {
-        double n = floor((s->domain_hi[a] - s->domain_lo[a]) / support);
+        double n = floor((s->domain_hi[a] - s->domain_lo[a]) / edge);
         cells *= n > 1.0 ? n : 1.0;
     }
     if (cells <= MAX_CELLS) return 0;
     return fail(c, line_of_key(c, d, "max"), "domain.max", "the neighbour grid over the domain "
-                "would have ~%.3g cells of 2h = %g m (limit 1e9): shrink domain.min/max or "
-                "coarsen numerics.dp", cells, support);
+                "would have ~%.3g cells of %s = %g m (limit 1e9): shrink domain.min/max or "
+                "coarsen numerics.dp", cells, reach == 2 ? "h" : "2h", edge);
 }
 
 /* ---- the working precision's range ---- */

@@ -31,6 +31,31 @@ static long lattice_count(double len, double dp)
     return (long)lattice_points(len, dp);
 }
 
+/* cells of the neighbour grid with cells of edge >= 2h / reach (an axis of NaN or less than one
+ * cell counts one) */
+static double grid_cells(const sl_scene *sc, int reach)
+{
+    double support = 2.0 * sc->h_over_dp * sc->dp, cells = 1.0;
+    for (int a = 0; a < sc->dim; a++) {
+        double n = floor((sc->domain_hi[a] - sc->domain_lo[a]) * reach / support);
+        cells *= n > 1.0 ? n : 1.0;
+    }
+    return cells;
+}
+
+/* numerics.cell_size. The 5^3 stencil of cells of h spans 125 h^3 against the 216 h^3 of the 3^3
+ * stencil of cells of 2h, so the distance test meets 42 % fewer candidates, but the rows it walks
+ * are shorter and five times as many. Measured (docs/performance.md): 3D at h/dp = 1.73, 135
+ * neighbours, interaction 1.14x faster; 3D at h/dp = 1.3 (60-73 neighbours) 0.9-1.0x; 2D 0.96x.
+ * So `auto` takes cells of h in 3D from h/dp = 1.5, unless the grid would then hold more than 8
+ * cells per particle (a sparse domain: the cell tables, 8 B a cell, would outweigh the gain). */
+static int cell_reach_for(const sl_scene *sc)
+{
+    if (sc->cell_reach == 1 || sc->cell_reach == 2) return sc->cell_reach;
+    if (sc->dim != 3 || sc->h_over_dp < 1.5) return 1;
+    return grid_cells(sc, 2) <= 8.0 * sl_setup_estimate(sc) ? 2 : 1;
+}
+
 static void derive_model(const sl_scene *sc, sl_model *m)
 {
     memset(m, 0, sizeof(*m));
@@ -42,11 +67,12 @@ static void derive_model(const sl_scene *sc, sl_model *m)
     m->support = 2.0 * m->h;
     m->kernel_norm = sl_kernel_norm_host(sc->kernel, sc->dim, m->h);
     m->eta2 = 0.01 * m->h * m->h;
+    m->cell_reach = cell_reach_for(sc);
     for (int a = 0; a < 3; a++) {
         m->periodic[a] = a < sc->dim ? sc->periodic[a] : 0;
         m->lo[a] = a < sc->dim ? sc->domain_lo[a] : 0.0;
         m->len[a] = a < sc->dim ? sc->domain_hi[a] - sc->domain_lo[a] : 1.0;
-        double nc = a < sc->dim ? floor(m->len[a] / m->support) : 1.0;
+        double nc = a < sc->dim ? floor(m->len[a] * m->cell_reach / m->support) : 1.0;
         m->ncell[a] = nc >= 1.0 && nc <= SL_SETUP_MAX_CELLS ? (int)nc : 1; /* bounded by refuse_cells */
         m->cell_size[a] = m->len[a] / m->ncell[a];
         m->gravity[a] = sc->gravity[a];
@@ -230,15 +256,12 @@ static int refuse_piece(const sl_scene *sc, int k, char *err, size_t errlen)
 /* the neighbour grid: cells of edge >= 2h over the domain, counted in floating point */
 static int refuse_cells(const sl_scene *sc, char *err, size_t errlen, double *cells)
 {
-    double support = 2.0 * sc->h_over_dp * sc->dp;
-    *cells = 1.0;
-    for (int a = 0; a < sc->dim; a++) {
-        double n = floor((sc->domain_hi[a] - sc->domain_lo[a]) / support);
-        *cells *= n > 1.0 ? n : 1.0; /* NaN: refused below */
-    }
+    int reach = cell_reach_for(sc);
+    *cells = grid_cells(sc, reach);
     if (*cells <= SL_SETUP_MAX_CELLS) return 0;
-    snprintf(err, errlen, "%s: domain: the neighbour grid would have ~%.3g cells of 2h = %g m "
-             "(limit 1e9): shrink domain.min/max or coarsen numerics.dp", sc->path, *cells, support);
+    snprintf(err, errlen, "%s: domain: the neighbour grid would have ~%.3g cells of %s = %g m "
+             "(limit 1e9): shrink domain.min/max or coarsen numerics.dp", sc->path, *cells,
+             reach == 2 ? "h" : "2h", 2.0 * sc->h_over_dp * sc->dp / reach);
     return -1;
 }
 
@@ -538,9 +561,10 @@ static void hydrostatic_density(const sl_model *m, sl_particles *pt, const fluid
 static int check_periodic_cells(const sl_scene *sc, const sl_model *m, char *err, size_t errlen)
 {
     for (int a = 0; a < sc->dim; a++)
-        if (m->periodic[a] && m->ncell[a] < 3) {
-            snprintf(err, errlen, "%s: domain: periodic axis %c holds %d cells of 2h, needs 3",
-                     sc->path, "xyz"[a], m->ncell[a]);
+        if (m->periodic[a] && m->ncell[a] < 2 * m->cell_reach + 1) {
+            snprintf(err, errlen, "%s: domain: periodic axis %c holds %d cells of %s, needs %d",
+                     sc->path, "xyz"[a], m->ncell[a], m->cell_reach == 2 ? "h" : "2h",
+                     2 * m->cell_reach + 1);
             return -1;
         }
     return 0;

@@ -92,7 +92,7 @@ static void assert_same_bytes(pair *p, const char *after)
 #define BOTH(call) for (int k_ = 0; k_ < 2; k_++) { sl_backend *b_ = p.b[k_]; \
     assert_int_equal(b_->ops->call, 0); }
 
-enum { MOD_NONE = 0, MOD_HBP = 1, MOD_MDBC = 2 };
+enum { MOD_NONE = 0, MOD_HBP = 1, MOD_MDBC = 2, MOD_CELLS_H = 4 };
 
 /* a shear-thinning yield-stress fluid whose viscosity spans the cap and the power law at the
  * random velocity gradients of the test (about 1/dp) */
@@ -111,6 +111,7 @@ static void add_modules(sl_model *m, int modules)
         m->walls = SL_WALLS_MDBC;
         m->mdbc_det_min = 1e-3;
     }
+    if (modules & MOD_CELLS_H) tu_cells(m, 2);   /* the 5^dim stencil of cells of h */
 }
 
 static void rates_both(pair *pp, int modules)
@@ -202,6 +203,9 @@ static void test_2d_hbp_f32(void **s) { check_flavour_with("2D Wendland HBP peri
 static void test_2d_mdbc_laminar_f32(void **s) { check_flavour_with("2D Wendland laminar mDBC float32", 2, (int[3]){0, 0, 0}, 0, 1, 0, MOD_MDBC); }
 static void test_2d_hbp_mdbc_f64(void **s) { check_flavour_with("2D cubic HBP mDBC periodic-x float64", 2, (int[3]){1, 0, 0}, 1, 1, 1, MOD_HBP | MOD_MDBC); }
 static void test_3d_hbp_mdbc_f32(void **s) { check_flavour_with("3D Wendland HBP mDBC periodic-x float32", 3, (int[3]){1, 0, 0}, 0, 1, 0, MOD_HBP | MOD_MDBC); }
+static void test_2d_cells_h_laminar_periodic_f32(void **s) { check_flavour_with("2D cubic laminar periodic-x cells of h float32", 2, (int[3]){1, 0, 0}, 1, 1, 0, MOD_CELLS_H); }
+static void test_3d_cells_h_hbp_mdbc_f32(void **s) { check_flavour_with("3D Wendland HBP mDBC periodic-x cells of h float32", 3, (int[3]){1, 0, 0}, 0, 1, 0, MOD_HBP | MOD_MDBC | MOD_CELLS_H); }
+static void test_3d_cells_h_artificial_periodic_f64(void **s) { check_flavour_with("3D cubic artificial periodic-xz cells of h float64", 3, (int[3]){1, 0, 1}, 1, 0, 1, MOD_CELLS_H); }
 static void test_3d_mdbc_artificial_f64(void **s) { check_flavour_with("3D Wendland artificial mDBC float64", 3, (int[3]){0, 0, 0}, 0, 0, 1, MOD_MDBC); }
 
 /* Rigid bodies on random input: 3 bodies own the particles of the 150 highest ids (kinds set
@@ -401,6 +405,9 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_2d_hbp_mdbc_f64),
         cmocka_unit_test(test_3d_hbp_mdbc_f32),
         cmocka_unit_test(test_3d_mdbc_artificial_f64),
+        cmocka_unit_test(test_2d_cells_h_laminar_periodic_f32),
+        cmocka_unit_test(test_3d_cells_h_hbp_mdbc_f32),
+        cmocka_unit_test(test_3d_cells_h_artificial_periodic_f64),
         cmocka_unit_test(test_bodies_2d_artificial_f32),
         cmocka_unit_test(test_bodies_2d_hbp_mdbc_f64),
         cmocka_unit_test(test_bodies_3d_laminar_f32),

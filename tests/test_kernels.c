@@ -170,10 +170,11 @@ static void test_log_pow_and_hbp(void **state)
 }
 
 /* the cell search finds exactly the pairs closer than 2h (nearest image on periodic axes) */
-static void check_neighbours(int dim, const int periodic[3], size_t n)
+static void check_neighbours(int dim, const int periodic[3], size_t n, int reach)
 {
     double len = 1.0, dp = len / (dim == 2 ? 40.0 : 14.0);
     sl_model m = tu_model(dim, periodic, len, dp, n, SL_KERNEL_WENDLAND, SL_VISC_ARTIFICIAL, 1);
+    tu_cells(&m, reach);
     sl_particles pt;
     tu_random_particles(&m, &pt, 7 + (uint64_t)dim);
     sl_backend *b;
@@ -205,8 +206,9 @@ static void check_neighbours(int dim, const int periodic[3], size_t n)
         assert_int_equal(s2[i], t2);
         pairs += c;
     }
-    printf("# %dD periodic (%d,%d,%d): %zu particles, %ld neighbour pairs, all equal to brute force\n",
-           dim, periodic[0], periodic[1], periodic[2], n, pairs);
+    printf("# %dD periodic (%d,%d,%d), cells of %s (%d x %d x %d): %zu particles, %ld neighbour "
+           "pairs, all equal to brute force\n", dim, periodic[0], periodic[1], periodic[2],
+           reach == 2 ? "h" : "2h", m.ncell[0], m.ncell[1], m.ncell[2], n, pairs);
     assert_true(pairs > (long)n);
     free(cnt); free(s1); free(s2); free(ids); free(x); free(y); free(z);
     b->ops->destroy(b);
@@ -215,16 +217,20 @@ static void check_neighbours(int dim, const int periodic[3], size_t n)
 
 static void test_neighbours_2d(void **state)
 {
-    check_neighbours(2, (int[3]){0, 0, 0}, 2000);
-    check_neighbours(2, (int[3]){1, 0, 0}, 2000);
-    check_neighbours(2, (int[3]){1, 1, 0}, 2000);
+    for (int reach = 1; reach <= 2; reach++) {
+        check_neighbours(2, (int[3]){0, 0, 0}, 2000, reach);
+        check_neighbours(2, (int[3]){1, 0, 0}, 2000, reach);
+        check_neighbours(2, (int[3]){1, 1, 0}, 2000, reach);
+    }
 }
 
 static void test_neighbours_3d(void **state)
 {
-    check_neighbours(3, (int[3]){0, 0, 0}, 3000);
-    check_neighbours(3, (int[3]){0, 1, 0}, 3000);
-    check_neighbours(3, (int[3]){1, 1, 1}, 3000);
+    for (int reach = 1; reach <= 2; reach++) {
+        check_neighbours(3, (int[3]){0, 0, 0}, 3000, reach);
+        check_neighbours(3, (int[3]){0, 1, 0}, 3000, reach);
+        check_neighbours(3, (int[3]){1, 1, 1}, 3000, reach);
+    }
 }
 
 int main(void)

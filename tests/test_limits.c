@@ -346,6 +346,62 @@ static void test_build_refuses(void **state)
     assert_int_equal(pt.n, 0);
 }
 
+/* ---- numerics.cell_size ---- */
+/* the model setup derives: its stencil reach and grid */
+static sl_model built_model(const char *rel, const char *const *ov, int n)
+{
+    sl_scene sc;
+    sl_model m;
+    sl_particles pt;
+    char err[ERRLEN];
+    load_ok(rel, ov, n, &sc);
+    int rc = sl_setup_build(&sc, &m, &pt, err, sizeof err);
+    if (rc != 0) print_error("%s: %s\n", rel, err);
+    assert_int_equal(rc, 0);
+    sl_particles_free(&pt);
+    return m;
+}
+
+/* auto takes cells of h only in 3D with h/dp >= 1.5 (the measured win); 2h and h force either;
+ * the grid has floor(L / (2h / reach)) cells per axis */
+static void test_cell_size(void **state)
+{
+    const char *b3 = "cases/bench_dam_break_3d.yaml";
+    sl_model m = built_model(b3, NULL, 0);
+    assert_int_equal(m.cell_reach, 2);
+    for (int a = 0; a < 3; a++) {
+        assert_int_equal(m.ncell[a], (int)floor(m.len[a] / m.h));
+        assert_true(m.cell_size[a] >= m.h);
+    }
+    m = built_model(b3, (const char *[]){"numerics.cell_size=2h"}, 1);
+    assert_int_equal(m.cell_reach, 1);
+    for (int a = 0; a < 3; a++) assert_int_equal(m.ncell[a], (int)floor(m.len[a] / m.support));
+    m = built_model("cases/dam_break_3d.yaml", NULL, 0);       /* h/dp = 1.3 */
+    assert_int_equal(m.cell_reach, 1);
+    m = built_model("cases/bench_dam_break_2d.yaml", NULL, 0); /* 2D */
+    assert_int_equal(m.cell_reach, 1);
+    m = built_model("cases/bench_dam_break_2d.yaml", (const char *[]){"numerics.cell_size=h"}, 1);
+    assert_int_equal(m.cell_reach, 2);
+    assert_int_equal(m.ncell[0], (int)floor(m.len[0] / m.h));
+    expect_load_error(b3, (const char *[]){"numerics.cell_size=4h"}, 1,
+                      (const char *[]){":0: numerics.cell_size: ", "auto, 2h, h", "'4h'", NULL});
+}
+
+/* a periodic axis needs 2 reach + 1 cells, so that no cell is visited twice; the loader's
+ * 3 x 2h rule leaves at least 6 cells of h. The shortest periodic axis it accepts (the 16 mm
+ * channel at h = 16/6 mm) builds with cells of h; a shorter one is refused by the loader. */
+static void test_cell_size_periodic(void **state)
+{
+    const char *ch = "cases/channel_newtonian_2d.yaml";
+    const char *ov[] = {"numerics.cell_size=h", "numerics.dp=0.002", "numerics.h_over_dp=1.3333333"};
+    sl_model m = built_model(ch, ov, 3);
+    assert_int_equal(m.cell_reach, 2);
+    assert_true(m.periodic[0]);
+    assert_int_equal(m.ncell[0], 6);
+    const char *shorter[] = {"numerics.cell_size=h", "numerics.dp=0.002", "numerics.h_over_dp=1.5"};
+    expect_load_error(ch, shorter, 3, (const char *[]){"periodic", NULL});
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -355,6 +411,7 @@ int main(void)
         cmocka_unit_test(test_loader_limits),
         cmocka_unit_test(test_setup_count),     cmocka_unit_test(test_setup_memory),
         cmocka_unit_test(test_setup_absurd),    cmocka_unit_test(test_build_refuses),
+        cmocka_unit_test(test_cell_size),       cmocka_unit_test(test_cell_size_periodic),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

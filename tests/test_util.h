@@ -66,6 +66,16 @@ static inline sl_model tu_model(int dim, const int periodic[3], double len, doub
     return m;
 }
 
+/* the model's neighbour grid rebuilt with cells of edge >= 2h / reach (1: 2h, 2: h) */
+static inline void tu_cells(sl_model *m, int reach)
+{
+    m->cell_reach = reach;
+    for (int a = 0; a < m->dim; a++) {
+        m->ncell[a] = (int)floor(m->len[a] * reach / m->support);
+        m->cell_size[a] = m->len[a] / m->ncell[a];
+    }
+}
+
 /* n random particles in the model's box: random positions, velocities of 1 m/s scale,
  * densities within 1% of rho0, one in five a boundary particle (at rest) */
 static inline void tu_random_particles(const sl_model *m, sl_particles *pt, uint64_t seed)

@@ -119,6 +119,7 @@ size_t SL_CNAME(sl_params_fill)(const sl_model *m, void *blob)
     P.walls = m->walls;
     P.kernel_corr = m->kernel_corr;
     P.bodies = m->nbodies > 0;
+    P.cell_reach = sl_model_cell_reach(m);
     P.dim = m->dim;
     P.kernel_kind = m->kernel;
     P.visc = m->visc;

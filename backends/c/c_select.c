@@ -68,11 +68,16 @@ void sl_model_defines(const sl_model *m, char *buf, size_t len)
              "-DSL_CFG_dim=%d -DSL_CFG_kernel_kind=%d -DSL_CFG_visc=%d -DSL_CFG_use_delta=%d "
              "-DSL_CFG_hydrostatic=%d -DSL_CFG_periodic_x=%d -DSL_CFG_periodic_y=%d "
              "-DSL_CFG_periodic_z=%d -DSL_CFG_rheology=%d -DSL_CFG_walls=%d -DSL_CFG_kernel_corr=%d "
-             "-DSL_CFG_bodies=%d%s",
+             "-DSL_CFG_bodies=%d -DSL_CFG_cell_reach=%d%s",
              m->dim, m->kernel, m->visc, m->use_delta, m->hydrostatic, m->periodic[0],
              m->periodic[1], m->periodic[2], m->rheology, m->walls, m->kernel_corr,
-             m->nbodies > 0,
+             m->nbodies > 0, sl_model_cell_reach(m),
              m->float64 ? " -DSL_DOUBLE" : "");
+}
+
+int sl_model_cell_reach(const sl_model *m)
+{
+    return m->cell_reach == 2 ? 2 : 1;
 }
 
 int sl_field_present(const sl_model *m, sl_field f)

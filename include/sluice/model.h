@@ -11,6 +11,8 @@ typedef struct sl_model {
     int kernel_corr;             /* renormalised laminar viscosity (numerics.kernel_correction) */
     int periodic[3];
     int ncell[3];
+    int cell_reach;           /* cells of edge >= support / cell_reach, stencil +-cell_reach
+                               * cells (1 or 2; 0 in a hand-made model means 1) */
     size_t n;                 /* particles */
     int nbodies;              /* rigid bodies (sluice/bodies.h) */
     size_t body_id0, nbody_particles;  /* body particles: ids body_id0 .. body_id0 + count - 1 */
@@ -32,5 +34,7 @@ size_t sl_params_fill(const sl_model *m, void *blob);
 /* -D flags that specialise the OpenCL programs to this model (and the same switches the C
  * backend reads at run time) */
 void sl_model_defines(const sl_model *m, char *buf, size_t len);
+/* the stencil reach the kernels use: 2 for cells of h, else 1 (cells of 2h) */
+int sl_model_cell_reach(const sl_model *m);
 
 #endif

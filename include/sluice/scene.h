@@ -141,6 +141,7 @@ typedef struct sl_scene {
     int float64;                /* `numerics.precision`: float32 (0) | float64 (1) */
     sl_wall_model walls;        /* `numerics.walls`: dbc | mdbc */
     int kernel_correction;   /* `numerics.kernel_correction`: renormalise the viscous term */
+    int cell_reach;          /* `numerics.cell_size`: 0 auto, 1 cells of 2h, 2 cells of h */
 
     double t_end;               /* `run.end_time` [s] */
     double output_interval;     /* `run.output_interval` [s] */
