@@ -7,8 +7,9 @@
 #             under reduced gravity, from -0.25;
 # reynolds:   Re = 1000 (c0 10 u_max), from -0.5 and -0.25, 10 s;
 # size:       d = 10 mm (d/D = 0.25, 14 dp), from -0.5 and -0.1, 20 s;
-# shape:      an ellipse of aspect ratio 0.5 and the circle's area, from -0.25, 30 s;
-# rheology:   a power law of index 0.6 (bench/migration.sh --flow-index), from -0.25, 30 s.
+# shape:      ellipses of aspect ratio 0.5 and 0.25 with the circle's area, from -0.25, 30 s;
+# rheology:   power laws of index 0.6 and 1.4 (bench/migration.sh --flow-index), from -0.25, 30 s.
+# A set re-entered skips the runs that have finished (bench/migration.sh).
 # Each writes runs/migration_sweeps/SET/... and its migration_summary.{txt,csv,png}.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,7 +25,11 @@ case "$set_name" in
     bench/migration.sh "${jobs[@]}" --gravity 9.81 --density 1186.5 --c0 1.5 --end 20 --out $out/rho105 -0.25 ;;
   reynolds) bench/migration.sh "${jobs[@]}" --re 1000 --end 10 --out $out/re1000 -0.5 -0.25 ;;
   size) bench/migration.sh "${jobs[@]}" --diameter 0.01 --end 20 --out $out/d10 -0.5 -0.1 ;;
-  shape) bench/migration.sh "${jobs[@]}" --aspect 0.5 --out $out/ellipse05 -0.25 ;;
-  rheology) bench/migration.sh "${jobs[@]}" --flow-index 0.6 --out $out/n06 -0.25 ;;
+  shape)
+    bench/migration.sh "${jobs[@]}" --aspect 0.5 --out $out/ellipse05 -0.25
+    bench/migration.sh "${jobs[@]}" --aspect 0.25 --out $out/ellipse025 -0.25 ;;
+  rheology)
+    bench/migration.sh "${jobs[@]}" --flow-index 0.6 --out $out/n06 -0.25
+    bench/migration.sh "${jobs[@]}" --flow-index 1.4 --out $out/n14 -0.25 ;;
   *) echo "migration_sweeps.sh: unknown set $set_name" >&2; exit 2 ;;
 esac
