@@ -35,5 +35,8 @@ done
 [ -f "$out/bench.csv" ] && mv "$out/bench.csv" "$out/bench.prev.csv"
 mv "$tmp" "$out/bench.csv"
 trap - EXIT
-/usr/bin/python3 bench/report.py "$out/bench.csv" --out-dir "$out" --title "sluice stage benchmark, $machine"
+# the scaling rows of bench/scaling.sh, when there, stay in the report (else its plot is removed)
+extra=()
+[ -f "$out/scaling.csv" ] && extra=("$out/scaling.csv")
+/usr/bin/python3 bench/report.py "$out/bench.csv" "${extra[@]}" --out-dir "$out" --title "sluice stage benchmark, $machine"
 echo "wrote $out/bench.csv, $out/table.md and the plots in $out"
