@@ -258,6 +258,73 @@ static INLINE void k_cell_sort_ids(uint c, GLOBAL const sl_u32 *cbeg, GLOBAL con
     })
 #endif
 
+/* The stored neighbour list (SL_NEIGHBOUR_LIST: the C backend). One pass records the hits of
+ * each particle's SL_FOR_EACH_PAIR, in their canonical order, with the periodic image of each;
+ * a later pass at the same positions replays them: the same pairs in the same order, so the same
+ * bytes, without the distance test over the candidates. In sluice the strain-rate pass records
+ * and the force pass replays (rheology.h, fluid.h). A particle with more hits than the stride,
+ * or not recorded, has count SL_NL_NONE and takes the cell loop. Elsewhere (OpenCL, CUDA) the
+ * kernels take no list and SL_FOR_EACH_LISTED_PAIR is SL_FOR_EACH_PAIR. */
+#ifdef SL_NEIGHBOUR_LIST
+enum { SL_NL_RECORD = 1, SL_NL_REPLAY = 2 };
+#define SL_NL_NONE (~(sl_u32)0)
+typedef struct sl_nlist {
+    sl_u32 *j;            /* stride entries per particle: the sorted index of each hit */
+    unsigned char *img;   /* its image, 3^3 codes (sl_nl_code); NULL without periodic axes */
+    sl_u32 *count;        /* hits per particle, or SL_NL_NONE */
+    sl_u32 stride;
+    int mode;             /* SL_NL_RECORD or SL_NL_REPLAY */
+} sl_nlist;
+#define SL_NL_PARAM , const sl_nlist *nl_
+#define SL_NL_ARG(nl) , (nl)
+/* a particle a recording pass skips is not in the list */
+#define SL_NL_SKIP(self) do { if (nl_ && nl_->mode == SL_NL_RECORD) nl_->count[self] = SL_NL_NONE; } while (0)
+
+/* image shift per axis -len, 0, +len as 0, 1, 2 */
+static INLINE int sl_nl_digit(REAL s) { return s == R(0.0) ? 1 : (s < R(0.0) ? 0 : 2); }
+static INLINE REAL sl_nl_shift(int digit, REAL len)
+{
+    return digit == 1 ? R(0.0) : (digit == 0 ? -len : len);
+}
+#define sl_nl_code(sx, sy, sz) \
+    (unsigned char)(sl_nl_digit(sx) + 3 * sl_nl_digit(sy) + 9 * sl_nl_digit(sz))
+
+#define SL_FOR_EACH_LISTED_PAIR(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, ...)      \
+    if (nl_ && nl_->mode == SL_NL_REPLAY && nl_->count[self] != SL_NL_NONE) {                    \
+        const sl_u32 *lj_ = nl_->j + (size_t)(self) * nl_->stride;                                \
+        const unsigned char *li_ = nl_->img ? nl_->img + (size_t)(self) * nl_->stride : 0;        \
+        const sl_u32 nh_ = nl_->count[self];                                                      \
+        for (sl_u32 h_ = 0; h_ < nh_; h_++) {                                                     \
+            const sl_u32 j = lj_[h_];                                                             \
+            const int c_ = li_ ? li_[h_] : 13;                                                    \
+            const REAL sx = sl_nl_shift(c_ % 3, P->len[0]);                                       \
+            const REAL sy = sl_nl_shift(c_ / 3 % 3, P->len[1]);                                   \
+            const REAL sz = sl_nl_shift(c_ / 9, P->len[2]);                                       \
+            SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                          \
+            __VA_ARGS__                                                                           \
+        }                                                                                         \
+    } else if (nl_ && nl_->mode == SL_NL_RECORD) {                                                \
+        sl_u32 *lj_ = nl_->j + (size_t)(self) * nl_->stride, nr_ = 0;                             \
+        unsigned char *li_ = nl_->img ? nl_->img + (size_t)(self) * nl_->stride : 0;              \
+        SL_FOR_EACH_PAIR(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, {                  \
+            if (nr_ < nl_->stride) {                                                              \
+                lj_[nr_] = j;                                                                     \
+                if (li_) li_[nr_] = sl_nl_code(sx, sy, sz);                                       \
+            }                                                                                     \
+            nr_++;                                                                                \
+            __VA_ARGS__                                                                           \
+        })                                                                                        \
+        nl_->count[self] = nr_ <= nl_->stride ? nr_ : SL_NL_NONE;                                 \
+    } else {                                                                                      \
+        SL_FOR_EACH_PAIR(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, __VA_ARGS__)       \
+    }
+#else
+#define SL_NL_PARAM
+#define SL_NL_ARG(nl)
+#define SL_NL_SKIP(self) do { } while (0)
+#define SL_FOR_EACH_LISTED_PAIR SL_FOR_EACH_PAIR
+#endif
+
 /* neighbour statistics of particle i: how many j != i lie within the support, and two id
  * checksums (for the brute-force test and for interactions/s in the bench) */
 static INLINE void k_count_neighbours(uint i, CONST sl_params *P, GLOBAL const REAL *x,

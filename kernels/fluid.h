@@ -81,7 +81,7 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
                                   GLOBAL const REAL *mueff, GLOBAL const REAL *wvx,
                                   GLOBAL const REAL *wvy, GLOBAL const REAL *wvz,
                                   GLOBAL REAL *ax, GLOBAL REAL *ay, GLOBAL REAL *az,
-                                  GLOBAL REAL *drho, GLOBAL REAL *dtp)
+                                  GLOBAL REAL *drho, GLOBAL REAL *dtp SL_NL_PARAM)
 {
     const int three = CFG(dim) == 3;
     const int fluid_a = kind[i] == SL_KIND_FLUID;
@@ -114,7 +114,7 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
         return;
     }
 
-    SL_FOR_EACH_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, {
+    SL_FOR_EACH_LISTED_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, {
         const int fluid_b = kind[j] == SL_KIND_FLUID;
         if (!fluid_a && !fluid_b) continue;
         const REAL f = sl_kernel_f(P, sl_sqrt(r2) * inv_h);

@@ -54,11 +54,12 @@ static INLINE void k_strain_rate(uint i, CONST sl_params *P,
                                  GLOBAL const REAL *wvz, GLOBAL const REAL *rho,
                                  GLOBAL const sl_u32 *kind,
                                  GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
-                                 GLOBAL REAL *mu, GLOBAL REAL *gdot)
+                                 GLOBAL REAL *mu, GLOBAL REAL *gdot SL_NL_PARAM)
 {
     if (kind[i] != SL_KIND_FLUID) {
         mu[i] = R(0.0);
         gdot[i] = R(0.0);
+        SL_NL_SKIP(i);
         return;
     }
     const int three = CFG(dim) == 3;
@@ -72,7 +73,7 @@ static INLINE void k_strain_rate(uint i, CONST sl_params *P,
     const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
     const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
 
-    SL_FOR_EACH_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, {
+    SL_FOR_EACH_LISTED_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, {
         const int wall = kind[j] != SL_KIND_FLUID;
         const REAL vbx = mdbc && wall ? wvx[j] : vx[j];
         const REAL vby = mdbc && wall ? wvy[j] : vy[j];

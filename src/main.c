@@ -192,6 +192,12 @@ static void print_memory(const sl_sim *s)
     size_t other = 2 * m->n * 4 * 2 + npad * 12 + ncells * 8 + m->n * (rs + 4) + m->n * 12;
     total += other;
     printf("  id, kind, sort keys, cells (%zu), scratch: %.3f MiB\n", ncells, other / 1048576.0);
+    size_t list = m->n * sl_model_nlist_bytes_per_particle(m);
+    if (list && !strcmp(s->b->name, "c")) {
+        total += list;
+        printf("  neighbour list (%zu per particle, recorded by the strain-rate pass): %.3f MiB\n",
+               sl_model_nlist_stride(m), list / 1048576.0);
+    }
     printf("  total %.3f MiB\n", total / 1048576.0);
 }
 

@@ -1456,7 +1456,7 @@ static int check_count(const ctx *c, const sect *n, const sl_scene *s)
 }
 
 /* the neighbour grid: cells of edge >= 2h (or h with `numerics.cell_size: h`; `auto` takes h
- * only where that stays within two cells per particle, src/setup.c) over the domain, counted
+ * only where that stays within 8 cells per particle, src/setup.c) over the domain, counted
  * before setup builds it */
 static int check_grid(const ctx *c, const sect *d, const sl_scene *s)
 {

@@ -48,12 +48,14 @@ static double grid_cells(const sl_scene *sc, int reach)
  * are shorter and five times as many. Measured (docs/performance.md): 3D at h/dp = 1.73, 135
  * neighbours, interaction 1.14x faster; 3D at h/dp = 1.3 (60-73 neighbours) 0.9-1.0x; 2D 0.96x.
  * So `auto` takes cells of h in 3D from h/dp = 1.5, unless the grid would then hold more than 8
- * cells per particle (a sparse domain: the cell tables, 8 B a cell, would outweigh the gain). */
+ * cells per particle (a sparse domain: the cell tables, 8 B a cell, would outweigh the gain) or
+ * more than the 1e9 cells setup accepts. */
 static int cell_reach_for(const sl_scene *sc)
 {
     if (sc->cell_reach == 1 || sc->cell_reach == 2) return sc->cell_reach;
     if (sc->dim != 3 || sc->h_over_dp < 1.5) return 1;
-    return grid_cells(sc, 2) <= 8.0 * sl_setup_estimate(sc) ? 2 : 1;
+    double cells = grid_cells(sc, 2);
+    return cells <= 8.0 * sl_setup_estimate(sc) && cells <= SL_SETUP_MAX_CELLS ? 2 : 1;
 }
 
 static void derive_model(const sl_scene *sc, sl_model *m)
@@ -202,7 +204,8 @@ static double bytes_per_particle(const sl_model *m)
     double rs = m->float64 ? 8.0 : 4.0, b = 8.0 * (double)arrays;
     for (int f = 0; f < SL_F_COUNT; f++)
         if (sl_field_present(m, (sl_field)f)) b += rs * (f < SL_F_SORTED_COUNT ? 2.0 : 1.0);
-    return b + 2.0 * 4 * 2 + 2.0 * 12 + rs + 4.0 + 12.0;
+    return b + 2.0 * 4 * 2 + 2.0 * 12 + rs + 4.0 + 12.0 +
+           (double)sl_model_nlist_bytes_per_particle(m);   /* the C backend's, the largest */
 }
 
 static int refuse_scene(const sl_scene *sc, char *err, size_t errlen)
@@ -253,7 +256,8 @@ static int refuse_piece(const sl_scene *sc, int k, char *err, size_t errlen)
     return -1;
 }
 
-/* the neighbour grid: cells of edge >= 2h over the domain, counted in floating point */
+/* the neighbour grid: cells of edge >= 2h (or h, cell_reach_for) over the domain, counted in
+ * floating point */
 static int refuse_cells(const sl_scene *sc, char *err, size_t errlen, double *cells)
 {
     int reach = cell_reach_for(sc);

@@ -233,6 +233,60 @@ static void test_neighbours_3d(void **state)
     }
 }
 
+/* The C backend's force pass replays the neighbour list the strain-rate pass recorded
+ * (kernels/cells.h): it must give the bytes of the cell loop, which the same pass takes when
+ * no list is ready (a second force pass without a new strain-rate pass). */
+static void check_list_replay(int dim, const int periodic[3], int reach, int walls)
+{
+    double dp = 1.0 / (dim == 2 ? 40.0 : 12.0);
+    size_t n = dim == 2 ? 1500 : 1800;
+    sl_model m = tu_model(dim, periodic, 1.0, dp, n, SL_KERNEL_WENDLAND, SL_VISC_LAMINAR, 0);
+    tu_cells(&m, reach);
+    m.rheology = 1;
+    m.hbp_k = 0.2; m.hbp_n = 0.6; m.hbp_tau_y = 3.0; m.hbp_m = 0.05; m.hbp_mu_max = 2.0;
+    m.walls = walls;
+    m.mdbc_det_min = 1e-3;
+    sl_particles pt;
+    tu_random_particles(&m, &pt, 31 + (uint64_t)dim);
+    sl_backend *b;
+    char err[1024];
+    assert_int_equal(sl_backend_c_create(&m, &b, err, sizeof(err)), 0);
+    assert_int_equal(b->ops->upload(b, &pt, err, sizeof(err)), 0);
+    const sl_field out[5] = {SL_F_AX, SL_F_AY, SL_F_AZ, SL_F_DRHO, SL_F_DTP};
+    float *got[2][5];
+    for (int pass = 0; pass < 2; pass++) {
+        if (pass == 0) {
+            assert_int_equal(b->ops->sort(b, err, sizeof(err)), 0);
+            if (walls == SL_WALLS_MDBC) assert_int_equal(b->ops->walls(b, err, sizeof(err)), 0);
+            assert_int_equal(b->ops->eos(b, err, sizeof(err)), 0);
+            assert_int_equal(b->ops->rheology(b, err, sizeof(err)), 0);   /* records */
+        }
+        assert_int_equal(b->ops->forces(b, err, sizeof(err)), 0);   /* replays, then the cell loop */
+        for (int k = 0; k < 5; k++) {
+            got[pass][k] = calloc(n, sizeof(float));
+            if (dim == 2 && out[k] == SL_F_AZ) continue;
+            assert_int_equal(b->ops->read_field(b, out[k], got[pass][k], err, sizeof(err)), 0);
+        }
+    }
+    for (int k = 0; k < 5; k++) {
+        assert_memory_equal(got[0][k], got[1][k], n * sizeof(float));
+        free(got[0][k]);
+        free(got[1][k]);
+    }
+    printf("# %dD HBP%s, cells of %s: forces from the recorded list == forces from the cell loop\n",
+           dim, walls == SL_WALLS_MDBC ? " mDBC" : "", reach == 2 ? "h" : "2h");
+    b->ops->destroy(b);
+    sl_particles_free(&pt);
+}
+
+static void test_neighbour_list_replay(void **state)
+{
+    check_list_replay(2, (int[3]){1, 0, 0}, 1, SL_WALLS_DBC);
+    check_list_replay(2, (int[3]){1, 1, 0}, 2, SL_WALLS_MDBC);
+    check_list_replay(3, (int[3]){1, 0, 1}, 1, SL_WALLS_MDBC);
+    check_list_replay(3, (int[3]){0, 0, 0}, 2, SL_WALLS_DBC);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -243,6 +297,7 @@ int main(void)
         cmocka_unit_test(test_log_pow_and_hbp),
         cmocka_unit_test(test_neighbours_2d),
         cmocka_unit_test(test_neighbours_3d),
+        cmocka_unit_test(test_neighbour_list_replay),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -7,6 +7,9 @@
 #include "sluice/backend.h"
 /* the branch-free distance test of kernels/cells.h, in blocks of 64 candidates */
 #define SL_PAIR_BLOCK 64
+/* the stored neighbour list of kernels/cells.h: the strain-rate pass records, the force pass at
+ * the same positions replays (same pairs, same order: the bytes of the other backends) */
+#define SL_NEIGHBOUR_LIST
 #include "cells.h"
 #include "fluid.h"
 #include "mdbc.h"
@@ -147,6 +150,8 @@ typedef struct cstate {
     size_t nb, np;                  /* bodies and body particles */
     sl_u32 *bfirst, *slot;
     REAL *r0[3], *bstate, *bsums;
+    sl_nlist nl;                    /* with rheology: recorded by c_rheology */
+    int nl_ready;                   /* the list holds the current positions and order */
 } cstate;
 
 static cstate *S(sl_backend *b) { return (cstate *)b->impl; }
@@ -160,6 +165,7 @@ static int fail(char *err, size_t len, const char *what)
 static int c_upload(sl_backend *b, const sl_particles *pt, char *err, size_t errlen)
 {
     cstate *s = S(b);
+    s->nl_ready = 0;
     if (pt->n != s->n) return fail(err, errlen, "upload: particle count differs from the model");
     const double *src[SL_F_SORTED_COUNT];
     sl_stage_upload_sources(pt, src);
@@ -202,6 +208,7 @@ static int c_read_field(sl_backend *b, sl_field f, void *dst, char *err, size_t 
 static int c_write_field(sl_backend *b, sl_field f, const void *src, char *err, size_t errlen)
 {
     cstate *s = S(b);
+    s->nl_ready = 0;
     if (!s->f[f]) return fail(err, errlen, "write_field: field not allocated for this model");
     memcpy(s->f[f], src, s->n * sizeof(REAL));
     return 0;
@@ -256,6 +263,7 @@ static void sort_cells_then_ids(cstate *s)
 static int c_sort(sl_backend *b, char *err, size_t errlen)
 {
     cstate *s = S(b);
+    s->nl_ready = 0;
     const sl_params *P = &s->P;
     uint n = (uint)s->n;
     REAL **f = s->f;
@@ -305,10 +313,13 @@ static int c_rheology(sl_backend *b, char *err, size_t errlen)
     const sl_params *P = &s->P;
     REAL **f = s->f;
     if (!P->rheology) return 0;
+    s->nl.mode = SL_NL_RECORD;
+    const sl_nlist *nl = &s->nl;
     SL_LOOP_HEAVY(s->n, k_strain_rate(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
                                       f[SL_F_VZ], f[SL_F_WVX], f[SL_F_WVY], f[SL_F_WVZ],
                                       f[SL_F_RHO], s->u[SL_U_KIND], s->cbeg, s->cend, f[SL_F_MU],
-                                      f[SL_F_GDOT]));
+                                      f[SL_F_GDOT] SL_NL_ARG(nl)));
+    s->nl_ready = 1;
     return 0;
 }
 
@@ -316,10 +327,14 @@ static int c_forces(sl_backend *b, char *err, size_t errlen)
 {
     cstate *s = S(b);
     REAL **f = s->f;
+    s->nl.mode = SL_NL_REPLAY;
+    const sl_nlist *nl = s->nl_ready ? &s->nl : NULL;
+    s->nl_ready = 0;   /* one replay per recording */
     SL_HEAVY_FLAVOURED(s, k_fluid_forces(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
                                  f[SL_F_VZ], f[SL_F_RHO], f[SL_F_P], s->u[SL_U_KIND], s->cbeg,
                                  s->cend, f[SL_F_MU], f[SL_F_WVX], f[SL_F_WVY], f[SL_F_WVZ],
-                                 f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_DTP]));
+                                 f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_DTP]
+                                 SL_NL_ARG(nl)));
     return 0;
 }
 
@@ -344,6 +359,7 @@ static int c_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
 static int c_sym_predict(sl_backend *b, double dt, char *err, size_t errlen)
 {
     cstate *s = S(b);
+    s->nl_ready = 0;
     const sl_params *P = &s->P;
     REAL **f = s->f, rdt = (REAL)dt;
     SL_LOOP(s->n, k_sym_predict(i, P, rdt, SL_INTEGRATION_FIELDS(s, f)));
@@ -353,6 +369,7 @@ static int c_sym_predict(sl_backend *b, double dt, char *err, size_t errlen)
 static int c_sym_correct(sl_backend *b, double dt, char *err, size_t errlen)
 {
     cstate *s = S(b);
+    s->nl_ready = 0;
     const sl_params *P = &s->P;
     REAL **f = s->f, rdt = (REAL)dt;
     SL_LOOP(s->n, k_sym_correct(i, P, rdt, SL_INTEGRATION_FIELDS(s, f)));
@@ -362,6 +379,7 @@ static int c_sym_correct(sl_backend *b, double dt, char *err, size_t errlen)
 static int c_verlet(sl_backend *b, double dt, int euler, char *err, size_t errlen)
 {
     cstate *s = S(b);
+    s->nl_ready = 0;
     const sl_params *P = &s->P;
     REAL **f = s->f, rdt = (REAL)dt;
     SL_LOOP(s->n, k_verlet(i, P, rdt, euler, SL_INTEGRATION_FIELDS(s, f)));
@@ -396,6 +414,7 @@ static int c_backup(sl_backend *b, char *err, size_t errlen)
 static int c_restore(sl_backend *b, char *err, size_t errlen)
 {
     cstate *s = S(b);
+    s->nl_ready = 0;
     for (int a = 0; a < SL_F_SORTED_COUNT; a++)
         if (s->f[a]) memcpy(s->f[a], s->backup[a], s->n * sizeof(REAL));
     for (int a = 0; a < SL_U_COUNT; a++) memcpy(s->u[a], s->ubackup[a], s->n * sizeof(sl_u32));
@@ -433,6 +452,7 @@ static void c_body_slots(cstate *s)
 static int c_body_place(sl_backend *b, const double *state, char *err, size_t errlen)
 {
     cstate *s = S(b);
+    s->nl_ready = 0;
     const sl_params *P = &s->P;
     REAL **f = s->f;
     for (size_t k = 0; k < s->nb * SL_BODY_STATE; k++) s->bstate[k] = (REAL)state[k];
@@ -470,6 +490,7 @@ static void c_destroy(sl_backend *b)
             free(s->ubackup[a]);
         }
         free(s->key); free(s->perm); free(s->cbeg); free(s->cend); free(s->utmp);
+        free(s->nl.j); free(s->nl.img); free(s->nl.count);
         free(s->tmp); free(s->chunk_real); free(s->chunk_double); free(s->chunk_first); free(s->chunk_code);
         free(s->bfirst); free(s->slot); free(s->bstate); free(s->bsums);
         for (int a = 0; a < 3; a++) free(s->r0[a]);
@@ -502,6 +523,12 @@ static int alloc_all(cstate *s, const sl_model *m)
     ALLOC(s->utmp, s->n); ALLOC(s->tmp, s->n);
     ALLOC(s->chunk_real, s->nchunks); ALLOC(s->chunk_double, s->nchunks); ALLOC(s->chunk_first, s->nchunks);
     ALLOC(s->chunk_code, s->nchunks);
+    if (m->rheology) {
+        s->nl.stride = (sl_u32)sl_model_nlist_stride(m);
+        ALLOC(s->nl.j, s->n * s->nl.stride);
+        ALLOC(s->nl.count, s->n);
+        if (m->periodic[0] || m->periodic[1] || m->periodic[2]) ALLOC(s->nl.img, s->n * s->nl.stride);
+    }
     if (s->nb > 0) {
         ALLOC(s->bfirst, s->nb + 1); ALLOC(s->slot, s->np);
         ALLOC(s->bstate, s->nb * SL_BODY_STATE); ALLOC(s->bsums, s->nb * SL_BODY_SUMS);

@@ -80,6 +80,24 @@ int sl_model_cell_reach(const sl_model *m)
     return m->cell_reach == 2 ? 2 : 1;
 }
 
+/* neighbour-list entries per particle: 1.25 x the neighbours of the initial lattice, plus 8
+ * (the HB pipe and channel reach 83 of 100 and 20 of 35; a denser neighbourhood takes the cell
+ * loop) */
+size_t sl_model_nlist_stride(const sl_model *m)
+{
+    const double pi = 3.14159265358979323846;
+    double dp = pow(m->mass / m->rho0, 1.0 / m->dim), q = m->support / dp;
+    double lattice = m->dim == 3 ? 4.0 / 3.0 * pi * q * q * q : pi * q * q;
+    return (size_t)ceil(1.25 * lattice) + 8;
+}
+
+size_t sl_model_nlist_bytes_per_particle(const sl_model *m)
+{
+    if (!m->rheology) return 0;
+    int periodic = m->periodic[0] || m->periodic[1] || m->periodic[2];
+    return sl_model_nlist_stride(m) * (periodic ? 5 : 4) + 4;
+}
+
 int sl_field_present(const sl_model *m, sl_field f)
 {
     if (m->dim == 2 && (f == SL_F_Z || f == SL_F_VZ || f == SL_F_VZ0 || f == SL_F_AZ ||

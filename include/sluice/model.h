@@ -36,5 +36,9 @@ size_t sl_params_fill(const sl_model *m, void *blob);
 void sl_model_defines(const sl_model *m, char *buf, size_t len);
 /* the stencil reach the kernels use: 2 for cells of h, else 1 (cells of 2h) */
 int sl_model_cell_reach(const sl_model *m);
+/* The C backend's stored neighbour list (kernels/cells.h; with rheology only): entries per
+ * particle, and its bytes per particle (index, periodic image, count) */
+size_t sl_model_nlist_stride(const sl_model *m);
+size_t sl_model_nlist_bytes_per_particle(const sl_model *m);
 
 #endif
