@@ -24,7 +24,9 @@ dps_for() {
   case $1 in
     newtonian) echo "0.002 0.001 0.0005" ;;    # 20, 40, 80 across
     hb) echo "0.002 0.0013333333 0.001" ;;    # 20, 30, 40 across (halving dp costs 8x)
-    pipe_*) echo "0.004 0.0028571429 0.002" ;;  # 10, 14, 20 across (3D: halving dp costs 16x)
+    pipe_*) echo "0.0028 0.0025 0.002" ;;      # 14, 16, 20 across: the 70 mm periodic length must be
+                                             # a multiple of dp and the 3 wall layers fit in
+                                             # the 60 mm domain (3D: halving dp costs 16x)
     *) echo "bench/channel_convergence.sh: unknown case '$1' (newtonian hb pipe_newtonian pipe_hb)" >&2
        exit 2 ;;
   esac
