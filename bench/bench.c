@@ -1,6 +1,7 @@
 /* bench.c: the stage benchmark. For one scene and each backend: the median wall time of the cell
  * sort, the interaction (wall state, EOS, viscosity, forces), the integration, the neighbour
- * search alone (what a stored neighbour list could save per pass) and the whole step,
+ * search alone (what a stored neighbour list could save per pass), the rigid bodies (scenes with
+ * solids) and the whole step,
  * over several repeats after a warm-up, turned into particle-steps/s, neighbour interactions/s,
  * bytes and FLOPs per particle-step (bench/model.h) and their rates against the measured copy
  * bandwidth and add+mul peak of the host (bench/peaks.h). A benchmark, not a test.
@@ -17,9 +18,9 @@
 #include "model.h"
 #include "peaks.h"
 
-enum { ST_SORT, ST_INTERACTION, ST_INTEGRATION, ST_SEARCH, ST_STEP, ST_COUNT };
+enum { ST_SORT, ST_INTERACTION, ST_INTEGRATION, ST_SEARCH, ST_BODIES, ST_STEP, ST_COUNT };
 static const char *const stage_names[ST_COUNT] = {"sort", "interaction", "integration", "search",
-                                                  "step"};
+                                                  "bodies", "step"};
 
 typedef struct bench_opts {
     int steps, warmup;
@@ -64,6 +65,20 @@ static int search(sl_backend *b, uint32_t *scratch[3], char *err, size_t len)
     return b->ops->count_neighbours(b, scratch[0], scratch[1], scratch[2], err, len);
 }
 
+/* the rigid-body work of one rate evaluation, as sim.c does it: the backend's sums of force and
+ * torque over each body's particles, the host's DEM contacts (double precision, fixed pair
+ * order) and Newton-Euler bookkeeping, and the backend's rigid placement of the body particles
+ * at the (unchanged) state */
+static int bodies(sl_sim *s, char *err, size_t len)
+{
+    sl_backend *b = s->b;
+    if (b->ops->body_sums(b, s->body_buf, err, len) != 0) return -1;
+    sl_bodies_set_forces(&s->bodies, s->body_buf);
+    sl_contacts_forces(&s->contacts, &s->bodies, 0.0);
+    sl_bodies_state(&s->bodies, s->body_buf);
+    return b->ops->body_place(b, s->body_buf, err, len);
+}
+
 static int run_stage(sl_sim *s, int stage, uint32_t *scratch[3], char *err, size_t len)
 {
     sl_backend *b = s->b;
@@ -72,6 +87,7 @@ static int run_stage(sl_sim *s, int stage, uint32_t *scratch[3], char *err, size
              : stage == ST_INTERACTION ? interaction(b, err, len)
              : stage == ST_INTEGRATION ? integration(b, verlet, err, len)
              : stage == ST_SEARCH      ? search(b, scratch, err, len)
+             : stage == ST_BODIES      ? bodies(s, err, len)
                                        : sl_sim_step(s, 0.0, err, len);
     return rc != 0 || b->ops->finish(b, err, len) != 0 ? -1 : 0;
 }
@@ -101,6 +117,7 @@ static void report_stage(const bench_opts *o, const sl_sim *s, int stage, double
                              : stage == ST_INTERACTION ? &cost->interaction
                              : stage == ST_INTEGRATION ? &cost->integration
                              : stage == ST_SEARCH      ? &cost->search
+                             : stage == ST_BODIES      ? &cost->bodies
                                                        : &cost->step;
     double n = (double)s->model.n;
     double pairs = n * nb * (stage == ST_STEP ? cost->passes
@@ -152,6 +169,7 @@ static int bench_backend(const sl_scene *sc, int kind, const bench_opts *o)
         if (sl_sim_step(&s, 0.0, err, sizeof(err)) != 0) goto done;
     for (int k = 0; k < steps; k++)
         for (int st = 0; st < ST_COUNT; st++) {
+            if (st == ST_BODIES && s.bodies.n == 0) continue;   /* timed only with bodies */
             double t0 = sl_wall_time();
             if (run_stage(&s, st, scratch, err, sizeof(err)) != 0) goto done;
             ts[st * steps + k] = sl_wall_time() - t0;
@@ -163,7 +181,8 @@ static int bench_backend(const sl_scene *sc, int kind, const bench_opts *o)
     printf("%s: %s, n = %zu, %.1f neighbours and %.0f candidates per particle, %d interaction "
            "pass%s per step\n", s.b->name, s.b->device, s.model.n, nb, cost.candidates,
            cost.passes, cost.passes > 1 ? "es" : "");
-    for (int st = 0; st < ST_COUNT; st++) report_stage(o, &s, st, t[st], nb, &cost);
+    for (int st = 0; st < ST_COUNT; st++)
+        if (st != ST_BODIES || s.bodies.n > 0) report_stage(o, &s, st, t[st], nb, &cost);
     rc = 0;
 done:
     if (rc) fprintf(stderr, "bench: %s\n", err);

@@ -45,6 +45,18 @@ static sl_stage_cost search_cost(const sl_model *m, double R, double neighbours,
     return c;
 }
 
+/* kernels/bodies.h per body particle, spread over all n: the sums read the position and the
+ * acceleration (r x f, 6 sums); the placement reads the body-frame offset and writes position
+ * and velocity (rotation, omega x r). The per-body host work is not counted. */
+static sl_stage_cost bodies_cost(const sl_model *m, double R)
+{
+    double share = m->n ? (double)m->nbody_particles / (double)m->n : 0.0;
+    int d = m->dim;
+    sl_stage_cost c = {share * ((2.0 * d + 3.0 * d) * R + 3.0 * d * R + 2.0 * U32),
+                       share * (2.0 * 6.0 + 15.0 + 12.0 + 2.0 * d)};
+    return c;
+}
+
 /* the fluid interaction of one particle (kernels/fluid.h) and the EOS before it */
 static sl_stage_cost interaction_cost(const sl_model *m, double R, double neighbours,
                                       double candidates)
@@ -113,6 +125,7 @@ void sl_bench_cost(const sl_model *m, int verlet, double neighbours, sl_step_cos
     out->sort = sort_cost(m, R);
     out->interaction = interaction_cost(m, R, neighbours, out->candidates);
     out->search = search_cost(m, R, neighbours, out->candidates);
+    out->bodies = bodies_cost(m, R);
     out->integration = integration_cost(m, R, verlet);
     /* health check (kind, x, v, rho), dt reduction (dtp per pass), last-good copy (sorted
      * fields and id/kind read and written) */

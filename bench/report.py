@@ -25,7 +25,7 @@ HEADER = ("machine,device,backend,precision,scene,kernel,dim,n,neighbours,passes
           "copy_gbytes_per_s,roofline_pct,flop_per_particle_step,gflop_per_s,peak_gflop_per_s,"
           "peak_pct").split(",")
 KEY_FIELDS = ("machine", "device", "backend", "precision", "scene", "n", "stage")
-KNOWN_STAGES = ("sort", "interaction", "integration", "search")   # then any others, then step
+KNOWN_STAGES = ("sort", "interaction", "integration", "search", "bodies")   # then any others, then step
 TABLE_COLUMNS = (  # heading, field, scale
     ("ms", "median_s", 1e3),
     ("particle-steps/s", "particle_steps_per_s", 1.0),
