@@ -204,6 +204,21 @@ static INLINE void k_cell_sort_ids(uint c, GLOBAL const sl_u32 *cbeg, GLOBAL con
         }                                                                                         \
     }
 
+/* whether any fluid particle lies in the stencil cells of (cx, cy, cz): a scan of the kinds
+ * alone, which stops at the first fluid row */
+static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz,
+                                      GLOBAL const sl_u32 *kind, GLOBAL const sl_u32 *cbeg,
+                                      GLOBAL const sl_u32 *cend)
+{
+    SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, {
+        int any = 0;
+        (void)sx; (void)sy; (void)sz;
+        for (sl_u32 j = jb_; j < je_; j++) any |= kind[j] == (sl_u32)SL_KIND_FLUID;
+        if (any) return 1;
+    })
+    return 0;
+}
+
 /* no particle to leave out of SL_FOR_EACH_PAIR (the centre is not a particle) */
 #define SL_NO_SELF (~(sl_u32)0)
 

@@ -105,7 +105,11 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
     /* An mDBC wall takes nothing from this loop (its density comes from mdbc.h), and its
      * sound-speed limit h / (c0 + max_b |mu_ab|) is never the smallest: each of its pairs is also
      * in the loop of the fluid particle b, whose own limit is no larger. It reports h / c0. */
-    if (mdbc && !moves_a) {
+    /* Nor does a wall or body particle with no fluid in its stencil cells: the loop would skip
+     * every pair (fluid_a = fluid_b = 0), leaving zero sums, visc_max = 0 and so the same
+     * outputs. Most DBC wall particles of a tank sit far from the liquid. */
+    if ((mdbc && !moves_a) ||
+        (!fluid_a && !sl_fluid_in_stencil(P, cx, cy, cz, kind, cbeg, cend))) {
         ax[i] = R(0.0);
         ay[i] = R(0.0);
         if (three) az[i] = R(0.0);
