@@ -9,6 +9,9 @@
 # 2 Pa s then holds the whole plug. The sweep n = 0.6, 0.8, 1.2, 1.4 runs as overrides
 # (bench/pipe_sweeps.sh); u_plug is 0.054 m/s at n = 1.4.
 # c0 = 7 m/s is 11 x u_plug (it sets dt, 7.4e-5 s). dp = 2 mm: 20 particles across.
+# Not steady at end_time: from rest the plug needs more than u_plug / (G/rho) = 0.9 s to reach
+# u_plug, and at 0.6 s the flow rate is about a fifth of the steady one (docs/performance.md).
+# Run longer (--set run.end_time=...) for a validation.
 name: pipe_hb_3d
 dimensions: 3
 
