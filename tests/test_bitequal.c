@@ -94,19 +94,9 @@ static void assert_same_bytes(pair *p, const char *after)
 
 enum { MOD_NONE = 0, MOD_HBP = 1, MOD_MDBC = 2, MOD_CELLS_H = 4 };
 
-/* a shear-thinning yield-stress fluid whose viscosity spans the cap and the power law at the
- * random velocity gradients of the test (about 1/dp) */
 static void add_modules(sl_model *m, int modules)
 {
-    if (modules & MOD_HBP) {
-        m->rheology = 1;
-        m->visc = SL_VISC_LAMINAR;
-        m->hbp_k = 0.2;
-        m->hbp_n = 0.6;
-        m->hbp_tau_y = 3.0;
-        m->hbp_m = 0.05;
-        m->hbp_mu_max = 2.0;
-    }
+    if (modules & MOD_HBP) tu_hbp_fluid(m);
     if (modules & MOD_MDBC) {
         m->walls = SL_WALLS_MDBC;
         m->mdbc_det_min = 1e-3;

@@ -176,11 +176,9 @@ static void check_neighbours(int dim, const int periodic[3], size_t n, int reach
     sl_model m = tu_model(dim, periodic, len, dp, n, SL_KERNEL_WENDLAND, SL_VISC_ARTIFICIAL, 1);
     tu_cells(&m, reach);
     sl_particles pt;
-    tu_random_particles(&m, &pt, 7 + (uint64_t)dim);
-    sl_backend *b;
+    sl_backend *b = tu_c_backend_random(&m, 7 + (uint64_t)dim, &pt);
     char err[1024];
-    assert_int_equal(sl_backend_c_create(&m, &b, err, sizeof(err)), 0);
-    assert_int_equal(b->ops->upload(b, &pt, err, sizeof(err)), 0);
+    assert_non_null(b);
     assert_int_equal(b->ops->sort(b, err, sizeof(err)), 0);
     uint32_t *cnt = calloc(n, 4), *s1 = calloc(n, 4), *s2 = calloc(n, 4), *ids = calloc(n, 4);
     assert_int_equal(b->ops->count_neighbours(b, cnt, s1, s2, err, sizeof(err)), 0);
@@ -242,26 +240,21 @@ static void check_list_replay(int dim, const int periodic[3], int reach, int wal
     size_t n = dim == 2 ? 1500 : 1800;
     sl_model m = tu_model(dim, periodic, 1.0, dp, n, SL_KERNEL_WENDLAND, SL_VISC_LAMINAR, 0);
     tu_cells(&m, reach);
-    m.rheology = 1;
-    m.hbp_k = 0.2; m.hbp_n = 0.6; m.hbp_tau_y = 3.0; m.hbp_m = 0.05; m.hbp_mu_max = 2.0;
+    tu_hbp_fluid(&m);
     m.walls = walls;
     m.mdbc_det_min = 1e-3;
     sl_particles pt;
-    tu_random_particles(&m, &pt, 31 + (uint64_t)dim);
-    sl_backend *b;
+    sl_backend *b = tu_c_backend_random(&m, 31 + (uint64_t)dim, &pt);
     char err[1024];
-    assert_int_equal(sl_backend_c_create(&m, &b, err, sizeof(err)), 0);
-    assert_int_equal(b->ops->upload(b, &pt, err, sizeof(err)), 0);
+    assert_non_null(b);
+    assert_int_equal(b->ops->sort(b, err, sizeof(err)), 0);
+    if (walls == SL_WALLS_MDBC) assert_int_equal(b->ops->walls(b, err, sizeof(err)), 0);
+    assert_int_equal(b->ops->eos(b, err, sizeof(err)), 0);
+    assert_int_equal(b->ops->rheology(b, err, sizeof(err)), 0);   /* records the list */
     const sl_field out[5] = {SL_F_AX, SL_F_AY, SL_F_AZ, SL_F_DRHO, SL_F_DTP};
     float *got[2][5];
-    for (int pass = 0; pass < 2; pass++) {
-        if (pass == 0) {
-            assert_int_equal(b->ops->sort(b, err, sizeof(err)), 0);
-            if (walls == SL_WALLS_MDBC) assert_int_equal(b->ops->walls(b, err, sizeof(err)), 0);
-            assert_int_equal(b->ops->eos(b, err, sizeof(err)), 0);
-            assert_int_equal(b->ops->rheology(b, err, sizeof(err)), 0);   /* records */
-        }
-        assert_int_equal(b->ops->forces(b, err, sizeof(err)), 0);   /* replays, then the cell loop */
+    for (int pass = 0; pass < 2; pass++) {   /* the list replayed, then the cell loop */
+        assert_int_equal(b->ops->forces(b, err, sizeof(err)), 0);
         for (int k = 0; k < 5; k++) {
             got[pass][k] = calloc(n, sizeof(float));
             if (dim == 2 && out[k] == SL_F_AZ) continue;

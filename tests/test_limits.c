@@ -57,20 +57,26 @@ static void expect_refused(const sl_scene *sc, double ram_bytes, const char *con
 }
 
 /* ---- the estimate ---- */
-/* builds the scene and returns the particles generated; *estimate: setup's upper bound */
-static size_t build_count(const sl_scene *sc, double *estimate)
+/* the model setup derives for sc (which must build) */
+static sl_model build(const sl_scene *sc)
 {
     sl_model m;
     sl_particles pt;
     char err[ERRLEN];
-    assert_int_equal(sl_setup_check_size(sc, 0.0, estimate, err, sizeof err), 0);
     int rc = sl_setup_build(sc, &m, &pt, err, sizeof err);
     if (rc != 0) print_error("%s: %s\n", sc->path, err);
     assert_int_equal(rc, 0);
-    size_t n = pt.n;
-    assert_int_equal(m.n, n);
+    assert_int_equal(m.n, pt.n);
     sl_particles_free(&pt);
-    return n;
+    return m;
+}
+
+/* builds the scene and returns the particles generated; *estimate: setup's upper bound */
+static size_t build_count(const sl_scene *sc, double *estimate)
+{
+    char err[ERRLEN];
+    assert_int_equal(sl_setup_check_size(sc, 0.0, estimate, err, sizeof err), 0);
+    return build(sc).n;
 }
 
 static void test_estimate_exact(void **state)
@@ -351,15 +357,8 @@ static void test_build_refuses(void **state)
 static sl_model built_model(const char *rel, const char *const *ov, int n)
 {
     sl_scene sc;
-    sl_model m;
-    sl_particles pt;
-    char err[ERRLEN];
     load_ok(rel, ov, n, &sc);
-    int rc = sl_setup_build(&sc, &m, &pt, err, sizeof err);
-    if (rc != 0) print_error("%s: %s\n", rel, err);
-    assert_int_equal(rc, 0);
-    sl_particles_free(&pt);
-    return m;
+    return build(&sc);
 }
 
 /* auto takes cells of h only in 3D with h/dp >= 1.5 (the measured win); 2h and h force either;

@@ -102,6 +102,35 @@ static inline void tu_random_particles(const sl_model *m, sl_particles *pt, uint
     }
 }
 
+/* a shear-thinning yield-stress fluid whose viscosity spans the cap and the power law at the
+ * random velocity gradients of the tests (about 1/dp) */
+static inline void tu_hbp_fluid(sl_model *m)
+{
+    m->rheology = 1;
+    m->visc = SL_VISC_LAMINAR;
+    m->hbp_k = 0.2;
+    m->hbp_n = 0.6;
+    m->hbp_tau_y = 3.0;
+    m->hbp_m = 0.05;
+    m->hbp_mu_max = 2.0;
+}
+
+/* the C backend for m holding the random particles of seed (also left in *pt); NULL, with the
+ * reason printed, when it cannot be made */
+static inline sl_backend *tu_c_backend_random(const sl_model *m, uint64_t seed, sl_particles *pt)
+{
+    sl_backend *b = NULL;
+    char err[1024];
+    tu_random_particles(m, pt, seed);
+    if (sl_backend_c_create(m, &b, err, sizeof(err)) != 0 ||
+        b->ops->upload(b, pt, err, sizeof(err)) != 0) {
+        printf("# C backend: %s\n", err);
+        if (b) b->ops->destroy(b);
+        return NULL;
+    }
+    return b;
+}
+
 static inline int tu_have_opencl(void)
 {
 #ifdef SLUICE_HAVE_OPENCL
