@@ -262,6 +262,48 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
             }                                                                                     \
         }                                                                                         \
     })
+/* SL_COLLECT_HITS: the hits of SL_FOR_EACH_PAIR, in its order, gathered into arrays that stay in
+ * scope: hit[k] is the sorted index of the k-th hit and (hsx, hsy, hsz)[k] its image shift, for
+ * k < nb; more than SL_HIT_MAX - SL_PAIR_BLOCK hits sets nb = SL_HIT_FULL and the caller takes the
+ * pair loop. For a pair loop split in two (fluid.h, SL_PAIR_SPLIT: the C backend): a loop over
+ * the hits that only evaluates each pair's terms, which the compiler vectorises, then the sums in
+ * the hits' order. The pairs, their order and every operation on them are those of
+ * SL_FOR_EACH_PAIR, so the bytes are the same. */
+#define SL_HIT_MAX 512
+#define SL_HIT_FULL (~(uint)0)
+#define SL_COLLECT_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit, hsx, hsy, hsz,  \
+                        nb)                                                                       \
+    sl_u32 hit##_buf_[SL_HIT_MAX];                                                                \
+    const sl_u32 *hit = hit##_buf_;                                                               \
+    REAL hsx[SL_HIT_MAX], hsy[SL_HIT_MAX], hsz[SL_HIT_MAX];                                       \
+    uint nb = 0;                                                                                  \
+    SL_COLLECT_HITS_INTO(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit##_buf_, hsx,    \
+                         hsy, hsz, nb)
+#define SL_COLLECT_HITS_INTO(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, buf, hsx, hsy,  \
+                             hsz, nb)                                                             \
+    {                                                                                             \
+        REAL r2_[SL_PAIR_BLOCK];                                                                  \
+        SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, {                                            \
+            for (sl_u32 j0_ = jb_; j0_ < je_ && nb != SL_HIT_FULL; j0_ += SL_PAIR_BLOCK) {        \
+                const sl_u32 j1_ = je_ - j0_ < SL_PAIR_BLOCK ? je_ : j0_ + SL_PAIR_BLOCK;         \
+                if (nb > SL_HIT_MAX - SL_PAIR_BLOCK) {                                            \
+                    nb = SL_HIT_FULL;                                                             \
+                    break;                                                                        \
+                }                                                                                 \
+                for (sl_u32 j = j0_; j < j1_; j++) {                                              \
+                    SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                  \
+                    r2_[j - j0_] = r2;                                                            \
+                }                                                                                 \
+                for (sl_u32 j = j0_; j < j1_; j++) {                                              \
+                    buf[nb] = j;                                                                  \
+                    hsx[nb] = sx;                                                                 \
+                    hsy[nb] = sy;                                                                 \
+                    hsz[nb] = sz;                                                                 \
+                    nb += (uint)((r2_[j - j0_] < P->support2) & (j != (self)));                   \
+                }                                                                                 \
+            }                                                                                     \
+        })                                                                                        \
+    }
 #else
 #define SL_FOR_EACH_PAIR(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, ...)             \
     SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, {                                                \
@@ -333,11 +375,35 @@ static INLINE REAL sl_nl_shift(int digit, REAL len)
     } else {                                                                                      \
         SL_FOR_EACH_PAIR(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, __VA_ARGS__)       \
     }
+
+/* SL_COLLECT_HITS from a replayed list where there is one (a recording pass takes the cell loop:
+ * in sluice only the strain-rate pass records, with SL_FOR_EACH_LISTED_PAIR) */
+#define SL_COLLECT_LISTED_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit, hsx,    \
+                               hsy, hsz, nb)                                                      \
+    sl_u32 hit##_buf_[SL_HIT_MAX];                                                                \
+    const sl_u32 *hit = hit##_buf_;                                                               \
+    REAL hsx[SL_HIT_MAX], hsy[SL_HIT_MAX], hsz[SL_HIT_MAX];                                       \
+    uint nb = 0;                                                                                  \
+    if (nl_ && nl_->mode == SL_NL_REPLAY && nl_->count[self] != SL_NL_NONE &&                     \
+        nl_->count[self] <= SL_HIT_MAX) {                                                         \
+        const unsigned char *li_ = nl_->img ? nl_->img + (size_t)(self) * nl_->stride : 0;        \
+        hit = nl_->j + (size_t)(self) * nl_->stride;                                              \
+        nb = nl_->count[self];                                                                    \
+        for (uint k_ = 0; k_ < nb; k_++) {                                                        \
+            const int c_ = li_ ? li_[k_] : 13;                                                    \
+            hsx[k_] = sl_nl_shift(c_ % 3, P->len[0]);                                             \
+            hsy[k_] = sl_nl_shift(c_ / 3 % 3, P->len[1]);                                         \
+            hsz[k_] = sl_nl_shift(c_ / 9, P->len[2]);                                             \
+        }                                                                                         \
+    } else                                                                                        \
+        SL_COLLECT_HITS_INTO(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit##_buf_,    \
+                             hsx, hsy, hsz, nb)
 #else
 #define SL_NL_PARAM
 #define SL_NL_ARG(nl)
 #define SL_NL_SKIP(self) do { } while (0)
 #define SL_FOR_EACH_LISTED_PAIR SL_FOR_EACH_PAIR
+#define SL_COLLECT_LISTED_HITS SL_COLLECT_HITS
 #endif
 
 /* neighbour statistics of particle i: how many j != i lie within the support, and two id

@@ -70,9 +70,199 @@ static INLINE REAL sl_hydrostatic_drho(CONST sl_params *P, REAL dx, REAL dy, REA
     return P->rho0 * sl_root7m1(ph / P->tait_b);
 }
 
+/* Particle a's side of each of its pairs in k_fluid_forces */
+typedef struct sl_force_a {
+    REAL xa, ya, za, vxa, vya, vza, rhoa, pa, ca, mua, wvxa, wvya, wvza, inv_h, diff_coef;
+    int fluid_a, body_a, moves_a;
+} sl_force_a;
+
+/* What one pair adds to particle a's sums (sl_force_add): |mu_ab| to the largest, the continuity
+ * term and the diffusion term (when diffuse), the pressure and artificial-viscosity acceleration,
+ * and the laminar term with its second moment. use = 0: a pair of two non-fluid particles, which
+ * adds nothing. redo = 1: terms left to the branching evaluation (sl_force_pair, eager = 0). */
+typedef struct sl_force_terms {
+    REAL amu, d1, d2, ax, ay, az, lx, ly, lz, mom;
+    int use, diffuse, body_b, redo;
+} sl_force_terms;
+
+/* Accumulators of k_fluid_forces */
+typedef struct sl_force_sums {
+    REAL accx, accy, accz, dsum, visc_max, lvx, lvy, lvz, moment;
+    int near_body;
+} sl_force_sums;
+
+/* The terms of pair (a, j), with no sums, so that a batch of pairs can be evaluated in a
+ * vectorised loop and summed afterwards in the pairs' order. delta, hydro and rheo are
+ * CFG(use_delta), CFG(hydrostatic) and CFG(rheology), passed in so that the C backend can give a
+ * loop constants. eager = 0 (GPUs): a term is computed only where it is used. eager = 1 (the
+ * vectorised C loop, which cannot branch per pair): every term is computed and the used one
+ * selected, with the same operations on the same values, so the same bits; the one expensive rare
+ * case, a hydrostatic density difference beyond sl_root7m1's series, is marked redo instead. */
+static SL_FLATTEN sl_force_terms sl_force_pair(CONST sl_params *P, const sl_force_a *A, sl_u32 j,
+                                               REAL dx, REAL dy, REAL dz, REAL r2,
+                                               GLOBAL const REAL *vx, GLOBAL const REAL *vy,
+                                               GLOBAL const REAL *vz, GLOBAL const REAL *rho,
+                                               GLOBAL const REAL *press, GLOBAL const sl_u32 *kind,
+                                               GLOBAL const REAL *mueff, GLOBAL const REAL *wvx,
+                                               GLOBAL const REAL *wvy, GLOBAL const REAL *wvz,
+                                               const int delta, const int hydro, const int rheo,
+                                               const int eager)
+{
+    const int three = CFG(dim) == 3;
+    const int mdbc = CFG(walls) == SL_WALLS_MDBC;
+    const REAL m = P->mass, h = P->h;
+    const sl_u32 kj = kind[j];
+    const int fluid_a = A->fluid_a, fluid_b = kj == SL_KIND_FLUID;
+    sl_force_terms T;
+    T.use = fluid_a | fluid_b;
+    T.diffuse = delta & fluid_a & fluid_b;
+    T.body_b = (CFG(bodies) != 0) & (kj >= (sl_u32)SL_KIND_BODY);
+    T.redo = 0;
+    const REAL vxj = vx[j], vyj = vy[j], vzj = three ? vz[j] : R(0.0);
+    const REAL f = sl_kernel_f(P, sl_sqrt(r2) * A->inv_h);
+    const REAL dvx = A->vxa - vxj, dvy = A->vya - vyj;
+    const REAL dvz = three ? A->vza - vzj : R(0.0);
+    const REAL vr = dvx * dx + dvy * dy + dvz * dz;
+    const REAL rhob = rho[j];
+    const REAL mu = h * vr / (r2 + P->eta2);
+    T.amu = sl_fabs(mu);
+    T.d1 = m * f * vr;
+    T.d2 = R(0.0);
+    if (delta && (eager || T.diffuse)) {
+        REAL psi = rhob - A->rhoa;
+        if (hydro) {
+            if (eager) {
+                /* sl_hydrostatic_drho with the series alone; beyond it, redo */
+                const REAL ph = -P->rho0 * (P->gravity[0] * dx + P->gravity[1] * dy +
+                                            P->gravity[2] * dz);
+                const REAL xh = ph / P->tait_b;
+                T.redo = T.diffuse & !sl_root7m1_series_ok(xh);
+                psi -= P->rho0 * sl_root7m1_series(xh);
+            } else {
+                psi -= sl_hydrostatic_drho(P, dx, dy, dz);
+            }
+        }
+        T.d2 = A->diff_coef * psi * (-f * r2) / (r2 + P->eta2) * m / rhob;
+    }
+    T.ax = T.ay = T.az = T.lx = T.ly = T.lz = T.mom = R(0.0);
+    if (eager || A->moves_a) {
+        REAL coef = (A->pa + press[j]) / (A->rhoa * rhob);
+        if (CFG(visc) == SL_VISC_ARTIFICIAL) {
+            const REAL cab = R(0.5) * (A->ca + sl_sound_speed(P, rhob));
+            const REAL pi = P->alpha * cab * mu / (R(0.5) * (A->rhoa + rhob));
+            coef = vr < R(0.0) ? coef - pi : coef;
+        }
+        const REAL s = -m * coef * f;
+        T.ax = s * dx;
+        T.ay = s * dy;
+        T.az = s * dz;
+        if (CFG(visc) == SL_VISC_LAMINAR) {
+            REAL l;
+            if (rheo) {
+                const REAL mub = mueff[j];
+                l = m * (fluid_a ? A->mua + (fluid_b ? mub : A->mua) : R(2.0) * mub) *
+                    (f * r2) / (A->rhoa * rhob * (r2 + P->eta2));
+            } else {
+                l = m * R(4.0) * P->nu0 * (f * r2) / ((A->rhoa + rhob) * (r2 + P->eta2));
+            }
+            T.lx = l * dvx;
+            T.ly = l * dvy;
+            T.lz = l * dvz;
+            if (mdbc) {
+                /* a wall neighbour presents its no-slip velocity; a body particle a presents
+                 * its own to a fluid neighbour (mdbc.h), so the exchange stays antisymmetric */
+                const REAL wxj = wvx[j], wyj = wvy[j], wzj = three ? wvz[j] : R(0.0);
+                const REAL wall_x = l * (A->vxa - wxj), wall_y = l * (A->vya - wyj);
+                const REAL wall_z = three ? l * (A->vza - wzj) : R(0.0);
+                const REAL body_x = l * (A->wvxa - vxj), body_y = l * (A->wvya - vyj);
+                const REAL body_z = three ? l * (A->wvza - vzj) : R(0.0);
+                T.lx = !fluid_b ? wall_x : (A->body_a ? body_x : T.lx);
+                T.ly = !fluid_b ? wall_y : (A->body_a ? body_y : T.ly);
+                T.lz = !fluid_b ? wall_z : (A->body_a ? body_z : T.lz);
+            }
+            if (eager || CFG(kernel_corr)) T.mom = m / rhob * f * r2 * r2 / (r2 + P->eta2);
+        }
+    }
+    return T;
+}
+
+static INLINE void sl_force_add(CONST sl_params *P, sl_force_sums *S, int moves_a,
+                                const sl_force_terms *T)
+{
+    if (!T->use) return;
+    S->visc_max = sl_max(S->visc_max, T->amu);
+    S->dsum += T->d1;
+    if (T->diffuse) S->dsum += T->d2;
+    if (!moves_a) return;
+    S->accx += T->ax;
+    S->accy += T->ay;
+    S->accz += T->az;
+    if (CFG(visc) != SL_VISC_LAMINAR) return;
+    S->lvx += T->lx;
+    S->lvy += T->ly;
+    S->lvz += T->lz;
+    if (T->body_b) S->near_body = 1;
+    if (CFG(kernel_corr)) S->moment += T->mom;
+}
+
+#ifdef SL_PAIR_SPLIT
+/* the terms of up to SL_FORCE_CHUNK hits (SL_COLLECT_HITS), one array per term */
+#define SL_FORCE_CHUNK 128
+typedef struct sl_force_batch {
+    REAL amu[SL_FORCE_CHUNK], d1[SL_FORCE_CHUNK], d2[SL_FORCE_CHUNK];
+    REAL ax[SL_FORCE_CHUNK], ay[SL_FORCE_CHUNK], az[SL_FORCE_CHUNK];
+    REAL lx[SL_FORCE_CHUNK], ly[SL_FORCE_CHUNK], lz[SL_FORCE_CHUNK], mom[SL_FORCE_CHUNK];
+    int flags[SL_FORCE_CHUNK];   /* use | diffuse << 1 | body_b << 2 | redo << 3 */
+} sl_force_batch;
+
+/* one vectorised loop over the batch, with delta, hydro and rheo constants */
+#define SL_FORCE_BATCH_LOOP(DELTA, HYDRO, RHEO)                                                  \
+    SL_SIMD                                                                                       \
+    for (uint k = 0; k < nb; k++) {                                                               \
+        const sl_u32 j = hit[k];                                                                  \
+        const REAL sx = hsx[k], sy = hsy[k], sz = hsz[k];                                         \
+        SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                              \
+        const sl_force_terms T = sl_force_pair(P, &a, j, dx, dy, dz, r2, vx, vy, vz, rho, press,  \
+                                               kind, mueff, wvx, wvy, wvz, DELTA, HYDRO, RHEO, 1); \
+        TB->amu[k] = T.amu;                                                                       \
+        TB->d1[k] = T.d1;                                                                         \
+        TB->d2[k] = T.d2;                                                                         \
+        TB->ax[k] = T.ax;                                                                         \
+        TB->ay[k] = T.ay;                                                                         \
+        TB->az[k] = T.az;                                                                         \
+        TB->lx[k] = T.lx;                                                                         \
+        TB->ly[k] = T.ly;                                                                         \
+        TB->lz[k] = T.lz;                                                                         \
+        TB->mom[k] = T.mom;                                                                       \
+        TB->flags[k] = T.use | T.diffuse << 1 | T.body_b << 2 | T.redo << 3;                      \
+    }
+
+static SL_FLATTEN void sl_force_eval_batch(CONST sl_params *P, const sl_force_a *A, uint nb,
+                                           const sl_u32 *hit, const REAL *hsx, const REAL *hsy,
+                                           const REAL *hsz, const REAL *x, const REAL *y,
+                                           const REAL *z, const REAL *vx, const REAL *vy,
+                                           const REAL *vz, const REAL *rho, const REAL *press,
+                                           const sl_u32 *kind, const REAL *mueff,
+                                           const REAL *wvx, const REAL *wvy, const REAL *wvz,
+                                           sl_force_batch *TB)
+{
+    const sl_force_a a = *A;
+    const REAL xa = a.xa, ya = a.ya, za = a.za;
+    /* rheology needs the laminar term (src/scene.c), so artificial-viscosity flavours fold it */
+    const int rheo = CFG(visc) == SL_VISC_LAMINAR && CFG(rheology);
+    if (!CFG(use_delta)) {
+        if (rheo) { SL_FORCE_BATCH_LOOP(0, 0, 1) } else { SL_FORCE_BATCH_LOOP(0, 0, 0) }
+    } else if (!CFG(hydrostatic)) {
+        if (rheo) { SL_FORCE_BATCH_LOOP(1, 0, 1) } else { SL_FORCE_BATCH_LOOP(1, 0, 0) }
+    } else {
+        if (rheo) { SL_FORCE_BATCH_LOOP(1, 1, 1) } else { SL_FORCE_BATCH_LOOP(1, 1, 0) }
+    }
+}
+#endif
+
 /* All interactions of particle a: density rate, acceleration (fluid only; gravity and body
  * force included), and the particle's time-step limit min(dt_f, dt_cv) before the CFL factor. */
-static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
+static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
                                   GLOBAL const REAL *x, GLOBAL const REAL *y, GLOBAL const REAL *z,
                                   GLOBAL const REAL *vx, GLOBAL const REAL *vy, GLOBAL const REAL *vz,
                                   GLOBAL const REAL *rho, GLOBAL const REAL *press,
@@ -84,21 +274,34 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
                                   GLOBAL REAL *drho, GLOBAL REAL *dtp SL_NL_PARAM)
 {
     const int three = CFG(dim) == 3;
-    const int fluid_a = kind[i] == SL_KIND_FLUID;
-    const int body_a = CFG(bodies) && kind[i] >= (sl_u32)SL_KIND_BODY;
-    const int moves_a = fluid_a || body_a;     /* takes the momentum equation */
-    const REAL xa = x[i], ya = y[i], za = three ? z[i] : R(0.0);
-    const REAL vxa = vx[i], vya = vy[i], vza = three ? vz[i] : R(0.0);
-    const REAL rhoa = rho[i], pa = press[i], ca = sl_sound_speed(P, rhoa);
-    const REAL mua = CFG(rheology) ? mueff[i] : R(0.0);
     const int mdbc = CFG(walls) == SL_WALLS_MDBC;
-    const REAL m = P->mass, h = P->h, inv_h = R(1.0) / P->h;
-    const REAL diff_coef = R(2.0) * P->delta * h * P->c0;
-    REAL accx = R(0.0), accy = R(0.0), accz = R(0.0), dsum = R(0.0), visc_max = R(0.0);
-    REAL lvx = R(0.0), lvy = R(0.0), lvz = R(0.0), moment = R(0.0);   /* laminar term */
+    const REAL h = P->h;
+    sl_force_a A;
+    A.fluid_a = kind[i] == SL_KIND_FLUID;
+    A.body_a = CFG(bodies) && kind[i] >= (sl_u32)SL_KIND_BODY;
+    A.moves_a = A.fluid_a || A.body_a;     /* takes the momentum equation */
+    A.xa = x[i];
+    A.ya = y[i];
+    A.za = three ? z[i] : R(0.0);
+    A.vxa = vx[i];
+    A.vya = vy[i];
+    A.vza = three ? vz[i] : R(0.0);
+    A.rhoa = rho[i];
+    A.pa = press[i];
+    A.ca = sl_sound_speed(P, A.rhoa);
+    A.mua = CFG(rheology) ? mueff[i] : R(0.0);
+    A.wvxa = mdbc && A.body_a ? wvx[i] : R(0.0);
+    A.wvya = mdbc && A.body_a ? wvy[i] : R(0.0);
+    A.wvza = mdbc && A.body_a && three ? wvz[i] : R(0.0);
+    A.inv_h = R(1.0) / P->h;
+    A.diff_coef = R(2.0) * P->delta * h * P->c0;
+    const REAL xa = A.xa, ya = A.ya, za = A.za;
     /* a fluid particle next to a body takes no kernel correction: the body particle's side
      * of each pair is not rescaled, so the exchange stays antisymmetric (docs/bodies.md) */
-    int near_body = 0;
+    sl_force_sums S;
+    S.accx = S.accy = S.accz = S.dsum = S.visc_max = R(0.0);
+    S.lvx = S.lvy = S.lvz = S.moment = R(0.0);   /* laminar term */
+    S.near_body = 0;
     const int cx = sl_cell_coord(xa, P->lo[0], P->inv_cell[0], P->ncell[0]);
     const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
     const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
@@ -108,8 +311,8 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
     /* Nor does a wall or body particle with no fluid in its stencil cells: the loop would skip
      * every pair (fluid_a = fluid_b = 0), leaving zero sums, visc_max = 0 and so the same
      * outputs. Most DBC wall particles of a tank sit far from the liquid. */
-    if ((mdbc && !moves_a) ||
-        (!fluid_a && !sl_fluid_in_stencil(P, cx, cy, cz, kind, cbeg, cend))) {
+    if ((mdbc && !A.moves_a) ||
+        (!A.fluid_a && !sl_fluid_in_stencil(P, cx, cy, cz, kind, cbeg, cend))) {
         ax[i] = R(0.0);
         ay[i] = R(0.0);
         if (three) az[i] = R(0.0);
@@ -118,71 +321,70 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
         return;
     }
 
-    SL_FOR_EACH_LISTED_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, {
-        const int fluid_b = kind[j] == SL_KIND_FLUID;
-        if (!fluid_a && !fluid_b) continue;
-        const REAL f = sl_kernel_f(P, sl_sqrt(r2) * inv_h);
-        const REAL dvx = vxa - vx[j], dvy = vya - vy[j];
-        const REAL dvz = three ? vza - vz[j] : R(0.0);
-        const REAL vr = dvx * dx + dvy * dy + dvz * dz;
-        const REAL rhob = rho[j];
-        const REAL mu = h * vr / (r2 + P->eta2);
-        visc_max = sl_max(visc_max, sl_fabs(mu));
-        dsum += m * f * vr;
-        if (CFG(use_delta) && fluid_a && fluid_b) {
-            REAL psi = rhob - rhoa;
-            if (CFG(hydrostatic)) psi -= sl_hydrostatic_drho(P, dx, dy, dz);
-            dsum += diff_coef * psi * (-f * r2) / (r2 + P->eta2) * m / rhob;
-        }
-        if (moves_a) {
-            REAL coef = (pa + press[j]) / (rhoa * rhob);
-            if (CFG(visc) == SL_VISC_ARTIFICIAL && vr < R(0.0)) {
-                REAL cab = R(0.5) * (ca + sl_sound_speed(P, rhob));
-                coef -= P->alpha * cab * mu / (R(0.5) * (rhoa + rhob));
-            }
-            REAL s = -m * coef * f;
-            accx += s * dx;
-            accy += s * dy;
-            accz += s * dz;
-            if (CFG(visc) == SL_VISC_LAMINAR) {
-                REAL l;
-                if (CFG(rheology))
-                    l = m * (fluid_a ? mua + (fluid_b ? mueff[j] : mua) : R(2.0) * mueff[j]) *
-                        (f * r2) / (rhoa * rhob * (r2 + P->eta2));
-                else
-                    l = m * R(4.0) * P->nu0 * (f * r2) / ((rhoa + rhob) * (r2 + P->eta2));
-                REAL tx, ty, tz = R(0.0);
-                if (mdbc && !fluid_b) {
-                    tx = l * (vxa - wvx[j]);
-                    ty = l * (vya - wvy[j]);
-                    if (three) tz = l * (vza - wvz[j]);
-                } else if (mdbc && body_a) {
-                    /* the body side of the same pair: its no-slip velocity (mdbc.h), so the
-                     * exchange stays antisymmetric */
-                    tx = l * (wvx[i] - vx[j]);
-                    ty = l * (wvy[i] - vy[j]);
-                    if (three) tz = l * (wvz[i] - vz[j]);
+    /* one pair, evaluated where it is used and summed (OpenCL, CUDA) */
+#define SL_FORCE_ONE_PAIR                                                                         \
+    if (!A.fluid_a && kind[j] != (sl_u32)SL_KIND_FLUID) continue;                                 \
+    const sl_force_terms T = sl_force_pair(P, &A, j, dx, dy, dz, r2, vx, vy, vz, rho, press, kind, \
+                                           mueff, wvx, wvy, wvz, CFG(use_delta) != 0,             \
+                                           CFG(hydrostatic), CFG(rheology), 0);                   \
+    sl_force_add(P, &S, A.moves_a, &T);
+#ifdef SL_PAIR_SPLIT
+    /* the C backend: the terms of a chunk of hits in a loop the compiler vectorises, then their
+     * sums in the hits' order; the operations and their order are those of the pair loop, which
+     * OpenCL and CUDA run (and this backend where a particle has more than SL_HIT_MAX hits) */
+    SL_COLLECT_LISTED_HITS(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit_, hsx_, hsy_,
+                           hsz_, nb_);
+    if (nb_ != SL_HIT_FULL) {
+        for (uint c0_ = 0; c0_ < nb_; c0_ += SL_FORCE_CHUNK) {
+            const uint nc_ = nb_ - c0_ < SL_FORCE_CHUNK ? nb_ - c0_ : SL_FORCE_CHUNK;
+            sl_force_batch TB;
+            sl_force_eval_batch(P, &A, nc_, hit_ + c0_, hsx_ + c0_, hsy_ + c0_, hsz_ + c0_, x, y,
+                                z, vx, vy, vz, rho, press, kind, mueff, wvx, wvy, wvz, &TB);
+            for (uint k_ = 0; k_ < nc_; k_++) {
+                sl_force_terms T;
+                if (TB.flags[k_] & 8) {
+                    const sl_u32 j = hit_[c0_ + k_];
+                    const REAL sx = hsx_[c0_ + k_], sy = hsy_[c0_ + k_], sz = hsz_[c0_ + k_];
+                    SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);
+                    T = sl_force_pair(P, &A, j, dx, dy, dz, r2, vx, vy, vz, rho, press, kind,
+                                      mueff, wvx, wvy, wvz, CFG(use_delta) != 0,
+                                      CFG(hydrostatic), CFG(rheology), 0);
                 } else {
-                    tx = l * dvx;
-                    ty = l * dvy;
-                    tz = l * dvz;
+                    T.amu = TB.amu[k_];
+                    T.d1 = TB.d1[k_];
+                    T.d2 = TB.d2[k_];
+                    T.ax = TB.ax[k_];
+                    T.ay = TB.ay[k_];
+                    T.az = TB.az[k_];
+                    T.lx = TB.lx[k_];
+                    T.ly = TB.ly[k_];
+                    T.lz = TB.lz[k_];
+                    T.mom = TB.mom[k_];
+                    T.use = TB.flags[k_] & 1;
+                    T.diffuse = (TB.flags[k_] >> 1) & 1;
+                    T.body_b = (TB.flags[k_] >> 2) & 1;
                 }
-                lvx += tx;
-                lvy += ty;
-                lvz += tz;
-                if (CFG(bodies) && kind[j] >= (sl_u32)SL_KIND_BODY) near_body = 1;
-                if (CFG(kernel_corr)) moment += m / rhob * f * r2 * r2 / (r2 + P->eta2);
+                sl_force_add(P, &S, A.moves_a, &T);
             }
         }
-    })
+    } else {
+        SL_FOR_EACH_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, { SL_FORCE_ONE_PAIR })
+    }
+#else
+    SL_FOR_EACH_LISTED_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, { SL_FORCE_ONE_PAIR })
+#endif
+#undef SL_FORCE_ONE_PAIR
 
-    REAL dt_cv = h / (P->c0 + visc_max);
+    REAL accx = S.accx, accy = S.accy, accz = S.accz, lvx = S.lvx, lvy = S.lvy, lvz = S.lvz;
+    const REAL rhoa = A.rhoa, mua = A.mua;
+    const int fluid_a = A.fluid_a, body_a = A.body_a;
+    REAL dt_cv = h / (P->c0 + S.visc_max);
     if (CFG(visc) == SL_VISC_LAMINAR) {
-        if (CFG(kernel_corr) && fluid_a && !(CFG(bodies) && near_body)) {
+        if (CFG(kernel_corr) && fluid_a && !(CFG(bodies) && S.near_body)) {
             /* the second moment sum V F r^2 is -dim for an exact Laplacian; near free surfaces
              * (truncated support) the factor is held at 1.25 */
             const REAL dimr = three ? R(3.0) : R(2.0);
-            const REAL k = dimr / sl_max(-moment, R(0.8) * dimr);
+            const REAL k = dimr / sl_max(-S.moment, R(0.8) * dimr);
             lvx *= k;
             lvy *= k;
             lvz *= k;
@@ -207,7 +409,7 @@ static INLINE void k_fluid_forces(uint i, CONST sl_params *P,
     ax[i] = accx;
     ay[i] = accy;
     if (three) az[i] = accz;
-    drho[i] = dsum;
+    drho[i] = S.dsum;
 }
 
 #endif

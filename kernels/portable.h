@@ -101,6 +101,19 @@ typedef float REAL;
 #define sl_atomic_inc(p) __atomic_fetch_add((p), 1u, __ATOMIC_RELAXED)
 #endif
 
+/* a loop the C compiler should vectorise (OpenMP simd; it has no sums across iterations) */
+#if !defined(SL_OPENCL_C) && !defined(SL_CUDA_C) && defined(_OPENMP)
+#define SL_SIMD _Pragma("omp simd")
+#else
+#define SL_SIMD
+#endif
+/* a function that must be inlined for such a loop to vectorise */
+#if !defined(SL_OPENCL_C) && !defined(SL_CUDA_C) && defined(__GNUC__)
+#define SL_FLATTEN __attribute__((always_inline)) INLINE
+#else
+#define SL_FLATTEN INLINE
+#endif
+
 #define sl_min(a, b) ((a) < (b) ? (a) : (b))
 #define sl_max(a, b) ((a) > (b) ? (a) : (b))
 /* finite test with IEEE operations only: inf - inf and NaN - NaN are NaN */

@@ -21,13 +21,19 @@ static INLINE REAL sl_root7(REAL a)
 /* (1 + x)^(1/7) - 1 without cancellation. For |x| <= 0.05 (every hydrostatic density
  * difference across one kernel support of a weakly-compressible fluid) the binomial series to
  * x^5, whose first dropped term is below 3e-8 of the result; beyond it, sl_root7. */
-static INLINE REAL sl_root7m1(REAL x)
+static INLINE int sl_root7m1_series_ok(REAL x) { return !(x > R(0.05) || x < R(-0.05)); }
+/* the series alone (the value of sl_root7m1 where sl_root7m1_series_ok) */
+static INLINE REAL sl_root7m1_series(REAL x)
 {
-    if (x > R(0.05) || x < R(-0.05)) return sl_root7(R(1.0) + x) - R(1.0);
     const REAL c1 = R(0.14285714285714285), c2 = R(-0.061224489795918366);
     const REAL c3 = R(0.037900874635568516), c4 = R(-0.027072053311120366);
     const REAL c5 = R(0.020884155411435712);
     return x * (c1 + x * (c2 + x * (c3 + x * (c4 + x * c5))));
+}
+static INLINE REAL sl_root7m1(REAL x)
+{
+    if (!sl_root7m1_series_ok(x)) return sl_root7(R(1.0) + x) - R(1.0);
+    return sl_root7m1_series(x);
 }
 
 /* 2^k for integer k in [-126, 127] (float) or [-1022, 1023] (double), by repeated squaring. */

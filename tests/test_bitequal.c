@@ -92,7 +92,7 @@ static void assert_same_bytes(pair *p, const char *after)
 #define BOTH(call) for (int k_ = 0; k_ < 2; k_++) { sl_backend *b_ = p.b[k_]; \
     assert_int_equal(b_->ops->call, 0); }
 
-enum { MOD_NONE = 0, MOD_HBP = 1, MOD_MDBC = 2, MOD_CELLS_H = 4 };
+enum { MOD_NONE = 0, MOD_HBP = 1, MOD_MDBC = 2, MOD_CELLS_H = 4, MOD_CORR = 8, MOD_STEEP = 16, MOD_WIDE = 32 };
 
 static void add_modules(sl_model *m, int modules)
 {
@@ -102,6 +102,19 @@ static void add_modules(sl_model *m, int modules)
         m->mdbc_det_min = 1e-3;
     }
     if (modules & MOD_CELLS_H) tu_cells(m, 2);   /* the 5^dim stencil of cells of h */
+    if (modules & MOD_CORR) m->kernel_corr = 1;
+    /* gravity 10 g: hydrostatic density differences beyond sl_root7m1's series (|x| > 0.05 from
+     * about 1.2 dp apart), the case the C backend's vectorised force loop hands back */
+    if (modules & MOD_STEEP) m->gravity[m->dim - 1] *= 10.0;
+    if (modules & MOD_WIDE) {
+        /* h = 3.25 dp: in 3D over a thousand neighbours, more than the C backend's vectorised
+         * force loop holds (SL_HIT_MAX), so it takes the pair loop */
+        m->h *= 2.5;
+        m->support = 2.0 * m->h;
+        m->kernel_norm = sl_kernel_norm_host(m->kernel, m->dim, m->h);
+        m->eta2 = 0.01 * m->h * m->h;
+        tu_cells(m, 1);
+    }
 }
 
 static void rates_both(pair *pp, int modules)
@@ -197,6 +210,10 @@ static void test_2d_cells_h_laminar_periodic_f32(void **s) { check_flavour_with(
 static void test_3d_cells_h_hbp_mdbc_f32(void **s) { check_flavour_with("3D Wendland HBP mDBC periodic-x cells of h float32", 3, (int[3]){1, 0, 0}, 0, 1, 0, MOD_HBP | MOD_MDBC | MOD_CELLS_H); }
 static void test_3d_cells_h_artificial_periodic_f64(void **s) { check_flavour_with("3D cubic artificial periodic-xz cells of h float64", 3, (int[3]){1, 0, 1}, 1, 0, 1, MOD_CELLS_H); }
 static void test_3d_mdbc_artificial_f64(void **s) { check_flavour_with("3D Wendland artificial mDBC float64", 3, (int[3]){0, 0, 0}, 0, 0, 1, MOD_MDBC); }
+static void test_2d_corr_steep_f32(void **s) { check_flavour_with("2D Wendland laminar kernel correction 10 g float32", 2, (int[3]){0, 0, 0}, 0, 1, 0, MOD_CORR | MOD_STEEP); }
+static void test_3d_steep_f64(void **s) { check_flavour_with("3D cubic artificial 10 g float64", 3, (int[3]){0, 0, 0}, 1, 0, 1, MOD_STEEP); }
+static void test_3d_wide_laminar_f32(void **s) { check_flavour_with("3D Wendland laminar h = 3.25 dp float32", 3, (int[3]){0, 0, 0}, 0, 1, 0, MOD_WIDE); }
+static void test_3d_hbp_corr_mdbc_f32(void **s) { check_flavour_with("3D cubic HBP mDBC kernel correction float32", 3, (int[3]){0, 0, 0}, 1, 1, 0, MOD_HBP | MOD_MDBC | MOD_CORR); }
 
 /* Rigid bodies on random input: 3 bodies own the particles of the 150 highest ids (kinds set
  * before upload), random body-frame offsets and states; body_place, the forces on body
@@ -395,6 +412,10 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_2d_hbp_mdbc_f64),
         cmocka_unit_test(test_3d_hbp_mdbc_f32),
         cmocka_unit_test(test_3d_mdbc_artificial_f64),
+        cmocka_unit_test(test_2d_corr_steep_f32),
+        cmocka_unit_test(test_3d_steep_f64),
+        cmocka_unit_test(test_3d_hbp_corr_mdbc_f32),
+        cmocka_unit_test(test_3d_wide_laminar_f32),
         cmocka_unit_test(test_2d_cells_h_laminar_periodic_f32),
         cmocka_unit_test(test_3d_cells_h_hbp_mdbc_f32),
         cmocka_unit_test(test_3d_cells_h_artificial_periodic_f64),
@@ -425,6 +446,7 @@ int main(int argc, char **argv)
     for (int k = 0; k < nt; k++)
         if (tests[k].test_func == test_run_scene) tests[k].name = (const char *)tests[k].initial_state;
     tests[nt++] = (struct CMUnitTest)cmocka_unit_test(test_repeat_same_backend);
+    if (getenv("SL_TEST_FILTER")) cmocka_set_test_filter(getenv("SL_TEST_FILTER"));  /* e.g. test_3d* */
     rc = _cmocka_run_group_tests(candidate == SL_BACKEND_CUDA ? "bitequal_cuda" : "bitequal_opencl",
                                  tests, (size_t)nt, NULL, NULL);
     for (int k = 0; k < nscenes; k++) free(scenes[k]);
