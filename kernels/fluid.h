@@ -292,7 +292,7 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
     A.mua = CFG(rheology) ? mueff[i] : R(0.0);
     A.wvxa = mdbc && A.body_a ? wvx[i] : R(0.0);
     A.wvya = mdbc && A.body_a ? wvy[i] : R(0.0);
-    A.wvza = mdbc && A.body_a && three ? wvz[i] : R(0.0);
+    A.wvza = (mdbc & A.body_a & three) ? wvz[i] : R(0.0);
     A.inv_h = R(1.0) / P->h;
     A.diff_coef = R(2.0) * P->delta * h * P->c0;
     const REAL xa = A.xa, ya = A.ya, za = A.za;
@@ -380,7 +380,7 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
     const int fluid_a = A.fluid_a, body_a = A.body_a;
     REAL dt_cv = h / (P->c0 + S.visc_max);
     if (CFG(visc) == SL_VISC_LAMINAR) {
-        if (CFG(kernel_corr) && fluid_a && !(CFG(bodies) && S.near_body)) {
+        if ((CFG(kernel_corr) != 0) & fluid_a & !((CFG(bodies) != 0) & S.near_body)) {
             /* the second moment sum V F r^2 is -dim for an exact Laplacian; near free surfaces
              * (truncated support) the factor is held at 1.25 */
             const REAL dimr = three ? R(3.0) : R(2.0);
