@@ -398,12 +398,31 @@ static INLINE REAL sl_nl_shift(int digit, REAL len)
     } else                                                                                        \
         SL_COLLECT_HITS_INTO(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit##_buf_,    \
                              hsx, hsy, hsz, nb)
+
+/* SL_COLLECT_HITS, and a recording pass records them (the strain-rate pass of the C backend) */
+#define SL_COLLECT_RECORDED_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit, hsx,  \
+                                 hsy, hsz, nb)                                                    \
+    SL_COLLECT_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit, hsx, hsy, hsz, nb); \
+    if (nl_ && nl_->mode == SL_NL_RECORD) {                                                       \
+        if (nb != SL_HIT_FULL && nb <= nl_->stride) {                                             \
+            sl_u32 *lj_ = nl_->j + (size_t)(self) * nl_->stride;                                  \
+            unsigned char *li_ = nl_->img ? nl_->img + (size_t)(self) * nl_->stride : 0;          \
+            for (uint k_ = 0; k_ < nb; k_++) {                                                    \
+                lj_[k_] = hit[k_];                                                                \
+                if (li_) li_[k_] = sl_nl_code(hsx[k_], hsy[k_], hsz[k_]);                         \
+            }                                                                                     \
+            nl_->count[self] = nb;                                                                \
+        } else {                                                                                  \
+            nl_->count[self] = SL_NL_NONE;                                                        \
+        }                                                                                         \
+    }
 #else
 #define SL_NL_PARAM
 #define SL_NL_ARG(nl)
 #define SL_NL_SKIP(self) do { } while (0)
 #define SL_FOR_EACH_LISTED_PAIR SL_FOR_EACH_PAIR
 #define SL_COLLECT_LISTED_HITS SL_COLLECT_HITS
+#define SL_COLLECT_RECORDED_HITS SL_COLLECT_HITS
 #endif
 
 /* neighbour statistics of particle i: how many j != i lie within the support, and two id

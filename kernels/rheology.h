@@ -45,9 +45,85 @@ static INLINE REAL sl_hbp_viscosity(CONST sl_params *P, REAL gdot)
     return mu > P->hbp_mu_max ? P->hbp_mu_max : mu;
 }
 
+/* What one pair adds to the velocity gradient of particle a, sum_b V_b (v_b - v_a) (x) grad W:
+ * g[3 r + c] = V F (v_b - v_a)_r d_c (d = r_ab), and the kernel-correction moment V F r^2. No
+ * sums, so that the C backend can evaluate a chunk of pairs in a vectorised loop. */
+typedef struct sl_strain_terms {
+    REAL g[9], mom;
+} sl_strain_terms;
+
+static SL_FLATTEN sl_strain_terms sl_strain_pair(CONST sl_params *P, sl_u32 j, REAL dx, REAL dy,
+                                                 REAL dz, REAL r2, REAL vxa, REAL vya, REAL vza,
+                                                 REAL inv_h, GLOBAL const REAL *vx,
+                                                 GLOBAL const REAL *vy, GLOBAL const REAL *vz,
+                                                 GLOBAL const REAL *wvx, GLOBAL const REAL *wvy,
+                                                 GLOBAL const REAL *wvz, GLOBAL const REAL *rho,
+                                                 GLOBAL const sl_u32 *kind)
+{
+    const int three = CFG(dim) == 3;
+    const int mdbc = CFG(walls) == SL_WALLS_MDBC;
+    const int wall = kind[j] != SL_KIND_FLUID;
+    REAL vbx = vx[j], vby = vy[j], vbz = three ? vz[j] : R(0.0);
+    if (mdbc) {
+        /* both loaded, one selected (a branch-free form of mdbc && wall ? wvx[j] : vx[j]) */
+        const REAL wbx = wvx[j], wby = wvy[j], wbz = three ? wvz[j] : R(0.0);
+        vbx = wall ? wbx : vbx;
+        vby = wall ? wby : vby;
+        vbz = wall ? wbz : vbz;
+    }
+    const REAL s = P->mass / rho[j] * sl_kernel_f(P, sl_sqrt(r2) * inv_h);
+    sl_strain_terms T;
+    T.mom = s * r2;
+    const REAL ux = s * (vbx - vxa), uy = s * (vby - vya), uz = s * (vbz - vza);
+    T.g[0] = ux * dx; T.g[1] = ux * dy; T.g[2] = ux * dz;
+    T.g[3] = uy * dx; T.g[4] = uy * dy; T.g[5] = uy * dz;
+    T.g[6] = uz * dx; T.g[7] = uz * dy; T.g[8] = uz * dz;
+    return T;
+}
+
+/* the sums, in the original order of the pair loop */
+#define SL_STRAIN_ADD(T)                                                                          \
+    do {                                                                                          \
+        if (CFG(kernel_corr)) moment += (T).mom;                                                  \
+        gxx += (T).g[0]; gxy += (T).g[1];                                                         \
+        gyx += (T).g[3]; gyy += (T).g[4];                                                         \
+        if (three) {                                                                              \
+            gxz += (T).g[2]; gyz += (T).g[5];                                                     \
+            gzx += (T).g[6]; gzy += (T).g[7]; gzz += (T).g[8];                                    \
+        }                                                                                         \
+    } while (0)
+
+#ifdef SL_PAIR_SPLIT
+#define SL_STRAIN_CHUNK 128
+typedef struct sl_strain_batch {
+    REAL g[9][SL_STRAIN_CHUNK], mom[SL_STRAIN_CHUNK];
+} sl_strain_batch;
+
+static SL_FLATTEN void sl_strain_eval_batch(CONST sl_params *P, uint nb, const sl_u32 *hit,
+                                            const REAL *hsx, const REAL *hsy, const REAL *hsz,
+                                            REAL xa, REAL ya, REAL za, REAL vxa, REAL vya,
+                                            REAL vza, REAL inv_h, const REAL *x, const REAL *y,
+                                            const REAL *z, const REAL *vx, const REAL *vy,
+                                            const REAL *vz, const REAL *wvx, const REAL *wvy,
+                                            const REAL *wvz, const REAL *rho,
+                                            const sl_u32 *kind, sl_strain_batch *TB)
+{
+    SL_SIMD
+    for (uint k = 0; k < nb; k++) {
+        const sl_u32 j = hit[k];
+        const REAL sx = hsx[k], sy = hsy[k], sz = hsz[k];
+        SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);
+        const sl_strain_terms T = sl_strain_pair(P, j, dx, dy, dz, r2, vxa, vya, vza, inv_h, vx,
+                                                 vy, vz, wvx, wvy, wvz, rho, kind);
+        for (int c = 0; c < 9; c++) TB->g[c][k] = T.g[c];
+        TB->mom[k] = T.mom;
+    }
+}
+#endif
+
 /* shear rate and effective dynamic viscosity of fluid particle i (walls get 0: a wall
  * neighbour takes the viscosity of the fluid particle it interacts with) */
-static INLINE void k_strain_rate(uint i, CONST sl_params *P,
+static SL_FLATTEN void k_strain_rate(uint i, CONST sl_params *P,
                                  GLOBAL const REAL *x, GLOBAL const REAL *y, GLOBAL const REAL *z,
                                  GLOBAL const REAL *vx, GLOBAL const REAL *vy, GLOBAL const REAL *vz,
                                  GLOBAL const REAL *wvx, GLOBAL const REAL *wvy,
@@ -63,31 +139,47 @@ static INLINE void k_strain_rate(uint i, CONST sl_params *P,
         return;
     }
     const int three = CFG(dim) == 3;
-    const int mdbc = CFG(walls) == SL_WALLS_MDBC;
     const REAL xa = x[i], ya = y[i], za = three ? z[i] : R(0.0);
     const REAL vxa = vx[i], vya = vy[i], vza = three ? vz[i] : R(0.0);
-    const REAL m = P->mass, inv_h = R(1.0) / P->h;
+    const REAL inv_h = R(1.0) / P->h;
     REAL gxx = R(0.0), gxy = R(0.0), gxz = R(0.0), gyx = R(0.0), gyy = R(0.0), gyz = R(0.0);
     REAL gzx = R(0.0), gzy = R(0.0), gzz = R(0.0), moment = R(0.0);
     const int cx = sl_cell_coord(xa, P->lo[0], P->inv_cell[0], P->ncell[0]);
     const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
     const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
 
-    SL_FOR_EACH_LISTED_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, {
-        const int wall = kind[j] != SL_KIND_FLUID;
-        const REAL vbx = mdbc && wall ? wvx[j] : vx[j];
-        const REAL vby = mdbc && wall ? wvy[j] : vy[j];
-        const REAL vbz = three ? (mdbc && wall ? wvz[j] : vz[j]) : R(0.0);
-        const REAL s = m / rho[j] * sl_kernel_f(P, sl_sqrt(r2) * inv_h);
-        if (CFG(kernel_corr)) moment += s * r2;
-        const REAL ux = s * (vbx - vxa), uy = s * (vby - vya), uz = s * (vbz - vza);
-        gxx += ux * dx; gxy += ux * dy;
-        gyx += uy * dx; gyy += uy * dy;
-        if (three) {
-            gxz += ux * dz; gyz += uy * dz;
-            gzx += uz * dx; gzy += uz * dy; gzz += uz * dz;
+    /* one pair, evaluated and summed (OpenCL, CUDA) */
+#define SL_STRAIN_ONE_PAIR                                                                        \
+    const sl_strain_terms T = sl_strain_pair(P, j, dx, dy, dz, r2, vxa, vya, vza, inv_h, vx, vy,  \
+                                             vz, wvx, wvy, wvz, rho, kind);                       \
+    SL_STRAIN_ADD(T);
+#ifdef SL_PAIR_SPLIT
+    /* the C backend: the hits collected (and recorded for the force pass), their terms in a
+     * vectorised loop per chunk, then the sums in the hits' order: the operations of the pair
+     * loop below, in its order (kernels/fluid.h does the same for the forces) */
+    SL_COLLECT_RECORDED_HITS(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit_, hsx_, hsy_,
+                             hsz_, nb_);
+    if (nb_ != SL_HIT_FULL) {
+        for (uint c0_ = 0; c0_ < nb_; c0_ += SL_STRAIN_CHUNK) {
+            const uint nc_ = nb_ - c0_ < SL_STRAIN_CHUNK ? nb_ - c0_ : SL_STRAIN_CHUNK;
+            sl_strain_batch TB;
+            sl_strain_eval_batch(P, nc_, hit_ + c0_, hsx_ + c0_, hsy_ + c0_, hsz_ + c0_, xa, ya,
+                                 za, vxa, vya, vza, inv_h, x, y, z, vx, vy, vz, wvx, wvy, wvz,
+                                 rho, kind, &TB);
+            for (uint k_ = 0; k_ < nc_; k_++) {
+                sl_strain_terms T;
+                for (int c = 0; c < 9; c++) T.g[c] = TB.g[c][k_];
+                T.mom = TB.mom[k_];
+                SL_STRAIN_ADD(T);
+            }
         }
-    })
+    } else {
+        SL_FOR_EACH_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, { SL_STRAIN_ONE_PAIR })
+    }
+#else
+    SL_FOR_EACH_LISTED_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, { SL_STRAIN_ONE_PAIR })
+#endif
+#undef SL_STRAIN_ONE_PAIR
 
     if (CFG(kernel_corr)) {
         /* sum V F r^2 = -dim for the continuous kernel (0.974 dim on the lattice at h/dp = 1.3):

@@ -313,15 +313,14 @@ static int c_walls(sl_backend *b, char *err, size_t errlen)
 static int c_rheology(sl_backend *b, char *err, size_t errlen)
 {
     cstate *s = S(b);
-    const sl_params *P = &s->P;
     REAL **f = s->f;
-    if (!P->rheology) return 0;
+    if (!s->P.rheology) return 0;
     s->nl.mode = SL_NL_RECORD;
     const sl_nlist *nl = &s->nl;
-    SL_LOOP_HEAVY(s->n, k_strain_rate(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
-                                      f[SL_F_VZ], f[SL_F_WVX], f[SL_F_WVY], f[SL_F_WVZ],
-                                      f[SL_F_RHO], s->u[SL_U_KIND], s->cbeg, s->cend, f[SL_F_MU],
-                                      f[SL_F_GDOT] SL_NL_ARG(nl)));
+    SL_HEAVY_FLAVOURED(s, k_strain_rate(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX],
+                                        f[SL_F_VY], f[SL_F_VZ], f[SL_F_WVX], f[SL_F_WVY],
+                                        f[SL_F_WVZ], f[SL_F_RHO], s->u[SL_U_KIND], s->cbeg,
+                                        s->cend, f[SL_F_MU], f[SL_F_GDOT] SL_NL_ARG(nl)));
     s->nl_ready = 1;
     return 0;
 }
