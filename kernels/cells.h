@@ -319,9 +319,13 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
  * each particle's SL_FOR_EACH_PAIR, in their canonical order, with the periodic image of each;
  * a later pass at the same positions replays them: the same pairs in the same order, so the same
  * bytes, without the distance test over the candidates. In sluice the strain-rate pass records
- * and the force pass replays (rheology.h, fluid.h). A particle with more hits than the stride,
+ * (SL_COLLECT_RECORDED_HITS) and the force pass replays (SL_COLLECT_LISTED_HITS), both in the
+ * split form of SL_PAIR_SPLIT (rheology.h, fluid.h). A particle with more hits than the stride,
  * or not recorded, has count SL_NL_NONE and takes the cell loop. Elsewhere (OpenCL, CUDA) the
- * kernels take no list and SL_FOR_EACH_LISTED_PAIR is SL_FOR_EACH_PAIR. */
+ * kernels take no list. */
+#if defined(SL_NEIGHBOUR_LIST) && !defined(SL_PAIR_SPLIT)
+#error "SL_NEIGHBOUR_LIST is recorded and replayed by the split pair loops: define SL_PAIR_SPLIT"
+#endif
 #ifdef SL_NEIGHBOUR_LIST
 enum { SL_NL_RECORD = 1, SL_NL_REPLAY = 2 };
 #define SL_NL_NONE (~(sl_u32)0)
@@ -346,38 +350,7 @@ static INLINE REAL sl_nl_shift(int digit, REAL len)
 #define sl_nl_code(sx, sy, sz) \
     (unsigned char)(sl_nl_digit(sx) + 3 * sl_nl_digit(sy) + 9 * sl_nl_digit(sz))
 
-#define SL_FOR_EACH_LISTED_PAIR(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, ...)      \
-    if (nl_ && nl_->mode == SL_NL_REPLAY && nl_->count[self] != SL_NL_NONE) {                    \
-        const sl_u32 *lj_ = nl_->j + (size_t)(self) * nl_->stride;                                \
-        const unsigned char *li_ = nl_->img ? nl_->img + (size_t)(self) * nl_->stride : 0;        \
-        const sl_u32 nh_ = nl_->count[self];                                                      \
-        for (sl_u32 h_ = 0; h_ < nh_; h_++) {                                                     \
-            const sl_u32 j = lj_[h_];                                                             \
-            const int c_ = li_ ? li_[h_] : 13;                                                    \
-            const REAL sx = sl_nl_shift(c_ % 3, P->len[0]);                                       \
-            const REAL sy = sl_nl_shift(c_ / 3 % 3, P->len[1]);                                   \
-            const REAL sz = sl_nl_shift(c_ / 9, P->len[2]);                                       \
-            SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                          \
-            __VA_ARGS__                                                                           \
-        }                                                                                         \
-    } else if (nl_ && nl_->mode == SL_NL_RECORD) {                                                \
-        sl_u32 *lj_ = nl_->j + (size_t)(self) * nl_->stride, nr_ = 0;                             \
-        unsigned char *li_ = nl_->img ? nl_->img + (size_t)(self) * nl_->stride : 0;              \
-        SL_FOR_EACH_PAIR(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, {                  \
-            if (nr_ < nl_->stride) {                                                              \
-                lj_[nr_] = j;                                                                     \
-                if (li_) li_[nr_] = sl_nl_code(sx, sy, sz);                                       \
-            }                                                                                     \
-            nr_++;                                                                                \
-            __VA_ARGS__                                                                           \
-        })                                                                                        \
-        nl_->count[self] = nr_ <= nl_->stride ? nr_ : SL_NL_NONE;                                 \
-    } else {                                                                                      \
-        SL_FOR_EACH_PAIR(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, __VA_ARGS__)       \
-    }
-
-/* SL_COLLECT_HITS from a replayed list where there is one (a recording pass takes the cell loop:
- * in sluice only the strain-rate pass records, with SL_FOR_EACH_LISTED_PAIR) */
+/* SL_COLLECT_HITS from a replayed list where there is one (the force pass) */
 #define SL_COLLECT_LISTED_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit, hsx,    \
                                hsy, hsz, nb)                                                      \
     sl_u32 hit##_buf_[SL_HIT_MAX];                                                                \
@@ -420,7 +393,6 @@ static INLINE REAL sl_nl_shift(int digit, REAL len)
 #define SL_NL_PARAM
 #define SL_NL_ARG(nl)
 #define SL_NL_SKIP(self) do { } while (0)
-#define SL_FOR_EACH_LISTED_PAIR SL_FOR_EACH_PAIR
 #define SL_COLLECT_LISTED_HITS SL_COLLECT_HITS
 #define SL_COLLECT_RECORDED_HITS SL_COLLECT_HITS
 #endif

@@ -371,7 +371,7 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
         SL_FOR_EACH_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, { SL_FORCE_ONE_PAIR })
     }
 #else
-    SL_FOR_EACH_LISTED_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, { SL_FORCE_ONE_PAIR })
+    SL_FOR_EACH_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, { SL_FORCE_ONE_PAIR })
 #endif
 #undef SL_FORCE_ONE_PAIR
 

@@ -101,8 +101,9 @@ typedef float REAL;
 #define sl_atomic_inc(p) __atomic_fetch_add((p), 1u, __ATOMIC_RELAXED)
 #endif
 
-/* a loop the C compiler should vectorise (OpenMP simd; it has no sums across iterations) */
-#if !defined(SL_OPENCL_C) && !defined(SL_CUDA_C) && defined(_OPENMP)
+/* a loop the C compiler should vectorise (OpenMP simd; it has no sums across iterations). gcc
+ * only: clang (the fuzzer's build) cannot vectorise these loops and warns for each */
+#if !defined(SL_OPENCL_C) && !defined(SL_CUDA_C) && defined(_OPENMP) && !defined(__clang__)
 #define SL_SIMD _Pragma("omp simd")
 #else
 #define SL_SIMD
