@@ -100,8 +100,8 @@ foreach(prec f32 f64)
   set_target_properties(sluice_cbackend_${prec} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   # Neither option changes a value (no reassociation, no reciprocals, signed zeros and NaNs
   # kept): sqrt sets no errno and an operation may run where its result is then discarded,
-  # which lets gcc turn the branches of the force pass's pair terms into selects and vectorise
-  # them (kernels/fluid.h, SL_PAIR_SPLIT).
+  # which lets gcc turn the branches of the force and strain-rate passes' pair terms into
+  # selects and vectorise them (kernels/fluid.h, kernels/rheology.h, SL_PAIR_SPLIT).
   target_compile_options(sluice_cbackend_${prec} PRIVATE -fno-math-errno -fno-trapping-math)
   if(OpenMP_C_FOUND)
     target_link_libraries(sluice_cbackend_${prec} PRIVATE OpenMP::OpenMP_C)

@@ -239,6 +239,9 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
 #ifndef SL_PAIR_BLOCK
 #define SL_PAIR_BLOCK 0
 #endif
+#if defined(SL_PAIR_SPLIT) && SL_PAIR_BLOCK <= 0
+#error "SL_PAIR_SPLIT collects hits in blocks: define SL_PAIR_BLOCK > 0"
+#endif
 #if SL_PAIR_BLOCK > 0
 #define SL_FOR_EACH_PAIR(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, ...)             \
     SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, {                                                \
@@ -264,13 +267,17 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
     })
 /* SL_COLLECT_HITS: the hits of SL_FOR_EACH_PAIR, in its order, gathered into arrays that stay in
  * scope: hit[k] is the sorted index of the k-th hit and (hsx, hsy, hsz)[k] its image shift, for
- * k < nb; more than SL_HIT_MAX - SL_PAIR_BLOCK hits sets nb = SL_HIT_FULL and the caller takes the
- * pair loop. For a pair loop split in two (fluid.h, SL_PAIR_SPLIT: the C backend): a loop over
+ * k < nb. A block of candidates that could overflow the buffer (more than SL_HIT_MAX -
+ * SL_PAIR_BLOCK hits so far, and candidates left) sets nb = SL_HIT_FULL instead, and the caller
+ * takes the pair loop (always above SL_HIT_MAX hits, sometimes above SL_HIT_MAX - SL_PAIR_BLOCK). For a pair loop split in two (fluid.h, SL_PAIR_SPLIT: the C backend): a loop over
  * the hits that only evaluates each pair's terms, which the compiler vectorises, then the sums in
  * the hits' order. The pairs, their order and every operation on them are those of
  * SL_FOR_EACH_PAIR, so the bytes are the same. */
 #define SL_HIT_MAX 512
 #define SL_HIT_FULL (~(uint)0)
+#if SL_PAIR_BLOCK > SL_HIT_MAX
+#error "SL_PAIR_BLOCK must not exceed SL_HIT_MAX"
+#endif
 #define SL_COLLECT_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit, hsx, hsy, hsz,  \
                         nb)                                                                       \
     sl_u32 hit##_buf_[SL_HIT_MAX];                                                                \
@@ -320,8 +327,9 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
  * a later pass at the same positions replays them: the same pairs in the same order, so the same
  * bytes, without the distance test over the candidates. In sluice the strain-rate pass records
  * (SL_COLLECT_RECORDED_HITS) and the force pass replays (SL_COLLECT_LISTED_HITS), both in the
- * split form of SL_PAIR_SPLIT (rheology.h, fluid.h). A particle with more hits than the stride,
- * or not recorded, has count SL_NL_NONE and takes the cell loop. Elsewhere (OpenCL, CUDA) the
+ * split form of SL_PAIR_SPLIT (rheology.h, fluid.h). A particle with more hits than the stride
+ * or than the hit buffer holds (SL_HIT_FULL), or not recorded, has count SL_NL_NONE and takes the
+ * cell loop. Elsewhere (OpenCL, CUDA) the
  * kernels take no list. */
 #if defined(SL_NEIGHBOUR_LIST) && !defined(SL_PAIR_SPLIT)
 #error "SL_NEIGHBOUR_LIST is recorded and replayed by the split pair loops: define SL_PAIR_SPLIT"

@@ -94,7 +94,8 @@ typedef struct sl_force_sums {
 /* The terms of pair (a, j), with no sums, so that a batch of pairs can be evaluated in a
  * vectorised loop and summed afterwards in the pairs' order. delta, hydro and rheo are
  * CFG(use_delta), CFG(hydrostatic) and CFG(rheology), passed in so that the C backend can give a
- * loop constants. eager = 0 (GPUs): a term is computed only where it is used. eager = 1 (the
+ * loop constants. eager = 0 (OpenCL and CUDA, and the C backend's redo and overflow paths): a
+ * term is computed only where it is used. eager = 1 (the
  * vectorised C loop, which cannot branch per pair): every term is computed and the used one
  * selected, with the same operations on the same values, so the same bits; the one expensive rare
  * case, a hydrostatic density difference beyond sl_root7m1's series, is marked redo instead. */
@@ -331,7 +332,7 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
 #ifdef SL_PAIR_SPLIT
     /* the C backend: the terms of a chunk of hits in a loop the compiler vectorises, then their
      * sums in the hits' order; the operations and their order are those of the pair loop, which
-     * OpenCL and CUDA run (and this backend where a particle has more than SL_HIT_MAX hits) */
+     * OpenCL and CUDA run (and this backend where the hits overflow the buffer, SL_HIT_FULL) */
     SL_COLLECT_LISTED_HITS(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit_, hsx_, hsy_,
                            hsz_, nb_);
     if (nb_ != SL_HIT_FULL) {

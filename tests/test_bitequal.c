@@ -92,7 +92,7 @@ static void assert_same_bytes(pair *p, const char *after)
 #define BOTH(call) for (int k_ = 0; k_ < 2; k_++) { sl_backend *b_ = p.b[k_]; \
     assert_int_equal(b_->ops->call, 0); }
 
-enum { MOD_NONE = 0, MOD_HBP = 1, MOD_MDBC = 2, MOD_CELLS_H = 4, MOD_CORR = 8, MOD_STEEP = 16, MOD_WIDE = 32 };
+enum { MOD_NONE = 0, MOD_HBP = 1, MOD_MDBC = 2, MOD_CELLS_H = 4, MOD_CORR = 8, MOD_STEEP = 16, MOD_WIDE = 32, MOD_MID = 64 };
 
 static void add_modules(sl_model *m, int modules)
 {
@@ -106,10 +106,11 @@ static void add_modules(sl_model *m, int modules)
     /* gravity 10 g: hydrostatic density differences beyond sl_root7m1's series (|x| > 0.05 from
      * about 1.2 dp apart), the case the C backend's vectorised force loop hands back */
     if (modules & MOD_STEEP) m->gravity[m->dim - 1] *= 10.0;
-    if (modules & MOD_WIDE) {
+    if (modules & (MOD_WIDE | MOD_MID)) {
         /* h = 3.25 dp: in 3D over a thousand neighbours, more than the C backend's vectorised
-         * force loop holds (SL_HIT_MAX), so it takes the pair loop */
-        m->h *= 2.5;
+         * loops hold (SL_HIT_MAX), so they take the pair loop (and record no list); h = 2 dp:
+         * about 270, three chunks of the vectorised loops, recorded and replayed */
+        m->h *= modules & MOD_WIDE ? 2.5 : 2.0 / 1.3;
         m->support = 2.0 * m->h;
         m->kernel_norm = sl_kernel_norm_host(m->kernel, m->dim, m->h);
         m->eta2 = 0.01 * m->h * m->h;
@@ -213,6 +214,8 @@ static void test_3d_mdbc_artificial_f64(void **s) { check_flavour_with("3D Wendl
 static void test_2d_corr_steep_f32(void **s) { check_flavour_with("2D Wendland laminar kernel correction 10 g float32", 2, (int[3]){0, 0, 0}, 0, 1, 0, MOD_CORR | MOD_STEEP); }
 static void test_3d_steep_f64(void **s) { check_flavour_with("3D cubic artificial 10 g float64", 3, (int[3]){0, 0, 0}, 1, 0, 1, MOD_STEEP); }
 static void test_3d_wide_laminar_f32(void **s) { check_flavour_with("3D Wendland laminar h = 3.25 dp float32", 3, (int[3]){0, 0, 0}, 0, 1, 0, MOD_WIDE); }
+static void test_3d_mid_hbp_periodic_f32(void **s) { check_flavour_with("3D Wendland HBP periodic-x h = 2 dp float32", 3, (int[3]){1, 0, 0}, 0, 1, 0, MOD_HBP | MOD_MID); }
+static void test_3d_wide_hbp_f64(void **s) { check_flavour_with("3D cubic HBP h = 3.25 dp float64", 3, (int[3]){0, 0, 0}, 1, 1, 1, MOD_HBP | MOD_WIDE); }
 static void test_3d_hbp_corr_mdbc_f32(void **s) { check_flavour_with("3D cubic HBP mDBC kernel correction float32", 3, (int[3]){0, 0, 0}, 1, 1, 0, MOD_HBP | MOD_MDBC | MOD_CORR); }
 
 /* Rigid bodies on random input: 3 bodies own the particles of the 150 highest ids (kinds set
@@ -416,6 +419,8 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_3d_steep_f64),
         cmocka_unit_test(test_3d_hbp_corr_mdbc_f32),
         cmocka_unit_test(test_3d_wide_laminar_f32),
+        cmocka_unit_test(test_3d_mid_hbp_periodic_f32),
+        cmocka_unit_test(test_3d_wide_hbp_f64),
         cmocka_unit_test(test_2d_cells_h_laminar_periodic_f32),
         cmocka_unit_test(test_3d_cells_h_hbp_mdbc_f32),
         cmocka_unit_test(test_3d_cells_h_artificial_periodic_f64),

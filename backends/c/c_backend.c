@@ -7,8 +7,8 @@
 #include "sluice/backend.h"
 /* the branch-free distance test of kernels/cells.h, in blocks of 64 candidates */
 #define SL_PAIR_BLOCK 64
-/* the force pass in two loops per batch of hits: the pairs' terms (vectorised), then their sums
- * in order (kernels/cells.h SL_FOR_EACH_HIT_BATCH, kernels/fluid.h) */
+/* the force and strain-rate passes in two loops per chunk of hits: the pairs' terms (vectorised),
+ * then their sums in order (kernels/cells.h SL_COLLECT_HITS, kernels/fluid.h, kernels/rheology.h) */
 #define SL_PAIR_SPLIT
 /* the stored neighbour list of kernels/cells.h: the strain-rate pass records, the force pass at
  * the same positions replays (same pairs, same order: the bytes of the other backends) */
