@@ -243,6 +243,12 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
 #error "SL_PAIR_SPLIT collects hits in blocks: define SL_PAIR_BLOCK > 0"
 #endif
 #if SL_PAIR_BLOCK > 0
+/* the squared distances of candidates [j0, j1) of one range, in a loop of their own (vectorised) */
+#define SL_BLOCK_R2(P, xa, ya, za, x, y, z, j0, j1, r2out)                                        \
+    for (sl_u32 j = (j0); j < (j1); j++) {                                                        \
+        SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                              \
+        r2out[j - (j0)] = r2;                                                                     \
+    }
 #define SL_FOR_EACH_PAIR(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, ...)             \
     SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, {                                                \
         for (sl_u32 j0_ = jb_; j0_ < je_; j0_ += SL_PAIR_BLOCK) {                                 \
@@ -250,10 +256,7 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
             sl_u32 hit_[SL_PAIR_BLOCK];                                                           \
             REAL r2_[SL_PAIR_BLOCK];                                                              \
             uint nh_ = 0;                                                                         \
-            for (sl_u32 j = j0_; j < j1_; j++) {                                                  \
-                SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                      \
-                r2_[j - j0_] = r2;                                                                \
-            }                                                                                     \
+            SL_BLOCK_R2(P, xa, ya, za, x, y, z, j0_, j1_, r2_);                                   \
             for (sl_u32 j = j0_; j < j1_; j++) {                                                  \
                 hit_[nh_] = j;                                                                    \
                 nh_ += (uint)((r2_[j - j0_] < P->support2) & (j != (self)));                      \
@@ -269,21 +272,25 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
  * scope: hit[k] is the sorted index of the k-th hit and (hsx, hsy, hsz)[k] its image shift, for
  * k < nb. A block of candidates that could overflow the buffer (more than SL_HIT_MAX -
  * SL_PAIR_BLOCK hits so far, and candidates left) sets nb = SL_HIT_FULL instead, and the caller
- * takes the pair loop (always above SL_HIT_MAX hits, sometimes above SL_HIT_MAX - SL_PAIR_BLOCK). For a pair loop split in two (fluid.h, SL_PAIR_SPLIT: the C backend): a loop over
- * the hits that only evaluates each pair's terms, which the compiler vectorises, then the sums in
- * the hits' order. The pairs, their order and every operation on them are those of
+ * takes the pair loop (always above SL_HIT_MAX hits, sometimes above SL_HIT_MAX -
+ * SL_PAIR_BLOCK). For a pair loop split in two (fluid.h, SL_PAIR_SPLIT: the C backend): a loop
+ * over the hits that only evaluates each pair's terms, which the compiler vectorises, then the
+ * sums in the hits' order. The pairs, their order and every operation on them are those of
  * SL_FOR_EACH_PAIR, so the bytes are the same. */
 #define SL_HIT_MAX 512
 #define SL_HIT_FULL (~(uint)0)
 #if SL_PAIR_BLOCK > SL_HIT_MAX
 #error "SL_PAIR_BLOCK must not exceed SL_HIT_MAX"
 #endif
-#define SL_COLLECT_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit, hsx, hsy, hsz,  \
-                        nb)                                                                       \
+/* the arrays SL_COLLECT_HITS fills; hit may point elsewhere (a replayed list) */
+#define SL_HIT_BUFFERS(hit, hsx, hsy, hsz, nb)                                                    \
     sl_u32 hit##_buf_[SL_HIT_MAX];                                                                \
     const sl_u32 *hit = hit##_buf_;                                                               \
     REAL hsx[SL_HIT_MAX], hsy[SL_HIT_MAX], hsz[SL_HIT_MAX];                                       \
-    uint nb = 0;                                                                                  \
+    uint nb = 0
+#define SL_COLLECT_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit, hsx, hsy, hsz,  \
+                        nb)                                                                       \
+    SL_HIT_BUFFERS(hit, hsx, hsy, hsz, nb);                                                       \
     SL_COLLECT_HITS_INTO(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit##_buf_, hsx,    \
                          hsy, hsz, nb)
 #define SL_COLLECT_HITS_INTO(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, buf, hsx, hsy,  \
@@ -297,10 +304,7 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
                     nb = SL_HIT_FULL;                                                             \
                     break;                                                                        \
                 }                                                                                 \
-                for (sl_u32 j = j0_; j < j1_; j++) {                                              \
-                    SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                  \
-                    r2_[j - j0_] = r2;                                                            \
-                }                                                                                 \
+                SL_BLOCK_R2(P, xa, ya, za, x, y, z, j0_, j1_, r2_);                               \
                 for (sl_u32 j = j0_; j < j1_; j++) {                                              \
                     buf[nb] = j;                                                                  \
                     hsx[nb] = sx;                                                                 \
@@ -329,8 +333,7 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
  * (SL_COLLECT_RECORDED_HITS) and the force pass replays (SL_COLLECT_LISTED_HITS), both in the
  * split form of SL_PAIR_SPLIT (rheology.h, fluid.h). A particle with more hits than the stride
  * or than the hit buffer holds (SL_HIT_FULL), or not recorded, has count SL_NL_NONE and takes the
- * cell loop. Elsewhere (OpenCL, CUDA) the
- * kernels take no list. */
+ * cell loop. Elsewhere (OpenCL, CUDA) the kernels take no list. */
 #if defined(SL_NEIGHBOUR_LIST) && !defined(SL_PAIR_SPLIT)
 #error "SL_NEIGHBOUR_LIST is recorded and replayed by the split pair loops: define SL_PAIR_SPLIT"
 #endif
@@ -358,15 +361,12 @@ static INLINE REAL sl_nl_shift(int digit, REAL len)
 #define sl_nl_code(sx, sy, sz) \
     (unsigned char)(sl_nl_digit(sx) + 3 * sl_nl_digit(sy) + 9 * sl_nl_digit(sz))
 
-/* SL_COLLECT_HITS from a replayed list where there is one (the force pass) */
+/* SL_COLLECT_HITS from a replayed list where there is one (the force pass); a recorded count fits
+ * the hit buffer, since SL_COLLECT_RECORDED_HITS records only what the buffer held */
 #define SL_COLLECT_LISTED_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit, hsx,    \
                                hsy, hsz, nb)                                                      \
-    sl_u32 hit##_buf_[SL_HIT_MAX];                                                                \
-    const sl_u32 *hit = hit##_buf_;                                                               \
-    REAL hsx[SL_HIT_MAX], hsy[SL_HIT_MAX], hsz[SL_HIT_MAX];                                       \
-    uint nb = 0;                                                                                  \
-    if (nl_ && nl_->mode == SL_NL_REPLAY && nl_->count[self] != SL_NL_NONE &&                     \
-        nl_->count[self] <= SL_HIT_MAX) {                                                         \
+    SL_HIT_BUFFERS(hit, hsx, hsy, hsz, nb);                                                       \
+    if (nl_ && nl_->mode == SL_NL_REPLAY && nl_->count[self] != SL_NL_NONE) {                    \
         const unsigned char *li_ = nl_->img ? nl_->img + (size_t)(self) * nl_->stride : 0;        \
         hit = nl_->j + (size_t)(self) * nl_->stride;                                              \
         nb = nl_->count[self];                                                                    \

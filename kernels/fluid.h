@@ -63,11 +63,17 @@ static INLINE void k_eos(uint i, CONST sl_params *P, GLOBAL const REAL *rho, GLO
     p[i] = sl_tait_pressure(P, rho[i]);
 }
 
+/* P^H_ab / B, the hydrostatic pressure difference over the pair in units of B */
+static INLINE REAL sl_hydrostatic_ratio(CONST sl_params *P, REAL dx, REAL dy, REAL dz)
+{
+    REAL ph = -P->rho0 * (P->gravity[0] * dx + P->gravity[1] * dy + P->gravity[2] * dz);
+    return ph / P->tait_b;
+}
+
 /* hydrostatic part of rho_b - rho_a (Fourtakas et al. 2019) */
 static INLINE REAL sl_hydrostatic_drho(CONST sl_params *P, REAL dx, REAL dy, REAL dz)
 {
-    REAL ph = -P->rho0 * (P->gravity[0] * dx + P->gravity[1] * dy + P->gravity[2] * dz);
-    return P->rho0 * sl_root7m1(ph / P->tait_b);
+    return P->rho0 * sl_root7m1(sl_hydrostatic_ratio(P, dx, dy, dz));
 }
 
 /* Particle a's side of each of its pairs in k_fluid_forces */
@@ -134,9 +140,7 @@ static SL_FLATTEN sl_force_terms sl_force_pair(CONST sl_params *P, const sl_forc
         if (hydro) {
             if (eager) {
                 /* sl_hydrostatic_drho with the series alone; beyond it, redo */
-                const REAL ph = -P->rho0 * (P->gravity[0] * dx + P->gravity[1] * dy +
-                                            P->gravity[2] * dz);
-                const REAL xh = ph / P->tait_b;
+                const REAL xh = sl_hydrostatic_ratio(P, dx, dy, dz);
                 T.redo = T.diffuse & !sl_root7m1_series_ok(xh);
                 psi -= P->rho0 * sl_root7m1_series(xh);
             } else {
