@@ -1,7 +1,8 @@
 /* bench.c: the stage benchmark. For one scene and each backend: the median wall time of the cell
- * sort, the interaction (wall state, EOS, viscosity, forces), the integration, the neighbour
- * search alone (what a stored neighbour list could save per pass), the rigid bodies (scenes with
- * solids) and the whole step,
+ * sort (with a Verlet list, and its build), the interaction (wall state, EOS, viscosity, forces),
+ * the integration, the neighbour search alone (what a stored neighbour list could save per pass;
+ * with a Verlet list, the walk of the list), the rigid bodies (scenes with solids) and the whole
+ * step,
  * over several repeats after a warm-up, turned into particle-steps/s, neighbour interactions/s,
  * bytes and FLOPs per particle-step (bench/model.h) and their rates against the measured copy
  * bandwidth and add+mul peak of the host (bench/peaks.h). A benchmark, not a test.
@@ -39,6 +40,14 @@ static double median(double *v, int n)
 {
     qsort(v, (size_t)n, sizeof(double), cmp_double);
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* the cell sort, and with a Verlet list (numerics.neighbour_list: verlet) the list build that
+ * follows every sort (the step stage pays it only once some particle has moved half the skin) */
+static int sort(sl_backend *b, char *err, size_t len)
+{
+    if (b->ops->sort(b, err, len) != 0) return -1;
+    return b->model.verlet_list ? b->ops->list_build(b, err, len) : 0;
 }
 
 /* the interaction stages of one pass, as sim.c's rates() calls them */
@@ -83,7 +92,7 @@ static int run_stage(sl_sim *s, int stage, uint32_t *scratch[3], char *err, size
 {
     sl_backend *b = s->b;
     int verlet = s->scene.integrator == SL_INTEG_VERLET;
-    int rc = stage == ST_SORT          ? b->ops->sort(b, err, len)
+    int rc = stage == ST_SORT          ? sort(b, err, len)
              : stage == ST_INTERACTION ? interaction(b, err, len)
              : stage == ST_INTEGRATION ? integration(b, verlet, err, len)
              : stage == ST_SEARCH      ? search(b, scratch, err, len)
@@ -98,7 +107,7 @@ static int mean_neighbours(sl_sim *s, double *out, char *err, size_t len)
     size_t n = s->model.n;
     uint32_t *cnt = calloc(n, 4), *s1 = calloc(n, 4), *s2 = calloc(n, 4);
     int rc = -1;
-    if (cnt && s1 && s2 && s->b->ops->sort(s->b, err, len) == 0 &&
+    if (cnt && s1 && s2 && sort(s->b, err, len) == 0 &&
         s->b->ops->count_neighbours(s->b, cnt, s1, s2, err, len) == 0) {
         double pairs = 0;
         for (size_t i = 0; i < n; i++) pairs += cnt[i];

@@ -78,8 +78,28 @@ SL_KERNEL gather_u32(uint n, GLOBAL const sl_u32 *perm, GLOBAL const sl_u32 *src
 SL_KERNEL count_neighbours(CONST sl_params *P, uint n, GLOBAL const REAL *x,
                            GLOBAL const REAL *y, GLOBAL const REAL *z, GLOBAL const sl_u32 *id,
                            GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                           GLOBAL const sl_u32 *vlist, GLOBAL const sl_u32 *vcount,
                            GLOBAL sl_u32 *count, GLOBAL sl_u32 *idsum, GLOBAL sl_u32 *idsq)
 {
     uint i = SL_GID;
-    if (i < n) k_count_neighbours(i, P, x, y, z, id, cbeg, cend, count, idsum, idsq);
+    if (i < n)
+        k_count_neighbours(i, P, x, y, z, id, cbeg, cend, vlist, vcount, count, idsum, idsq);
+}
+
+SL_KERNEL vlist_build(CONST sl_params *P, uint n, GLOBAL const REAL *x, GLOBAL const REAL *y,
+                      GLOBAL const REAL *z, GLOBAL const sl_u32 *kind, GLOBAL const sl_u32 *cbeg,
+                      GLOBAL const sl_u32 *cend, GLOBAL sl_u32 *vlist, GLOBAL sl_u32 *vcount,
+                      GLOBAL REAL *x0, GLOBAL REAL *y0, GLOBAL REAL *z0)
+{
+    uint i = SL_GID;
+    if (i < n) k_vlist_build(i, P, x, y, z, kind, cbeg, cend, vlist, vcount, x0, y0, z0);
+}
+
+SL_KERNEL vlist_drift_chunk(CONST sl_params *P, uint nchunks, uint n, uint chunk,
+                            GLOBAL const REAL *x, GLOBAL const REAL *y, GLOBAL const REAL *z,
+                            GLOBAL const REAL *x0, GLOBAL const REAL *y0, GLOBAL const REAL *z0,
+                            GLOBAL REAL *out)
+{
+    uint c = SL_GID;
+    if (c < nchunks) k_vlist_drift_chunk(c, P, n, chunk, x, y, z, x0, y0, z0, out);
 }

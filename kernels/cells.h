@@ -228,6 +228,105 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
     const REAL dz = CFG(dim) == 3 ? (za) - ((z)[j] + sz) : R(0.0);                                \
     const REAL r2 = dx * dx + dy * dy + dz * dz
 
+/* ---- the Verlet list (numerics.neighbour_list: verlet, CFG(verlet_list)) ----
+ * Built right after a sort (k_vlist_build): the entries of particle i are the particles within
+ * 2h + skin of it at that moment, in the canonical order of the cell loop; a wall or body
+ * particle keeps its fluid neighbours only (its other pairs add nothing), and an mDBC wall,
+ * which takes no pair pass, none. Between builds the particles keep their sorted order and the
+ * cells their contents. The host rebuilds as soon as some particle has moved skin / 2 from its
+ * position at the build (k_vlist_drift_chunk, src/sim.c), so that every pair within 2h is still
+ * in the list and every particle within 2h of a point still lies in the cells of that point's
+ * stencil: cells have edge >= (2h + skin) / cell_reach (src/setup.c). A particle may have
+ * crossed a periodic boundary since the build, so the image of a neighbour is the nearest one
+ * (a periodic axis is longer than 2 (2h + skin)), found where the pair is used. The pairs of a
+ * pass are those of the cell loop; their order is the list's, the same on every backend. */
+#define SL_VL_AT(i, k) ((size_t)(i) * (size_t)P->list_stride + (size_t)(k))
+
+/* the shift to add to a neighbour's coordinate for its image nearest the centre; d is centre -
+ * neighbour along the axis */
+static INLINE REAL sl_image_shift(REAL d, REAL len, int periodic)
+{
+    if (!periodic) return R(0.0);
+    return d > R(0.5) * len ? len : (d < -R(0.5) * len ? -len : R(0.0));
+}
+
+/* sx, sy, sz of neighbour j's nearest image */
+#define SL_NEAREST_IMAGE(P, xa, ya, za, x, y, z, j)                                                  const REAL sx = sl_image_shift((xa) - (x)[j], P->len[0], CFG(periodic_x));                        const REAL sy = sl_image_shift((ya) - (y)[j], P->len[1], CFG(periodic_y));                        const REAL sz = CFG(dim) == 3 ? sl_image_shift((za) - (z)[j], P->len[2], CFG(periodic_z))                                       : R(0.0)
+
+/* the entries of particle self (at most the stride; the host keeps counts within it) */
+static INLINE sl_u32 sl_vlist_count(CONST sl_params *P, GLOBAL const sl_u32 *vcount, sl_u32 self)
+{
+    return sl_min(vcount[self], (sl_u32)P->list_stride);
+}
+
+/* every listed neighbour j of particle self within the support, in the list's order; the body
+ * sees j, dx, dy, dz, r2 (and sx, sy, sz) */
+#define SL_FOR_EACH_LISTED_PAIR(P, self, xa, ya, za, x, y, z, vlist, vcount, ...)                   for (sl_u32 k_ = 0, nk_ = sl_vlist_count(P, vcount, self); k_ < nk_; k_++) {                         const sl_u32 j = vlist[SL_VL_AT(self, k_)];                                                       SL_NEAREST_IMAGE(P, xa, ya, za, x, y, z, j);                                                      SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                                      if (r2 >= P->support2) continue;                                                                  __VA_ARGS__                                                                                   }
+
+/* the cell loop of a point that is not a particle (mDBC's ghost nodes) while a Verlet list is
+ * kept: the cells are those of the last build, so each candidate takes its nearest image */
+#define SL_FOR_EACH_STALE_PAIR(P, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, ...)                  SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, {                                                        (void)sx; (void)sy; (void)sz;                                                                     for (sl_u32 j = jb_; j < je_; j++) {                                                                  SL_NEAREST_IMAGE(P, xa, ya, za, x, y, z, j);                                                      SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                                      if (r2 >= P->support2) continue;                                                                  __VA_ARGS__                                                                                   }                                                                                             })
+
+/* the list of particle i after a sort: its count may exceed the stride, and then the host grows
+ * the stride and builds again (only the first stride entries are written) */
+static INLINE void k_vlist_build(uint i, CONST sl_params *P, GLOBAL const REAL *x,
+                                 GLOBAL const REAL *y, GLOBAL const REAL *z,
+                                 GLOBAL const sl_u32 *kind, GLOBAL const sl_u32 *cbeg,
+                                 GLOBAL const sl_u32 *cend, GLOBAL sl_u32 *vlist,
+                                 GLOBAL sl_u32 *vcount, GLOBAL REAL *x0, GLOBAL REAL *y0,
+                                 GLOBAL REAL *z0)
+{
+    const int three = CFG(dim) == 3;
+    const REAL xa = x[i], ya = y[i], za = three ? z[i] : R(0.0);
+    const sl_u32 ka = kind[i], stride = (sl_u32)P->list_stride;
+    const int fluid_a = ka == (sl_u32)SL_KIND_FLUID;
+    const int body_a = (CFG(bodies) != 0) & (ka >= (sl_u32)SL_KIND_BODY);
+    sl_u32 cnt = 0;
+    x0[i] = xa;
+    y0[i] = ya;
+    if (three) z0[i] = za;
+    if ((CFG(walls) == SL_WALLS_MDBC) & !fluid_a & !body_a) {
+        vcount[i] = 0;
+        return;
+    }
+    const int cx = sl_cell_coord(xa, P->lo[0], P->inv_cell[0], P->ncell[0]);
+    const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
+    const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
+    SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, {
+        for (sl_u32 j = jb_; j < je_; j++) {
+            SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);
+            if (r2 >= P->list_r2 || j == i) continue;
+            if (!fluid_a && kind[j] != (sl_u32)SL_KIND_FLUID) continue;
+            if (cnt < stride) vlist[SL_VL_AT(i, cnt)] = j;
+            cnt++;
+        }
+    })
+    vcount[i] = cnt;
+}
+
+/* the largest squared displacement of chunk c's particles since the list was built (nearest
+ * image on periodic axes); NaN if any is NaN, so a broken state forces a rebuild */
+static INLINE void k_vlist_drift_chunk(uint c, CONST sl_params *P, uint n, uint chunk,
+                                       GLOBAL const REAL *x, GLOBAL const REAL *y,
+                                       GLOBAL const REAL *z, GLOBAL const REAL *x0,
+                                       GLOBAL const REAL *y0, GLOBAL const REAL *z0,
+                                       GLOBAL REAL *out)
+{
+    const int three = CFG(dim) == 3;
+    uint b = c * chunk, e = sl_min(n, b + chunk);
+    REAL m = R(0.0);
+    for (uint j = b; j < e; j++) {
+        REAL dx = x[j] - x0[j], dy = y[j] - y0[j], dz = three ? z[j] - z0[j] : R(0.0);
+        dx -= sl_image_shift(dx, P->len[0], CFG(periodic_x));
+        dy -= sl_image_shift(dy, P->len[1], CFG(periodic_y));
+        if (three) dz -= sl_image_shift(dz, P->len[2], CFG(periodic_z));
+        const REAL d2 = dx * dx + dy * dy + dz * dz;
+        if (d2 > m || d2 != d2) m = d2;
+        if (m != m) break;
+    }
+    out[c] = m;
+}
+
 /* Every particle j != self within the support of the centre (xa, ya, za) in cell (cx, cy, cz),
  * in the canonical order; the body sees j, dx, dy, dz and r2 (and sx, sy, sz).
  * SL_PAIR_BLOCK > 0 (the C backend, OpenCL on CPUs): the distance test runs first over a block
@@ -288,11 +387,34 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
     const sl_u32 *hit = hit##_buf_;                                                               \
     REAL hsx[SL_HIT_MAX], hsy[SL_HIT_MAX], hsz[SL_HIT_MAX];                                       \
     uint nb = 0
-#define SL_COLLECT_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit, hsx, hsy, hsz,  \
-                        nb)                                                                       \
+#define SL_COLLECT_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist, vcount, hit,  \
+                        hsx, hsy, hsz, nb)                                                        \
     SL_HIT_BUFFERS(hit, hsx, hsy, hsz, nb);                                                       \
-    SL_COLLECT_HITS_INTO(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit##_buf_, hsx,    \
-                         hsy, hsz, nb)
+    if (CFG(verlet_list))                                                                         \
+        SL_COLLECT_VLIST_HITS_INTO(P, self, xa, ya, za, x, y, z, vlist, vcount, hit##_buf_, hsx,  \
+                                   hsy, hsz, nb)                                                  \
+    else                                                                                          \
+        SL_COLLECT_HITS_INTO(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit##_buf_,    \
+                             hsx, hsy, hsz, nb)
+/* the hits of SL_FOR_EACH_LISTED_PAIR, in its order (more entries than the buffer holds:
+ * SL_HIT_FULL) */
+#define SL_COLLECT_VLIST_HITS_INTO(P, self, xa, ya, za, x, y, z, vlist, vcount, buf, hsx, hsy,    \
+                                   hsz, nb)                                                       \
+    {                                                                                             \
+        const sl_u32 nk_ = sl_vlist_count(P, vcount, self);                                       \
+        const sl_u32 *lj_ = vlist + SL_VL_AT(self, 0);                                            \
+        if (nk_ > SL_HIT_MAX) nb = SL_HIT_FULL;                                                   \
+        for (sl_u32 k_ = 0; k_ < nk_ && nb != SL_HIT_FULL; k_++) {                                \
+            const sl_u32 j = lj_[k_];                                                             \
+            SL_NEAREST_IMAGE(P, xa, ya, za, x, y, z, j);                                          \
+            SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                          \
+            buf[nb] = j;                                                                          \
+            hsx[nb] = sx;                                                                         \
+            hsy[nb] = sy;                                                                         \
+            hsz[nb] = sz;                                                                         \
+            nb += (uint)(r2 < P->support2);                                                       \
+        }                                                                                         \
+    }
 #define SL_COLLECT_HITS_INTO(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, buf, hsx, hsy,  \
                              hsz, nb)                                                             \
     {                                                                                             \
@@ -325,6 +447,15 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
         }                                                                                         \
     })
 #endif
+
+/* the pairs of particle self: from its Verlet list when one is kept, else the cell loop */
+#define SL_FOR_EACH_NEIGHBOUR(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist,       \
+                              vcount, ...)                                                        \
+    if (CFG(verlet_list)) {                                                                       \
+        SL_FOR_EACH_LISTED_PAIR(P, self, xa, ya, za, x, y, z, vlist, vcount, __VA_ARGS__)         \
+    } else {                                                                                      \
+        SL_FOR_EACH_PAIR(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, __VA_ARGS__)       \
+    }
 
 /* The stored neighbour list (SL_NEIGHBOUR_LIST: the C backend). One pass records the hits of
  * each particle's SL_FOR_EACH_PAIR, in their canonical order, with the periodic image of each;
@@ -363,10 +494,13 @@ static INLINE REAL sl_nl_shift(int digit, REAL len)
 
 /* SL_COLLECT_HITS from a replayed list where there is one (the force pass); a recorded count fits
  * the hit buffer, since SL_COLLECT_RECORDED_HITS records only what the buffer held */
-#define SL_COLLECT_LISTED_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit, hsx,    \
-                               hsy, hsz, nb)                                                      \
+#define SL_COLLECT_LISTED_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist,      \
+                               vcount, hit, hsx, hsy, hsz, nb)                                    \
     SL_HIT_BUFFERS(hit, hsx, hsy, hsz, nb);                                                       \
-    if (nl_ && nl_->mode == SL_NL_REPLAY && nl_->count[self] != SL_NL_NONE) {                    \
+    if (CFG(verlet_list)) {                                                                       \
+        SL_COLLECT_VLIST_HITS_INTO(P, self, xa, ya, za, x, y, z, vlist, vcount, hit##_buf_, hsx,  \
+                                   hsy, hsz, nb)                                                  \
+    } else if (nl_ && nl_->mode == SL_NL_REPLAY && nl_->count[self] != SL_NL_NONE) {             \
         const unsigned char *li_ = nl_->img ? nl_->img + (size_t)(self) * nl_->stride : 0;        \
         hit = nl_->j + (size_t)(self) * nl_->stride;                                              \
         nb = nl_->count[self];                                                                    \
@@ -381,9 +515,10 @@ static INLINE REAL sl_nl_shift(int digit, REAL len)
                              hsx, hsy, hsz, nb)
 
 /* SL_COLLECT_HITS, and a recording pass records them (the strain-rate pass of the C backend) */
-#define SL_COLLECT_RECORDED_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit, hsx,  \
-                                 hsy, hsz, nb)                                                    \
-    SL_COLLECT_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit, hsx, hsy, hsz, nb); \
+#define SL_COLLECT_RECORDED_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist,    \
+                                 vcount, hit, hsx, hsy, hsz, nb)                                  \
+    SL_COLLECT_HITS(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist, vcount, hit, hsx, \
+                    hsy, hsz, nb);                                                                \
     if (nl_ && nl_->mode == SL_NL_RECORD) {                                                       \
         if (nb != SL_HIT_FULL && nb <= nl_->stride) {                                             \
             sl_u32 *lj_ = nl_->j + (size_t)(self) * nl_->stride;                                  \
@@ -406,11 +541,13 @@ static INLINE REAL sl_nl_shift(int digit, REAL len)
 #endif
 
 /* neighbour statistics of particle i: how many j != i lie within the support, and two id
- * checksums (for the brute-force test and for interactions/s in the bench) */
+ * checksums (for the brute-force test and for interactions/s in the bench); from the Verlet
+ * list when one is kept (a wall or body particle's list then holds its fluid neighbours only) */
 static INLINE void k_count_neighbours(uint i, CONST sl_params *P, GLOBAL const REAL *x,
                                       GLOBAL const REAL *y, GLOBAL const REAL *z,
                                       GLOBAL const sl_u32 *id, GLOBAL const sl_u32 *cbeg,
-                                      GLOBAL const sl_u32 *cend, GLOBAL sl_u32 *count,
+                                      GLOBAL const sl_u32 *cend, GLOBAL const sl_u32 *vlist,
+                                      GLOBAL const sl_u32 *vcount, GLOBAL sl_u32 *count,
                                       GLOBAL sl_u32 *idsum, GLOBAL sl_u32 *idsq)
 {
     REAL xa = x[i], ya = y[i], za = CFG(dim) == 3 ? z[i] : R(0.0);
@@ -418,7 +555,7 @@ static INLINE void k_count_neighbours(uint i, CONST sl_params *P, GLOBAL const R
     int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
     int cz = CFG(dim) == 3 ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
     sl_u32 cnt = 0, s1 = 0, s2 = 0;
-    SL_FOR_EACH_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, {
+    SL_FOR_EACH_NEIGHBOUR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist, vcount, {
         (void)r2;
         cnt++;
         s1 += id[j];

@@ -28,11 +28,13 @@ SL_KERNEL strain_rate(CONST sl_params *P, uint n,
                           GLOBAL const REAL *wvx, GLOBAL const REAL *wvy, GLOBAL const REAL *wvz,
                           GLOBAL const REAL *rho, GLOBAL const sl_u32 *kind,
                           GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                          GLOBAL const sl_u32 *vlist, GLOBAL const sl_u32 *vcount,
                           GLOBAL REAL *mu, GLOBAL REAL *gdot)
 {
     uint i = SL_GID;
     if (i < n)
-        k_strain_rate(i, P, x, y, z, vx, vy, vz, wvx, wvy, wvz, rho, kind, cbeg, cend, mu, gdot);
+        k_strain_rate(i, P, x, y, z, vx, vy, vz, wvx, wvy, wvz, rho, kind, cbeg, cend, vlist,
+                      vcount, mu, gdot);
 }
 
 SL_KERNEL fluid_forces(CONST sl_params *P, uint n,
@@ -41,6 +43,7 @@ SL_KERNEL fluid_forces(CONST sl_params *P, uint n,
                            GLOBAL const REAL *rho, GLOBAL const REAL *press,
                            GLOBAL const sl_u32 *kind,
                            GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                           GLOBAL const sl_u32 *vlist, GLOBAL const sl_u32 *vcount,
                            GLOBAL const REAL *mu, GLOBAL const REAL *wvx,
                            GLOBAL const REAL *wvy, GLOBAL const REAL *wvz,
                            GLOBAL REAL *ax, GLOBAL REAL *ay, GLOBAL REAL *az,
@@ -48,6 +51,6 @@ SL_KERNEL fluid_forces(CONST sl_params *P, uint n,
 {
     uint i = SL_GID;
     if (i < n)
-        k_fluid_forces(i, P, x, y, z, vx, vy, vz, rho, press, kind, cbeg, cend, mu, wvx, wvy,
-                       wvz, ax, ay, az, drho, dtp);
+        k_fluid_forces(i, P, x, y, z, vx, vy, vz, rho, press, kind, cbeg, cend, vlist, vcount, mu,
+                       wvx, wvy, wvz, ax, ay, az, drho, dtp);
 }

@@ -273,6 +273,7 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
                                   GLOBAL const REAL *rho, GLOBAL const REAL *press,
                                   GLOBAL const sl_u32 *kind,
                                   GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                                  GLOBAL const sl_u32 *vlist, GLOBAL const sl_u32 *vcount,
                                   GLOBAL const REAL *mueff, GLOBAL const REAL *wvx,
                                   GLOBAL const REAL *wvy, GLOBAL const REAL *wvz,
                                   GLOBAL REAL *ax, GLOBAL REAL *ay, GLOBAL REAL *az,
@@ -316,8 +317,10 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
     /* Nor does a wall or body particle with no fluid in its stencil cells: the loop would skip
      * every pair (fluid_a = fluid_b = 0), leaving zero sums, visc_max = 0 and so the same
      * outputs. Most DBC wall particles of a tank sit far from the liquid. */
+    /* (With a Verlet list, such a particle's list holds its fluid neighbours: it is empty.) */
     if ((mdbc && !A.moves_a) ||
-        (!A.fluid_a && !sl_fluid_in_stencil(P, cx, cy, cz, kind, cbeg, cend))) {
+        (!A.fluid_a && (CFG(verlet_list) ? vcount[i] == 0
+                                         : !sl_fluid_in_stencil(P, cx, cy, cz, kind, cbeg, cend)))) {
         ax[i] = R(0.0);
         ay[i] = R(0.0);
         if (three) az[i] = R(0.0);
@@ -337,8 +340,8 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
     /* the C backend: the terms of a chunk of hits in a loop the compiler vectorises, then their
      * sums in the hits' order; the operations and their order are those of the pair loop, which
      * OpenCL and CUDA run (and this backend where the hits overflow the buffer, SL_HIT_FULL) */
-    SL_COLLECT_LISTED_HITS(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit_, hsx_, hsy_,
-                           hsz_, nb_);
+    SL_COLLECT_LISTED_HITS(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist, vcount, hit_,
+                           hsx_, hsy_, hsz_, nb_);
     if (nb_ != SL_HIT_FULL) {
         for (uint c0_ = 0; c0_ < nb_; c0_ += SL_FORCE_CHUNK) {
             const uint nc_ = nb_ - c0_ < SL_FORCE_CHUNK ? nb_ - c0_ : SL_FORCE_CHUNK;
@@ -373,10 +376,12 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
             }
         }
     } else {
-        SL_FOR_EACH_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, { SL_FORCE_ONE_PAIR })
+        SL_FOR_EACH_NEIGHBOUR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist, vcount,
+                              { SL_FORCE_ONE_PAIR })
     }
 #else
-    SL_FOR_EACH_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, { SL_FORCE_ONE_PAIR })
+    SL_FOR_EACH_NEIGHBOUR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist, vcount,
+                          { SL_FORCE_ONE_PAIR })
 #endif
 #undef SL_FORCE_ONE_PAIR
 

@@ -81,7 +81,7 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
     /* a body particle keeps its continuity density; with a ghost (analytic shapes) it shows
      * the no-slip velocity 2 v - v_g, else its rigid velocity */
     const int body = CFG(bodies) && kind[i] >= (sl_u32)SL_KIND_BODY;
-    if (body && ox == R(0.0) && oy == R(0.0) && oz == R(0.0)) {
+    if (body & (ox == R(0.0)) & (oy == R(0.0)) & (oz == R(0.0))) {
         wvx[i] = vx[i];
         wvy[i] = vy[i];
         if (three) wvz[i] = vz[i];
@@ -103,20 +103,28 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
     const int cz = three ? sl_cell_coord(gz, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
 
     /* d = g - x_j, so x_j - g = -d and dW/dg = F d */
-    SL_FOR_EACH_PAIR(P, SL_NO_SELF, gx, gy, gz, cx, cy, cz, x, y, z, cbeg, cend, {
-        if (kind[j] != SL_KIND_FLUID) continue;
-        const REAL q = sl_sqrt(r2) * inv_h;
-        const REAL vol = m / rho[j];
-        const REAL w = vol * sl_kernel_w(P, q), f = vol * sl_kernel_f(P, q);
-        const REAL d[3] = {dx, dy, dz};
-        REAL row[4] = {w, f * dx, f * dy, f * dz};
-        const REAL val[4] = {rho[j], vx[j], vy[j], three ? vz[j] : R(0.0)};
-        for (int r = 0; r < n; r++) {
-            a[r * 4] += row[r];
-            for (int c = 1; c < n; c++) a[r * 4 + c] -= d[c - 1] * row[r];
-            for (int k = 0; k < n; k++) b[r * 4 + k] += val[k] * row[r];
-        }
-    })
+#define SL_MDBC_ONE_PAIR                                                                          \
+    {                                                                                             \
+        if (kind[j] != SL_KIND_FLUID) continue;                                                   \
+        const REAL q = sl_sqrt(r2) * inv_h;                                                       \
+        const REAL vol = m / rho[j];                                                              \
+        const REAL w = vol * sl_kernel_w(P, q), f = vol * sl_kernel_f(P, q);                      \
+        const REAL d[3] = {dx, dy, dz};                                                           \
+        REAL row[4] = {w, f * dx, f * dy, f * dz};                                                \
+        const REAL val[4] = {rho[j], vx[j], vy[j], three ? vz[j] : R(0.0)};                       \
+        for (int r = 0; r < n; r++) {                                                             \
+            a[r * 4] += row[r];                                                                   \
+            for (int c = 1; c < n; c++) a[r * 4 + c] -= d[c - 1] * row[r];                        \
+            for (int k = 0; k < n; k++) b[r * 4 + k] += val[k] * row[r];                          \
+        }                                                                                         \
+    }
+    if (CFG(verlet_list)) {
+        SL_FOR_EACH_STALE_PAIR(P, gx, gy, gz, cx, cy, cz, x, y, z, cbeg, cend, SL_MDBC_ONE_PAIR)
+    } else {
+        SL_FOR_EACH_PAIR(P, SL_NO_SELF, gx, gy, gz, cx, cy, cz, x, y, z, cbeg, cend,
+                         SL_MDBC_ONE_PAIR)
+    }
+#undef SL_MDBC_ONE_PAIR
 
     const REAL shepard = a[0];
     REAL rb = P->rho0, vgx = R(0.0), vgy = R(0.0), vgz = R(0.0);

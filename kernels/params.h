@@ -23,8 +23,9 @@ typedef struct sl_params {
     REAL eta2;         /* 0.01 h^2 [m^2] */
     REAL lo[3];        /* domain lower corner [m] */
     REAL len[3];       /* domain lengths [m] */
-    REAL cell_size[3]; /* cell edge per axis (>= 2h / cell_reach) [m] */
+    REAL cell_size[3]; /* cell edge per axis (>= (2h + skin) / cell_reach) [m] */
     REAL inv_cell[3];  /* 1 / cell_size [1/m] */
+    REAL list_r2;      /* Verlet list: (2h + skin)^2, the radius of its entries [m^2] */
     /* fluid */
     REAL rho0;         /* reference density [kg/m^3] */
     REAL c0;           /* reference sound speed [m/s] */
@@ -58,6 +59,8 @@ typedef struct sl_params {
     sl_i32 periodic_z;
     sl_i32 bodies;     /* rigid bodies present: body particles take the fluid force (fluid.h) */
     sl_i32 cell_reach; /* 1: cells of edge >= 2h, 3^dim stencil; 2: edge >= h, 5^dim (cells.h) */
+    sl_i32 verlet_list;/* pair passes walk a Verlet list kept across steps (cells.h) */
+    sl_i32 list_stride;/* Verlet list entries per particle (run-time: the list grows) */
     sl_i32 ncell[3];   /* cells per axis */
     sl_i32 n;          /* particle count */
 } sl_params;

@@ -7,6 +7,13 @@ SL_KERNEL min_chunk(uint nchunks, uint n, uint chunk, GLOBAL const REAL *v, GLOB
     if (i < nchunks) k_min_chunk(i, n, chunk, v, out);
 }
 
+SL_KERNEL max_u32_chunk(uint nchunks, uint n, uint chunk, GLOBAL const sl_u32 *v,
+                        GLOBAL sl_u32 *out)
+{
+    uint i = SL_GID;
+    if (i < nchunks) k_max_u32_chunk(i, n, chunk, v, out);
+}
+
 SL_KERNEL health_chunk(CONST sl_params *P, uint nchunks, uint n, uint chunk,
                            GLOBAL const sl_u32 *kind,
                            GLOBAL const REAL *x, GLOBAL const REAL *y, GLOBAL const REAL *z,

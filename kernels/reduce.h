@@ -16,6 +16,16 @@ static INLINE void k_min_chunk(uint i, uint n, uint chunk, GLOBAL const REAL *v,
     out[i] = m;
 }
 
+/* maximum of a chunk of counts (the longest Verlet list) */
+static INLINE void k_max_u32_chunk(uint i, uint n, uint chunk, GLOBAL const sl_u32 *v,
+                                   GLOBAL sl_u32 *out)
+{
+    uint b = i * chunk, e = sl_min(n, b + chunk);
+    sl_u32 m = 0;
+    for (uint j = b; j < e; j++) m = sl_max(m, v[j]);
+    out[i] = m;
+}
+
 /* Health of a chunk: the first bad particle (index, or -1) with its reason, and the largest
  * |rho/rho0 - 1| over fluid particles. Bad: a non-finite field, a fluid density deviation over
  * rho_tol, or a position outside the domain on a closed axis. */

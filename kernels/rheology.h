@@ -130,6 +130,7 @@ static SL_FLATTEN void k_strain_rate(uint i, CONST sl_params *P,
                                  GLOBAL const REAL *wvz, GLOBAL const REAL *rho,
                                  GLOBAL const sl_u32 *kind,
                                  GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                                 GLOBAL const sl_u32 *vlist, GLOBAL const sl_u32 *vcount,
                                  GLOBAL REAL *mu, GLOBAL REAL *gdot SL_NL_PARAM)
 {
     if (kind[i] != SL_KIND_FLUID) {
@@ -157,8 +158,8 @@ static SL_FLATTEN void k_strain_rate(uint i, CONST sl_params *P,
     /* the C backend: the hits collected (and recorded for the force pass), their terms in a
      * vectorised loop per chunk, then the sums in the hits' order: the operations of the pair
      * loop below, in its order (kernels/fluid.h does the same for the forces) */
-    SL_COLLECT_RECORDED_HITS(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, hit_, hsx_, hsy_,
-                             hsz_, nb_);
+    SL_COLLECT_RECORDED_HITS(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist, vcount,
+                             hit_, hsx_, hsy_, hsz_, nb_);
     if (nb_ != SL_HIT_FULL) {
         for (uint c0_ = 0; c0_ < nb_; c0_ += SL_STRAIN_CHUNK) {
             const uint nc_ = nb_ - c0_ < SL_STRAIN_CHUNK ? nb_ - c0_ : SL_STRAIN_CHUNK;
@@ -174,10 +175,12 @@ static SL_FLATTEN void k_strain_rate(uint i, CONST sl_params *P,
             }
         }
     } else {
-        SL_FOR_EACH_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, { SL_STRAIN_ONE_PAIR })
+        SL_FOR_EACH_NEIGHBOUR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist, vcount,
+                              { SL_STRAIN_ONE_PAIR })
     }
 #else
-    SL_FOR_EACH_PAIR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, { SL_STRAIN_ONE_PAIR })
+    SL_FOR_EACH_NEIGHBOUR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist, vcount,
+                          { SL_STRAIN_ONE_PAIR })
 #endif
 #undef SL_STRAIN_ONE_PAIR
 

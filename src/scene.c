@@ -40,7 +40,8 @@ static const char *const K_FORCES[] = {"gravity", "body_force", "reduced_gravity
 static const char *const K_NUMERICS[] = {"dp", "h_over_dp", "kernel", "viscosity", "alpha",
                                          "density_diffusion", "cfl", "viscous_dt_coef",
                                          "integrator", "verlet_steps", "precision", "walls",
-                                         "kernel_correction", "cell_size", NULL};
+                                         "kernel_correction", "cell_size", "neighbour_list",
+                                         "list_skin_over_h", NULL};
 static const char *const K_RUN[] = {"end_time", "output_interval", "density_tolerance",
                                     "body_interval", NULL};
 static const char *const K_BACKEND[] = {"type", "platform", "device", NULL};
@@ -84,6 +85,8 @@ static const section_keys SECTIONS[] = {
 
 static const char *const N_CELLS[] = {"auto", "2h", "h", NULL};
 static const int V_CELLS[] = {0, 1, 2};   /* sl_scene.cell_reach */
+static const char *const N_NLIST[] = {"cells", "verlet", NULL};
+static const int V_NLIST[] = {0, 1};      /* sl_scene.verlet_list */
 static const char *const N_KERNEL[] = {"wendland", "cubic_spline", NULL};
 static const int V_KERNEL[] = {SL_KERNEL_WENDLAND, SL_KERNEL_CUBIC};
 static const char *const N_VISC[] = {"artificial", "laminar", NULL};
@@ -891,8 +894,13 @@ static int read_numerics_space(const ctx *c, const sect *n, sl_scene *s)
         enum_field(c, n, "kernel", N_KERNEL, V_KERNEL, &s->kernel) || read_visc_model(c, n, s) ||
         enum_field(c, n, "walls", N_WALLS, V_WALLS, &walls) ||
         bool_field(c, n, "kernel_correction", 1, &s->kernel_correction) ||
-        enum_field(c, n, "cell_size", N_CELLS, V_CELLS, &s->cell_reach))
+        enum_field(c, n, "cell_size", N_CELLS, V_CELLS, &s->cell_reach) ||
+        enum_field(c, n, "neighbour_list", N_NLIST, V_NLIST, &s->verlet_list) ||
+        num_field(c, n, "list_skin_over_h", 0, 0.2, range(0.0, 1, 1.0, 0), &s->list_skin_over_h))
         return -1;
+    if (!s->verlet_list && find_pair(c, n->map, "list_skin_over_h"))
+        return fail(c, line_of_key(c, n, "list_skin_over_h"), "numerics.list_skin_over_h",
+                    "applies to numerics.neighbour_list: verlet only (the scene keeps cells)");
     s->walls = (sl_wall_model)walls;
     return num_field(c, n, "alpha", 0, 0.01, GE(0.0), &s->alpha) ||
            num_field(c, n, "density_diffusion", 0, 0.1, range(0.0, 0, 1.0, 0), &s->delta) ? -1 : 0;

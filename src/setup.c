@@ -70,11 +70,14 @@ static void derive_model(const sl_scene *sc, sl_model *m)
     m->kernel_norm = sl_kernel_norm_host(sc->kernel, sc->dim, m->h);
     m->eta2 = 0.01 * m->h * m->h;
     m->cell_reach = cell_reach_for(sc);
+    m->verlet_list = sc->verlet_list != 0;
+    m->list_skin = m->verlet_list ? sc->list_skin_over_h * m->h : 0.0;
     for (int a = 0; a < 3; a++) {
         m->periodic[a] = a < sc->dim ? sc->periodic[a] : 0;
         m->lo[a] = a < sc->dim ? sc->domain_lo[a] : 0.0;
         m->len[a] = a < sc->dim ? sc->domain_hi[a] - sc->domain_lo[a] : 1.0;
-        double nc = a < sc->dim ? floor(m->len[a] * m->cell_reach / m->support) : 1.0;
+        double nc = a < sc->dim ? floor(m->len[a] * m->cell_reach / (m->support + m->list_skin))
+                                : 1.0;
         m->ncell[a] = nc >= 1.0 && nc <= SL_SETUP_MAX_CELLS ? (int)nc : 1; /* bounded by refuse_cells */
         m->cell_size[a] = m->len[a] / m->ncell[a];
         m->gravity[a] = sc->gravity[a];
@@ -205,7 +208,8 @@ static double bytes_per_particle(const sl_model *m)
     for (int f = 0; f < SL_F_COUNT; f++)
         if (sl_field_present(m, (sl_field)f)) b += rs * (f < SL_F_SORTED_COUNT ? 2.0 : 1.0);
     return b + 2.0 * 4 * 2 + 2.0 * 12 + rs + 4.0 + 12.0 +
-           (double)sl_model_nlist_bytes_per_particle(m);   /* the C backend's, the largest */
+           (double)sl_model_nlist_bytes_per_particle(m) +   /* the C backend's, the largest */
+           (double)sl_model_vlist_bytes_per_particle(m);
 }
 
 static int refuse_scene(const sl_scene *sc, char *err, size_t errlen)
@@ -566,9 +570,9 @@ static int check_periodic_cells(const sl_scene *sc, const sl_model *m, char *err
 {
     for (int a = 0; a < sc->dim; a++)
         if (m->periodic[a] && m->ncell[a] < 2 * m->cell_reach + 1) {
-            snprintf(err, errlen, "%s: domain: periodic axis %c holds %d cells of %s, needs %d",
+            snprintf(err, errlen, "%s: domain: periodic axis %c holds %d cells of %s%s, needs %d",
                      sc->path, "xyz"[a], m->ncell[a], m->cell_reach == 2 ? "h" : "2h",
-                     2 * m->cell_reach + 1);
+                     m->verlet_list ? " (and the Verlet skin)" : "", 2 * m->cell_reach + 1);
             return -1;
         }
     return 0;

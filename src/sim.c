@@ -101,14 +101,30 @@ void sl_sim_destroy(sl_sim *s)
     s->body_buf = NULL;
 }
 
-/* sort, wall state (mDBC), pressure, viscosity (rheology), interactions, the force on each
- * body: the rates at the current state. A stage whose module the scene does not use is not
- * called. */
+/* The neighbour search of a rate evaluation: the cell sort, every time; or with a Verlet list
+ * (kernels/cells.h), the sort and a new list only once some particle has moved half the skin
+ * since the last build (every pair within the support is then still listed). The test is on the
+ * backend's working-precision displacements, the same bytes on every backend, so every backend
+ * builds at the same evaluations. */
+static int neighbours(sl_sim *s, char *err, size_t errlen)
+{
+    sl_backend *b = s->b;
+    if (!b->model.verlet_list) return b->ops->sort(b, err, errlen);
+    double d2, half = 0.5 * b->model.list_skin;
+    if (b->ops->list_drift(b, &d2, err, errlen) != 0) return -1;
+    if (d2 <= half * half) return 0;
+    s->list_builds++;
+    return b->ops->sort(b, err, errlen) != 0 ? -1 : b->ops->list_build(b, err, errlen);
+}
+
+/* neighbours, wall state (mDBC), pressure, viscosity (rheology), interactions, the force on
+ * each body: the rates at the current state. A stage whose module the scene does not use is
+ * not called. */
 static int rates(sl_sim *s, double tau, char *err, size_t errlen)
 {
     sl_backend *b = s->b;
     const sl_model *m = &b->model;
-    if (b->ops->sort(b, err, errlen) != 0) return -1;
+    if (neighbours(s, err, errlen) != 0) return -1;
     if (m->walls == SL_WALLS_MDBC && b->ops->walls(b, err, errlen) != 0) return -1;
     if (b->ops->eos(b, err, errlen) != 0) return -1;
     if (m->rheology && b->ops->rheology(b, err, errlen) != 0) return -1;

@@ -92,7 +92,8 @@ static void assert_same_bytes(pair *p, const char *after)
 #define BOTH(call) for (int k_ = 0; k_ < 2; k_++) { sl_backend *b_ = p.b[k_]; \
     assert_int_equal(b_->ops->call, 0); }
 
-enum { MOD_NONE = 0, MOD_HBP = 1, MOD_MDBC = 2, MOD_CELLS_H = 4, MOD_CORR = 8, MOD_STEEP = 16, MOD_WIDE = 32, MOD_MID = 64 };
+enum { MOD_NONE = 0, MOD_HBP = 1, MOD_MDBC = 2, MOD_CELLS_H = 4, MOD_CORR = 8, MOD_STEEP = 16, MOD_WIDE = 32, MOD_MID = 64,
+       MOD_VLIST = 128, MOD_VLIST_GROW = 256 };
 
 static void add_modules(sl_model *m, int modules)
 {
@@ -116,17 +117,50 @@ static void add_modules(sl_model *m, int modules)
         m->eta2 = 0.01 * m->h * m->h;
         tu_cells(m, 1);
     }
+    if (modules & (MOD_VLIST | MOD_VLIST_GROW)) {
+        /* a Verlet list with a skin of 0.3 h; _GROW starts it at 8 entries, so that every
+         * backend grows it on the first build */
+        m->verlet_list = 1;
+        m->list_skin = 0.3 * m->h;
+        m->list_stride = modules & MOD_VLIST_GROW ? 8 : 0;
+        tu_cells(m, m->cell_reach == 2 ? 2 : 1);
+    }
 }
 
-static void rates_both(pair *pp, int modules)
+/* the neighbour search of sim.c: with a Verlet list, a new sort and list only once a particle
+ * has moved half the skin (both backends must see the same displacement) */
+static void neighbours_both(pair *pp, int *rebuilt)
 {
     pair p = *pp;
     char err[512];
+    *rebuilt = 1;
+    if (!p.m.verlet_list) {
+        BOTH(sort(b_, err, sizeof(err)));
+        return;
+    }
+    double d2[2], half = 0.5 * p.m.list_skin;
+    for (int k = 0; k < 2; k++) assert_int_equal(p.b[k]->ops->list_drift(p.b[k], &d2[k], err, sizeof(err)), 0);
+    assert_memory_equal(&d2[0], &d2[1], sizeof(double));
+    if (d2[0] <= half * half) {
+        *rebuilt = 0;
+        return;
+    }
     BOTH(sort(b_, err, sizeof(err)));
+    BOTH(list_build(b_, err, sizeof(err)));
+}
+
+/* the rates as sim.c evaluates them; returns whether the neighbours were searched anew */
+static int rates_both(pair *pp, int modules)
+{
+    pair p = *pp;
+    char err[512];
+    int rebuilt;
+    neighbours_both(&p, &rebuilt);
     if (modules & MOD_MDBC) BOTH(walls(b_, err, sizeof(err)));
     BOTH(eos(b_, err, sizeof(err)));
     if (modules & MOD_HBP) BOTH(rheology(b_, err, sizeof(err)));
     BOTH(forces(b_, err, sizeof(err)));
+    return rebuilt;
 }
 
 static void check_flavour_with(const char *name, int dim, const int periodic[3], int kernel,
@@ -145,7 +179,9 @@ static void check_flavour_with(const char *name, int dim, const int periodic[3],
         const sl_field g[3] = {SL_F_GOX, SL_F_GOY, SL_F_GOZ};
         for (int a = 0; a < dim; a++) fill_random_field(&p, g[a], 6 * dp, 0.0, 77 + (uint64_t)a);
     }
-    BOTH(sort(b_, err, sizeof(err)));
+    int rebuilt;
+    neighbours_both(&p, &rebuilt);
+    assert_true(rebuilt);
     assert_same_bytes(&p, "sort");
     if (modules & MOD_MDBC) {
         BOTH(walls(b_, err, sizeof(err)));
@@ -164,7 +200,8 @@ static void check_flavour_with(const char *name, int dim, const int periodic[3],
     assert_true(dt[0] == dt[1] && dt[0] > 0);
     BOTH(sym_predict(b_, 1e-3, err, sizeof(err)));
     assert_same_bytes(&p, "sym_predict");
-    rates_both(&p, modules);
+    /* a Verlet list is kept: the moved particles are found in the list and cells of the sort */
+    assert_true(rates_both(&p, modules) == !m.verlet_list);
     BOTH(sym_correct(b_, 1e-3, err, sizeof(err)));
     assert_same_bytes(&p, "sym_correct");
     BOTH(verlet(b_, 1e-3, 0, err, sizeof(err)));
@@ -216,6 +253,11 @@ static void test_3d_steep_f64(void **s) { check_flavour_with("3D cubic artificia
 static void test_3d_wide_laminar_f32(void **s) { check_flavour_with("3D Wendland laminar h = 3.25 dp float32", 3, (int[3]){0, 0, 0}, 0, 1, 0, MOD_WIDE); }
 static void test_3d_mid_hbp_periodic_f32(void **s) { check_flavour_with("3D Wendland HBP periodic-x h = 2 dp float32", 3, (int[3]){1, 0, 0}, 0, 1, 0, MOD_HBP | MOD_MID); }
 static void test_3d_wide_hbp_f64(void **s) { check_flavour_with("3D cubic HBP h = 3.25 dp float64", 3, (int[3]){0, 0, 0}, 1, 1, 1, MOD_HBP | MOD_WIDE); }
+static void test_2d_vlist_artificial_f32(void **s) { check_flavour_with("2D Wendland artificial Verlet list float32", 2, (int[3]){0, 0, 0}, 0, 0, 0, MOD_VLIST); }
+static void test_2d_vlist_hbp_mdbc_periodic_f64(void **s) { check_flavour_with("2D cubic HBP mDBC periodic-x Verlet list float64", 2, (int[3]){1, 0, 0}, 1, 1, 1, MOD_HBP | MOD_MDBC | MOD_VLIST); }
+static void test_3d_vlist_laminar_periodic_grow_f32(void **s) { check_flavour_with("3D cubic laminar periodic-xz Verlet list grown from 8 float32", 3, (int[3]){1, 0, 1}, 1, 1, 0, MOD_VLIST_GROW); }
+static void test_3d_vlist_hbp_mdbc_cells_h_f32(void **s) { check_flavour_with("3D Wendland HBP mDBC periodic-x cells of h Verlet list float32", 3, (int[3]){1, 0, 0}, 0, 1, 0, MOD_HBP | MOD_MDBC | MOD_CELLS_H | MOD_VLIST); }
+static void test_3d_vlist_wide_f64(void **s) { check_flavour_with("3D Wendland artificial h = 3.25 dp Verlet list float64", 3, (int[3]){0, 0, 0}, 0, 0, 1, MOD_WIDE | MOD_VLIST); }
 static void test_3d_hbp_corr_mdbc_f32(void **s) { check_flavour_with("3D cubic HBP mDBC kernel correction float32", 3, (int[3]){0, 0, 0}, 1, 1, 0, MOD_HBP | MOD_MDBC | MOD_CORR); }
 
 /* Rigid bodies on random input: 3 bodies own the particles of the 150 highest ids (kinds set
@@ -289,6 +331,7 @@ static void test_bodies_2d_hbp_mdbc_f64(void **s) { check_bodies("bodies 2D HBP 
 static void test_bodies_3d_laminar_f32(void **s) { check_bodies("bodies 3D laminar periodic-xz float32", 3, (int[3]){1, 0, 1}, 1, 0, MOD_NONE); }
 static void test_bodies_2d_laminar_mdbc_f32(void **s) { check_bodies("bodies 2D laminar mDBC float32", 2, (int[3]){0, 0, 0}, 1, 0, MOD_MDBC); }
 static void test_bodies_3d_mdbc_f64(void **s) { check_bodies("bodies 3D artificial mDBC float64", 3, (int[3]){0, 0, 0}, 0, 1, MOD_MDBC); }
+static void test_bodies_2d_vlist_mdbc_f32(void **s) { check_bodies("bodies 2D laminar mDBC Verlet list float32", 2, (int[3]){1, 0, 0}, 1, 0, MOD_MDBC | MOD_VLIST); }
 
 /* ---- whole runs ---- */
 
@@ -421,6 +464,11 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_3d_wide_laminar_f32),
         cmocka_unit_test(test_3d_mid_hbp_periodic_f32),
         cmocka_unit_test(test_3d_wide_hbp_f64),
+        cmocka_unit_test(test_2d_vlist_artificial_f32),
+        cmocka_unit_test(test_2d_vlist_hbp_mdbc_periodic_f64),
+        cmocka_unit_test(test_3d_vlist_laminar_periodic_grow_f32),
+        cmocka_unit_test(test_3d_vlist_hbp_mdbc_cells_h_f32),
+        cmocka_unit_test(test_3d_vlist_wide_f64),
         cmocka_unit_test(test_2d_cells_h_laminar_periodic_f32),
         cmocka_unit_test(test_3d_cells_h_hbp_mdbc_f32),
         cmocka_unit_test(test_3d_cells_h_artificial_periodic_f64),
@@ -429,6 +477,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_bodies_3d_laminar_f32),
         cmocka_unit_test(test_bodies_3d_mdbc_f64),
         cmocka_unit_test(test_bodies_2d_laminar_mdbc_f32),
+        cmocka_unit_test(test_bodies_2d_vlist_mdbc_f32),
     };
     int nt = 0;
     while (tests[nt].test_func) nt++;   /* the unit tests above; the scenes follow */

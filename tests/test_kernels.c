@@ -169,29 +169,61 @@ static void test_log_pow_and_hbp(void **state)
     assert_true(sl_hbp_viscosity(&P, 0.0) == 1e9);   /* n < 1 diverges: the cap */
 }
 
-/* the cell search finds exactly the pairs closer than 2h (nearest image on periodic axes) */
-static void check_neighbours(int dim, const int periodic[3], size_t n, int reach)
+/* A Verlet list with a skin of skin_h x h: after the build, every fluid particle moves by up to
+ * 0.49 of the skin (its random velocity over one Euler step), which keeps the list valid
+ * (list_drift within half the skin) while pairs enter and leave the support and particles cross
+ * periodic boundaries. Returns the largest displacement. */
+static double move_within_skin(sl_backend *b, const sl_particles *pt, double skin)
 {
-    double len = 1.0, dp = len / (dim == 2 ? 40.0 : 14.0);
+    char err[1024];
+    double vmax = 0.0, d2;
+    for (size_t i = 0; i < pt->n; i++) {
+        double v2 = pt->vx[i] * pt->vx[i] + pt->vy[i] * pt->vy[i] + pt->vz[i] * pt->vz[i];
+        if (pt->kind[i] == SL_KIND_FLUID && v2 > vmax * vmax) vmax = sqrt(v2);
+    }
+    assert_int_equal(b->ops->list_build(b, err, sizeof(err)), 0);
+    assert_int_equal(b->ops->verlet(b, 0.49 * skin / vmax, 1, err, sizeof(err)), 0);
+    assert_int_equal(b->ops->list_drift(b, &d2, err, sizeof(err)), 0);
+    assert_true(d2 <= 0.25 * skin * skin && d2 > 0.2 * skin * skin);
+    return sqrt(d2);
+}
+
+/* The cell search finds exactly the pairs closer than 2h (nearest image on periodic axes); so
+ * does a Verlet list (skin_h > 0) after the particles have moved, where a wall particle lists its
+ * fluid neighbours only. */
+static void check_neighbours_with(int dim, const int periodic[3], size_t n, int reach,
+                                  double skin_h)
+{
+    double len = 1.0, dp = len / (dim == 2 ? 40.0 : 14.0), moved = 0.0;
     sl_model m = tu_model(dim, periodic, len, dp, n, SL_KERNEL_WENDLAND, SL_VISC_ARTIFICIAL, 1);
+    m.verlet_list = skin_h > 0.0;
+    m.list_skin = skin_h * m.h;
     tu_cells(&m, reach);
     sl_particles pt;
     sl_backend *b = tu_c_backend_random(&m, 7 + (uint64_t)dim, &pt);
     char err[1024];
     assert_non_null(b);
     assert_int_equal(b->ops->sort(b, err, sizeof(err)), 0);
+    if (m.verlet_list) moved = move_within_skin(b, &pt, m.list_skin);
     uint32_t *cnt = calloc(n, 4), *s1 = calloc(n, 4), *s2 = calloc(n, 4), *ids = calloc(n, 4);
+    uint32_t *kinds = calloc(n, 4), *kind = calloc(n, 4);
     assert_int_equal(b->ops->count_neighbours(b, cnt, s1, s2, err, sizeof(err)), 0);
     assert_int_equal(b->ops->read_ufield(b, SL_U_ID, ids, err, sizeof(err)), 0);
-    double *x = calloc(n, 8), *y = calloc(n, 8), *z = calloc(n, 8);
-    for (size_t i = 0; i < n; i++) {   /* positions by id */
-        x[pt.id[i]] = pt.x[i]; y[pt.id[i]] = pt.y[i]; z[pt.id[i]] = pt.z[i];
+    assert_int_equal(b->ops->read_ufield(b, SL_U_KIND, kinds, err, sizeof(err)), 0);
+    double *x = calloc(n, 8), *y = calloc(n, 8), *z = calloc(n, 8), *f = calloc(n, 8);
+    const sl_field fx[3] = {SL_F_X, SL_F_Y, SL_F_Z};
+    double *dst[3] = {x, y, z};
+    for (int a = 0; a < dim; a++) {   /* the backend's positions (float64), by id */
+        assert_int_equal(b->ops->read_field(b, fx[a], f, err, sizeof(err)), 0);
+        for (size_t i = 0; i < n; i++) dst[a][ids[i]] = f[i];
     }
+    for (size_t i = 0; i < n; i++) kind[ids[i]] = kinds[i];
     long pairs = 0;
     for (size_t i = 0; i < n; i++) {
         uint32_t a = ids[i], c = 0, t1 = 0, t2 = 0;
         for (uint32_t bb = 0; bb < n; bb++) {
             if (bb == a) continue;
+            if (m.verlet_list && kind[a] != SL_KIND_FLUID && kind[bb] != SL_KIND_FLUID) continue;
             double d[3] = {x[a] - x[bb], y[a] - y[bb], z[a] - z[bb]};
             for (int ax = 0; ax < dim; ax++)
                 if (m.periodic[ax]) d[ax] -= m.len[ax] * floor(d[ax] / m.len[ax] + 0.5);
@@ -204,11 +236,14 @@ static void check_neighbours(int dim, const int periodic[3], size_t n, int reach
         assert_int_equal(s2[i], t2);
         pairs += c;
     }
-    printf("# %dD periodic (%d,%d,%d), cells of %s (%d x %d x %d): %zu particles, %ld neighbour "
+    printf("# %dD periodic (%d,%d,%d), cells of %s (%d x %d x %d)%s: %zu particles, %ld neighbour "
            "pairs, all equal to brute force\n", dim, periodic[0], periodic[1], periodic[2],
-           reach == 2 ? "h" : "2h", m.ncell[0], m.ncell[1], m.ncell[2], n, pairs);
+           reach == 2 ? "h" : "2h", m.ncell[0], m.ncell[1], m.ncell[2],
+           m.verlet_list ? ", Verlet list after moves up to 0.49 of its skin" : "", n, pairs);
+    if (m.verlet_list) printf("#   largest move %.3g h, skin %.3g h\n", moved / m.h, skin_h);
     assert_true(pairs > (long)n);
-    free(cnt); free(s1); free(s2); free(ids); free(x); free(y); free(z);
+    free(cnt); free(s1); free(s2); free(ids); free(x); free(y); free(z); free(f);
+    free(kinds); free(kind);
     b->ops->destroy(b);
     sl_particles_free(&pt);
 }
@@ -216,18 +251,28 @@ static void check_neighbours(int dim, const int periodic[3], size_t n, int reach
 static void test_neighbours_2d(void **state)
 {
     for (int reach = 1; reach <= 2; reach++) {
-        check_neighbours(2, (int[3]){0, 0, 0}, 2000, reach);
-        check_neighbours(2, (int[3]){1, 0, 0}, 2000, reach);
-        check_neighbours(2, (int[3]){1, 1, 0}, 2000, reach);
+        check_neighbours_with(2, (int[3]){0, 0, 0}, 2000, reach, 0.0);
+        check_neighbours_with(2, (int[3]){1, 0, 0}, 2000, reach, 0.0);
+        check_neighbours_with(2, (int[3]){1, 1, 0}, 2000, reach, 0.0);
     }
 }
 
 static void test_neighbours_3d(void **state)
 {
     for (int reach = 1; reach <= 2; reach++) {
-        check_neighbours(3, (int[3]){0, 0, 0}, 3000, reach);
-        check_neighbours(3, (int[3]){0, 1, 0}, 3000, reach);
-        check_neighbours(3, (int[3]){1, 1, 1}, 3000, reach);
+        check_neighbours_with(3, (int[3]){0, 0, 0}, 3000, reach, 0.0);
+        check_neighbours_with(3, (int[3]){0, 1, 0}, 3000, reach, 0.0);
+        check_neighbours_with(3, (int[3]){1, 1, 1}, 3000, reach, 0.0);
+    }
+}
+
+static void test_verlet_list_neighbours(void **state)
+{
+    for (int reach = 1; reach <= 2; reach++) {
+        check_neighbours_with(2, (int[3]){0, 0, 0}, 2000, reach, 0.2);
+        check_neighbours_with(2, (int[3]){1, 1, 0}, 2000, reach, 0.5);
+        check_neighbours_with(3, (int[3]){0, 1, 0}, 3000, reach, 0.2);
+        check_neighbours_with(3, (int[3]){1, 1, 1}, 3000, reach, 0.4);
     }
 }
 
@@ -290,6 +335,7 @@ int main(void)
         cmocka_unit_test(test_log_pow_and_hbp),
         cmocka_unit_test(test_neighbours_2d),
         cmocka_unit_test(test_neighbours_3d),
+        cmocka_unit_test(test_verlet_list_neighbours),
         cmocka_unit_test(test_neighbour_list_replay),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -71,7 +71,7 @@ static inline void tu_cells(sl_model *m, int reach)
 {
     m->cell_reach = reach;
     for (int a = 0; a < m->dim; a++) {
-        m->ncell[a] = (int)floor(m->len[a] * reach / m->support);
+        m->ncell[a] = (int)floor(m->len[a] * reach / (m->support + m->list_skin));
         m->cell_size[a] = m->len[a] / m->ncell[a];
     }
 }

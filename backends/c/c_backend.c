@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <stdio.h>
+#include <math.h>
 #include "sluice/backend.h"
 /* the branch-free distance test of kernels/cells.h, in blocks of 64 candidates */
 #define SL_PAIR_BLOCK 64
@@ -126,6 +127,9 @@ size_t SL_CNAME(sl_params_fill)(const sl_model *m, void *blob)
     P.kernel_corr = m->kernel_corr;
     P.bodies = m->nbodies > 0;
     P.cell_reach = sl_model_cell_reach(m);
+    P.verlet_list = m->verlet_list != 0;
+    P.list_stride = (sl_i32)sl_model_vlist_stride(m);
+    P.list_r2 = (REAL)((m->support + m->list_skin) * (m->support + m->list_skin));
     P.dim = m->dim;
     P.kernel_kind = m->kernel;
     P.visc = m->visc;
@@ -155,6 +159,9 @@ typedef struct cstate {
     REAL *r0[3], *bstate, *bsums;
     sl_nlist nl;                    /* with rheology: recorded by c_rheology */
     int nl_ready;                   /* the list holds the current positions and order */
+    sl_u32 *vlist, *vcount, *chunk_u32;   /* the Verlet list (model.verlet_list) */
+    REAL *vref[3];                  /* positions at its build */
+    int vl_ok;                      /* built since the last sort, upload, write or restore */
 } cstate;
 
 static cstate *S(sl_backend *b) { return (cstate *)b->impl; }
@@ -169,6 +176,7 @@ static int c_upload(sl_backend *b, const sl_particles *pt, char *err, size_t err
 {
     cstate *s = S(b);
     s->nl_ready = 0;
+    s->vl_ok = 0;
     if (pt->n != s->n) return fail(err, errlen, "upload: particle count differs from the model");
     const double *src[SL_F_SORTED_COUNT];
     sl_stage_upload_sources(pt, src);
@@ -212,6 +220,7 @@ static int c_write_field(sl_backend *b, sl_field f, const void *src, char *err, 
 {
     cstate *s = S(b);
     s->nl_ready = 0;
+    s->vl_ok = 0;
     if (!s->f[f]) return fail(err, errlen, "write_field: field not allocated for this model");
     memcpy(s->f[f], src, s->n * sizeof(REAL));
     return 0;
@@ -225,6 +234,7 @@ static int c_read_ufield(sl_backend *b, sl_ufield f, uint32_t *dst, char *err, s
 
 static int c_write_ufield(sl_backend *b, sl_ufield f, const uint32_t *src, char *err, size_t errlen)
 {
+    S(b)->vl_ok = 0;
     memcpy(S(b)->u[f], src, S(b)->n * sizeof(sl_u32));
     return 0;
 }
@@ -267,6 +277,7 @@ static int c_sort(sl_backend *b, char *err, size_t errlen)
 {
     cstate *s = S(b);
     s->nl_ready = 0;
+    s->vl_ok = 0;
     const sl_params *P = &s->P;
     uint n = (uint)s->n;
     REAL **f = s->f;
@@ -316,12 +327,13 @@ static int c_rheology(sl_backend *b, char *err, size_t errlen)
     REAL **f = s->f;
     if (!s->P.rheology) return 0;
     s->nl.mode = SL_NL_RECORD;
-    const sl_nlist *nl = &s->nl;
+    const sl_nlist *nl = s->P.verlet_list ? NULL : &s->nl;
     SL_HEAVY_FLAVOURED(s, k_strain_rate(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX],
                                         f[SL_F_VY], f[SL_F_VZ], f[SL_F_WVX], f[SL_F_WVY],
                                         f[SL_F_WVZ], f[SL_F_RHO], s->u[SL_U_KIND], s->cbeg,
-                                        s->cend, f[SL_F_MU], f[SL_F_GDOT] SL_NL_ARG(nl)));
-    s->nl_ready = 1;
+                                        s->cend, s->vlist, s->vcount, f[SL_F_MU], f[SL_F_GDOT]
+                                        SL_NL_ARG(nl)));
+    s->nl_ready = nl != NULL;
     return 0;
 }
 
@@ -334,7 +346,8 @@ static int c_forces(sl_backend *b, char *err, size_t errlen)
     s->nl_ready = 0;   /* one replay per recording */
     SL_HEAVY_FLAVOURED(s, k_fluid_forces(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
                                  f[SL_F_VZ], f[SL_F_RHO], f[SL_F_P], s->u[SL_U_KIND], s->cbeg,
-                                 s->cend, f[SL_F_MU], f[SL_F_WVX], f[SL_F_WVY], f[SL_F_WVZ],
+                                 s->cend, s->vlist, s->vcount, f[SL_F_MU], f[SL_F_WVX],
+                                 f[SL_F_WVY], f[SL_F_WVZ],
                                  f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_DTP]
                                  SL_NL_ARG(nl)));
     return 0;
@@ -417,6 +430,7 @@ static int c_restore(sl_backend *b, char *err, size_t errlen)
 {
     cstate *s = S(b);
     s->nl_ready = 0;
+    s->vl_ok = 0;
     for (int a = 0; a < SL_F_SORTED_COUNT; a++)
         if (s->f[a]) memcpy(s->f[a], s->backup[a], s->n * sizeof(REAL));
     for (int a = 0; a < SL_U_COUNT; a++) memcpy(s->u[a], s->ubackup[a], s->n * sizeof(sl_u32));
@@ -430,7 +444,55 @@ static int c_count_neighbours(sl_backend *b, uint32_t *count, uint32_t *idsum, u
     const sl_params *P = &s->P;
     REAL **f = s->f;
     SL_LOOP_HEAVY(s->n, k_count_neighbours(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], s->u[SL_U_ID],
-                                     s->cbeg, s->cend, count, idsum, idsq));
+                                     s->cbeg, s->cend, s->vlist, s->vcount, count, idsum, idsq));
+    return 0;
+}
+
+static int c_list_drift(sl_backend *b, double *d2, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    const sl_params *P = &s->P;
+    REAL **f = s->f, *out = s->chunk_real;
+    uint n = (uint)s->n, nch = (uint)s->nchunks;
+    if (!s->vl_ok) {
+        *d2 = INFINITY;
+        return 0;
+    }
+    SL_LOOP(nch, k_vlist_drift_chunk(i, P, n, SL_CHUNK, f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
+                                     s->vref[0], s->vref[1], s->vref[2], out));
+    for (uint c = 0; c < nch; c++) s->chunk_double[c] = (double)out[c];
+    *d2 = sl_combine_max(s->chunk_double, nch);
+    return 0;
+}
+
+static sl_u32 c_longest_list(cstate *s)
+{
+    uint n = (uint)s->n, nch = (uint)s->nchunks;
+    sl_u32 *out = s->chunk_u32, m = 0;
+    SL_LOOP(nch, k_max_u32_chunk(i, n, SL_CHUNK, s->vcount, out));
+    for (uint c = 0; c < nch; c++) m = out[c] > m ? out[c] : m;
+    return m;
+}
+
+static int c_list_build(sl_backend *b, char *err, size_t errlen)
+{
+    cstate *s = S(b);
+    REAL **f = s->f;
+    if (!s->P.verlet_list) return fail(err, errlen, "list_build: the model keeps no Verlet list");
+    for (;;) {
+        const sl_params *P = &s->P;
+        SL_LOOP_HEAVY(s->n, k_vlist_build(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], s->u[SL_U_KIND],
+                                          s->cbeg, s->cend, s->vlist, s->vcount, s->vref[0],
+                                          s->vref[1], s->vref[2]));
+        size_t need = c_longest_list(s), stride = sl_vlist_grow(need, (size_t)s->P.list_stride);
+        if (stride == (size_t)s->P.list_stride) break;
+        sl_u32 *grown = realloc(s->vlist, s->n * stride * sizeof(sl_u32) + sizeof(sl_u32));
+        if (!grown) return fail(err, errlen, "list_build: out of memory growing the Verlet list");
+        s->vlist = grown;
+        s->P.list_stride = (sl_i32)stride;
+        b->model.list_stride = stride;
+    }
+    s->vl_ok = 1;
     return 0;
 }
 
@@ -493,6 +555,8 @@ static void c_destroy(sl_backend *b)
         }
         free(s->key); free(s->perm); free(s->cbeg); free(s->cend); free(s->utmp);
         free(s->nl.j); free(s->nl.img); free(s->nl.count);
+        free(s->vlist); free(s->vcount); free(s->chunk_u32);
+        for (int a = 0; a < 3; a++) free(s->vref[a]);
         free(s->tmp); free(s->chunk_real); free(s->chunk_double); free(s->chunk_first); free(s->chunk_code);
         free(s->bfirst); free(s->slot); free(s->bstate); free(s->bsums);
         for (int a = 0; a < 3; a++) free(s->r0[a]);
@@ -505,7 +569,7 @@ static const sl_backend_ops c_ops = {
     c_upload, c_download, c_read_field, c_write_field, c_read_ufield, c_write_ufield,
     c_sort, c_walls, c_eos, c_rheology, c_forces, c_min_dtp, c_sym_predict, c_sym_correct, c_verlet, c_health,
     c_backup, c_restore, c_count_neighbours, c_finish, c_destroy,
-    c_bodies_upload, c_body_place, c_body_sums,
+    c_bodies_upload, c_body_place, c_body_sums, c_list_drift, c_list_build,
 };
 
 static int alloc_all(cstate *s, const sl_model *m)
@@ -525,7 +589,13 @@ static int alloc_all(cstate *s, const sl_model *m)
     ALLOC(s->utmp, s->n); ALLOC(s->tmp, s->n);
     ALLOC(s->chunk_real, s->nchunks); ALLOC(s->chunk_double, s->nchunks); ALLOC(s->chunk_first, s->nchunks);
     ALLOC(s->chunk_code, s->nchunks);
-    if (m->rheology) {
+    if (m->verlet_list) {
+        ALLOC(s->vlist, s->n * sl_model_vlist_stride(m));
+        ALLOC(s->vcount, s->n);
+        ALLOC(s->chunk_u32, s->nchunks);
+        for (int a = 0; a < m->dim; a++) ALLOC(s->vref[a], s->n);
+    }
+    if (m->rheology && !m->verlet_list) {
         s->nl.stride = (sl_u32)sl_model_nlist_stride(m);
         ALLOC(s->nl.j, s->n * s->nl.stride);
         ALLOC(s->nl.count, s->n);

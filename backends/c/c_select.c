@@ -57,6 +57,19 @@ double sl_combine_min(const double *v, size_t n)
     return m;
 }
 
+double sl_combine_max(const double *v, size_t n)
+{
+    double m = n ? v[0] : -INFINITY;
+    for (size_t i = 1; i < n; i++)
+        if (m == m && !(v[i] <= m)) m = v[i];
+    return m;
+}
+
+size_t sl_vlist_grow(size_t need, size_t stride)
+{
+    return need <= stride ? stride : need + need / 8 + 8;
+}
+
 size_t sl_params_fill(const sl_model *m, void *blob)
 {
     return m->float64 ? sl_params_fill_f64(m, blob) : sl_params_fill_f32(m, blob);
@@ -68,10 +81,10 @@ void sl_model_defines(const sl_model *m, char *buf, size_t len)
              "-DSL_CFG_dim=%d -DSL_CFG_kernel_kind=%d -DSL_CFG_visc=%d -DSL_CFG_use_delta=%d "
              "-DSL_CFG_hydrostatic=%d -DSL_CFG_periodic_x=%d -DSL_CFG_periodic_y=%d "
              "-DSL_CFG_periodic_z=%d -DSL_CFG_rheology=%d -DSL_CFG_walls=%d -DSL_CFG_kernel_corr=%d "
-             "-DSL_CFG_bodies=%d -DSL_CFG_cell_reach=%d%s",
+             "-DSL_CFG_bodies=%d -DSL_CFG_cell_reach=%d -DSL_CFG_verlet_list=%d%s",
              m->dim, m->kernel, m->visc, m->use_delta, m->hydrostatic, m->periodic[0],
              m->periodic[1], m->periodic[2], m->rheology, m->walls, m->kernel_corr,
-             m->nbodies > 0, sl_model_cell_reach(m),
+             m->nbodies > 0, sl_model_cell_reach(m), m->verlet_list != 0,
              m->float64 ? " -DSL_DOUBLE" : "");
 }
 
@@ -83,17 +96,34 @@ int sl_model_cell_reach(const sl_model *m)
 /* neighbour-list entries per particle: 1.25 x the neighbours of the initial lattice, plus 8
  * (the HB pipe and channel reach 83 of 100 and 20 of 35; a denser neighbourhood takes the cell
  * loop) */
-size_t sl_model_nlist_stride(const sl_model *m)
+/* lattice points within radius r of a lattice point, with a 25 % margin (a compressed or
+ * disordered liquid holds more) */
+static size_t entries_within(const sl_model *m, double r)
 {
     const double pi = 3.14159265358979323846;
-    double dp = pow(m->mass / m->rho0, 1.0 / m->dim), q = m->support / dp;
+    double dp = pow(m->mass / m->rho0, 1.0 / m->dim), q = r / dp;
     double lattice = m->dim == 3 ? 4.0 / 3.0 * pi * q * q * q : pi * q * q;
     return (size_t)ceil(1.25 * lattice) + 8;
 }
 
+size_t sl_model_nlist_stride(const sl_model *m) { return entries_within(m, m->support); }
+
+size_t sl_model_vlist_stride(const sl_model *m)
+{
+    if (!m->verlet_list) return 0;
+    return m->list_stride ? m->list_stride : entries_within(m, m->support + m->list_skin);
+}
+
+size_t sl_model_vlist_bytes_per_particle(const sl_model *m)
+{
+    if (!m->verlet_list) return 0;
+    return sl_model_vlist_stride(m) * 4 + 4 + 3 * (m->float64 ? 8 : 4);
+}
+
 size_t sl_model_nlist_bytes_per_particle(const sl_model *m)
 {
-    if (!m->rheology) return 0;
+    /* the Verlet list replaces the list of one rate evaluation */
+    if (!m->rheology || m->verlet_list) return 0;
     int periodic = m->periodic[0] || m->periodic[1] || m->periodic[2];
     return sl_model_nlist_stride(m) * (periodic ? 5 : 4) + 4;
 }

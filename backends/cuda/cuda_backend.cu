@@ -31,11 +31,12 @@ extern "C" {
 
 enum { K_CELL_KEYS, K_GATHER_REAL, K_GATHER_U32, K_CELL_RANGES, K_COUNT_NB, K_EOS,
        K_MDBC, K_STRAIN_RATE, K_FORCES, K_PREDICT, K_CORRECT, K_VERLET, K_MIN_CHUNK, K_HEALTH,
-       K_BODY_SLOTS, K_BODY_SUM, K_BODY_PLACE, K_COUNT };
+       K_BODY_SLOTS, K_BODY_SUM, K_BODY_PLACE, K_VLIST_BUILD, K_VLIST_DRIFT, K_MAX_U32, K_COUNT };
 static const char *const kernel_names[K_COUNT] = {
     "cell_keys", "gather_real", "gather_u32", "cell_ranges", "count_neighbours",
     "eos", "mdbc", "strain_rate", "fluid_forces", "sym_predict", "sym_correct", "verlet",
-    "min_chunk", "health_chunk", "body_slots", "body_sum", "body_place"};
+    "min_chunk", "health_chunk", "body_slots", "body_sum", "body_place", "vlist_build",
+    "vlist_drift_chunk", "max_u32_chunk"};
 
 typedef struct custate {
     int device;
@@ -59,6 +60,9 @@ typedef struct custate {
     size_t nb, np;            /* rigid bodies and body particles (the last np ids) */
     sl_u32 *bfirst, *slot;    /* allocated only when nb > 0 */
     REAL *r0x, *r0y, *r0z, *bstate, *bsums;
+    sl_u32 *vlist, *vcount, *chunk_u32;   /* the Verlet list (model.verlet_list) */
+    REAL *vref[3];            /* positions at its build */
+    int vl_ok;                /* built since the last sort, upload, write or restore */
 } custate;
 
 /* every operation first makes the backend's device current (another backend in the process,
@@ -98,6 +102,9 @@ static void pick_blocks(custate *s)
     s->block[K_BODY_SLOTS] = pick_block(body_slots);
     s->block[K_BODY_SUM] = pick_block(body_sum);
     s->block[K_BODY_PLACE] = pick_block(body_place);
+    s->block[K_VLIST_BUILD] = pick_block(vlist_build);
+    s->block[K_VLIST_DRIFT] = pick_block(vlist_drift_chunk);
+    s->block[K_MAX_U32] = pick_block(max_u32_chunk);
 }
 
 static int after_launch(custate *s, int kid, char *err, size_t errlen)
@@ -149,6 +156,7 @@ static int to_device(custate *s, void *dst, const void *src, size_t bytes, char 
 
 static int cu_upload(sl_backend *b, const sl_particles *pt, char *err, size_t errlen)
 {
+    S(b)->vl_ok = 0;
     return sl_stage_upload(b, pt, err, errlen);
 }
 
@@ -174,6 +182,7 @@ static int cu_write_field(sl_backend *b, sl_field f, const void *src, char *err,
         snprintf(err, errlen, "CUDA backend: field %s not allocated", sl_field_name(f));
         return -1;
     }
+    s->vl_ok = 0;
     return to_device(s, s->f[f], src, s->n * sizeof(REAL), err, errlen);
 }
 
@@ -187,6 +196,7 @@ static int cu_write_ufield(sl_backend *b, sl_ufield f, const uint32_t *src, char
                           size_t errlen)
 {
     custate *s = S(b);
+    s->vl_ok = 0;
     return to_device(s, s->u[f], src, s->n * 4, err, errlen);
 }
 
@@ -202,6 +212,7 @@ static int cu_sort(sl_backend *b, char *err, size_t errlen)
     custate *s = S(b);
     uint n = (uint)s->n, nc = (uint)s->ncells;
     REAL **f = s->f;
+    s->vl_ok = 0;
     SL_LAUNCH(s, K_CELL_KEYS, cell_keys, n, s->params, n, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
               s->u[SL_U_ID], s->key, s->perm);
     size_t bytes = s->sort_temp_bytes;
@@ -251,7 +262,8 @@ static int cu_rheology(sl_backend *b, char *err, size_t errlen)
     REAL **f = s->f;
     SL_LAUNCH(s, K_STRAIN_RATE, strain_rate, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
               f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ], f[SL_F_WVX], f[SL_F_WVY], f[SL_F_WVZ],
-              f[SL_F_RHO], s->u[SL_U_KIND], s->cbeg, s->cend, f[SL_F_MU], f[SL_F_GDOT]);
+              f[SL_F_RHO], s->u[SL_U_KIND], s->cbeg, s->cend, s->vlist, s->vcount, f[SL_F_MU],
+              f[SL_F_GDOT]);
     return 0;
 }
 
@@ -262,8 +274,8 @@ static int cu_forces(sl_backend *b, char *err, size_t errlen)
     REAL **f = s->f;
     SL_LAUNCH(s, K_FORCES, fluid_forces, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
               f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ], f[SL_F_RHO], f[SL_F_P], s->u[SL_U_KIND],
-              s->cbeg, s->cend, f[SL_F_MU], f[SL_F_WVX], f[SL_F_WVY], f[SL_F_WVZ], f[SL_F_AX],
-              f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_DTP]);
+              s->cbeg, s->cend, s->vlist, s->vcount, f[SL_F_MU], f[SL_F_WVX], f[SL_F_WVY],
+              f[SL_F_WVZ], f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_DTP]);
     return 0;
 }
 
@@ -360,7 +372,11 @@ static int copy_state(custate *s, int to_backup, char *err, size_t errlen)
 }
 
 static int cu_backup(sl_backend *b, char *err, size_t errlen) { return copy_state(S(b), 1, err, errlen); }
-static int cu_restore(sl_backend *b, char *err, size_t errlen) { return copy_state(S(b), 0, err, errlen); }
+static int cu_restore(sl_backend *b, char *err, size_t errlen)
+{
+    S(b)->vl_ok = 0;
+    return copy_state(S(b), 0, err, errlen);
+}
 
 static int cu_count_neighbours(sl_backend *b, uint32_t *count, uint32_t *idsum, uint32_t *idsq,
                                char *err, size_t errlen)
@@ -369,11 +385,86 @@ static int cu_count_neighbours(sl_backend *b, uint32_t *count, uint32_t *idsum, 
     uint n = (uint)s->n;
     REAL **f = s->f;
     SL_LAUNCH(s, K_COUNT_NB, count_neighbours, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
-              s->u[SL_U_ID], s->cbeg, s->cend, s->nb_count, s->nb_sum, s->nb_sq);
+              s->u[SL_U_ID], s->cbeg, s->cend, s->vlist, s->vcount, s->nb_count, s->nb_sum,
+              s->nb_sq);
     size_t bytes = (size_t)n * 4;
     if (to_host(s, count, s->nb_count, bytes, err, errlen)) return -1;
     if (to_host(s, idsum, s->nb_sum, bytes, err, errlen)) return -1;
     return to_host(s, idsq, s->nb_sq, bytes, err, errlen);
+}
+
+static int cu_list_drift(sl_backend *b, double *d2, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    uint n = (uint)s->n, nch = (uint)s->nchunks;
+    REAL **f = s->f;
+    if (!s->vl_ok) {
+        *d2 = INFINITY;
+        return 0;
+    }
+    SL_LAUNCH(s, K_VLIST_DRIFT, vlist_drift_chunk, nch, s->params, nch, n, SL_CHUNK, f[SL_F_X],
+              f[SL_F_Y], f[SL_F_Z], s->vref[0], s->vref[1], s->vref[2], s->chunk_real);
+    REAL *raw = (REAL *)malloc(nch * sizeof(REAL) + 8);
+    double *v = (double *)malloc(nch * sizeof(double) + 8);
+    int rc = (!raw || !v) ? -1 : to_host(s, raw, s->chunk_real, nch * sizeof(REAL), err, errlen);
+    if (!raw || !v) snprintf(err, errlen, "CUDA backend: list_drift: out of host memory");
+    if (rc == 0) {
+        sl_stage_from_real(v, raw, nch, sizeof(REAL));
+        *d2 = sl_combine_max(v, nch);
+    }
+    free(raw);
+    free(v);
+    return rc;
+}
+
+/* the longest list of the last build */
+static int longest_list(custate *s, size_t *need, char *err, size_t errlen)
+{
+    uint n = (uint)s->n, nch = (uint)s->nchunks;
+    SL_LAUNCH(s, K_MAX_U32, max_u32_chunk, nch, nch, n, SL_CHUNK, s->vcount, s->chunk_u32);
+    sl_u32 *v = (sl_u32 *)malloc(nch * sizeof(sl_u32) + 8);
+    int rc = v ? to_host(s, v, s->chunk_u32, nch * sizeof(sl_u32), err, errlen) : -1;
+    if (!v) snprintf(err, errlen, "CUDA backend: list_build: out of host memory");
+    *need = 0;
+    for (uint c = 0; rc == 0 && c < nch; c++) *need = v[c] > *need ? v[c] : *need;
+    free(v);
+    return rc;
+}
+
+/* a longer stride: a new list buffer and the parameter block that carries the stride */
+static int grow_list(sl_backend *b, custate *s, size_t stride, char *err, size_t errlen)
+{
+    unsigned char blob[sizeof(sl_params) + 64];
+    SL_CU(cudaStreamSynchronize(s->stream), since(s));
+    cudaFree(s->vlist);
+    s->vlist = NULL;
+    SL_CU(cudaMalloc((void **)&s->vlist, s->n * stride * sizeof(sl_u32) + 4), "the grown Verlet list");
+    b->model.list_stride = stride;
+    size_t psize = sl_params_fill(&b->model, blob);
+    return to_device(s, s->params, blob, psize, err, errlen);
+}
+
+static int cu_list_build(sl_backend *b, char *err, size_t errlen)
+{
+    custate *s = S(b);
+    uint n = (uint)s->n;
+    REAL **f = s->f;
+    if (!b->model.verlet_list) {
+        snprintf(err, errlen, "CUDA backend: list_build: the model keeps no Verlet list");
+        return -1;
+    }
+    for (;;) {
+        size_t need, stride = sl_model_vlist_stride(&b->model);
+        SL_LAUNCH(s, K_VLIST_BUILD, vlist_build, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
+                  s->u[SL_U_KIND], s->cbeg, s->cend, s->vlist, s->vcount, s->vref[0], s->vref[1],
+                  s->vref[2]);
+        if (longest_list(s, &need, err, errlen) != 0) return -1;
+        size_t grown = sl_vlist_grow(need, stride);
+        if (grown == stride) break;
+        if (grow_list(b, s, grown, err, errlen) != 0) return -1;
+    }
+    s->vl_ok = 1;
+    return 0;
 }
 
 /* rigid bodies (kernels/bodies.h): the body table once, then the state in and the sums out */
@@ -477,7 +568,8 @@ static void cu_destroy(sl_backend *b)
         void *misc[] = {s->params, s->key, s->key_sorted, s->perm, s->perm_sorted, s->cbeg,
                         s->cend, s->utmp, s->tmp, s->chunk_real, s->chunk_first, s->chunk_code,
                         s->nb_count, s->nb_sum, s->nb_sq, s->sort_temp, s->bfirst, s->slot,
-                        s->r0x, s->r0y, s->r0z, s->bstate, s->bsums};
+                        s->r0x, s->r0y, s->r0z, s->bstate, s->bsums, s->vlist, s->vcount,
+                        s->chunk_u32, s->vref[0], s->vref[1], s->vref[2]};
         for (size_t i = 0; i < sizeof(misc) / sizeof(misc[0]); i++) release(misc[i]);
         if (s->stream) cudaStreamDestroy(s->stream);
         free(s);
@@ -489,7 +581,8 @@ static const sl_backend_ops cu_ops = {
     cu_upload, cu_download, cu_read_field, cu_write_field, cu_read_ufield, cu_write_ufield,
     cu_sort, cu_walls, cu_eos, cu_rheology, cu_forces, cu_min_dtp, cu_sym_predict,
     cu_sym_correct, cu_verlet, cu_health, cu_backup, cu_restore, cu_count_neighbours,
-    cu_finish, cu_destroy, cu_bodies_upload, cu_body_place, cu_body_sums,
+    cu_finish, cu_destroy, cu_bodies_upload, cu_body_place, cu_body_sums, cu_list_drift,
+    cu_list_build,
 };
 
 /* device memory the buffers below take, in bytes, with about 16 bytes per particle for the
@@ -504,7 +597,8 @@ static double bytes_needed(const custate *s, const sl_model *m)
            (double)s->ncells * 8 + (double)s->nchunks * (sizeof(REAL) + 8) + sizeof(sl_params) +
            (s->nb ? (double)(s->nb + 1 + s->np) * 4 +
                         (double)(3 * s->np + s->nb * (SL_BODY_STATE + SL_BODY_SUMS)) * sizeof(REAL)
-                  : 0.0);
+                  : 0.0) +
+           (double)s->n * sl_model_vlist_bytes_per_particle(m);
 }
 
 /* every buffer zero at the start, as the C backend's calloc */
@@ -544,6 +638,12 @@ static int alloc_buffers(custate *s, const sl_model *m, char *err, size_t errlen
     MK(s->nb_sum, n, "neighbour counts");
     MK(s->nb_sq, n, "neighbour counts");
     MK(s->params, 1, "the parameter block");
+    if (m->verlet_list) {
+        MK(s->vlist, n * sl_model_vlist_stride(m), "the Verlet list");
+        MK(s->vcount, n, "the Verlet list counts");
+        MK(s->chunk_u32, s->nchunks, "chunk results");
+        for (int a = 0; a < m->dim; a++) MK(s->vref[a], n, "the Verlet list positions");
+    }
     if (s->nb > 0) {
         MK(s->bfirst, s->nb + 1, "the body table");
         MK(s->slot, s->np, "the body particle slots");

@@ -22,7 +22,7 @@ extern const sl_kernel_file sl_kernel_files[];
 
 enum { K_CELL_ZERO, K_CELL_COUNT, K_CHUNK_SUM, K_CHUNK_SCAN, K_CELL_START, K_CELL_SCATTER,
        K_CELL_SORT_IDS, K_GATHER_REAL, K_GATHER_U32, K_COUNT_NB, K_EOS, K_MDBC, K_STRAIN_RATE, K_FORCES, K_PREDICT, K_CORRECT, K_VERLET, K_MIN_CHUNK, K_HEALTH,
-       K_BODY_SLOTS, K_BODY_SUM, K_BODY_PLACE, K_COUNT };
+       K_BODY_SLOTS, K_BODY_SUM, K_BODY_PLACE, K_VLIST_BUILD, K_VLIST_DRIFT, K_MAX_U32, K_COUNT };
 static const struct { const char *name; int program; } kernel_table[K_COUNT] = {
     {"cell_zero", 0}, {"cell_count", 0}, {"chunk_sum", 0}, {"chunk_scan", 0}, {"cell_start", 0},
     {"cell_scatter", 0}, {"cell_sort_ids", 0}, {"gather_real", 0}, {"gather_u32", 0},
@@ -30,6 +30,7 @@ static const struct { const char *name; int program; } kernel_table[K_COUNT] = {
     {"mdbc", 1}, {"strain_rate", 1}, {"fluid_forces", 1}, {"sym_predict", 2}, {"sym_correct", 2}, {"verlet", 2},
     {"min_chunk", 3}, {"health_chunk", 3},
     {"body_slots", 2}, {"body_sum", 2}, {"body_place", 2},
+    {"vlist_build", 0}, {"vlist_drift_chunk", 0}, {"max_u32_chunk", 3},
 };
 static const char *program_files[4] = {"cells.cl", "fluid.cl", "integrate.cl", "reduce.cl"};
 
@@ -47,6 +48,8 @@ typedef struct clstate {
     cl_mem nb_count, nb_sum, nb_sq;
     size_t nb, np;        /* rigid bodies and their particles */
     cl_mem bfirst, slot, r0[3], bstate, bsums;
+    cl_mem vlist, vcount, vref[3], chunk_u32;   /* the Verlet list (model.verlet_list) */
+    int vl_ok;            /* built since the last sort, upload, write or restore */
     int exact_div_sqrt;   /* device rounds float32 / and sqrt correctly (bit-comparable) */
 } clstate;
 
@@ -246,6 +249,7 @@ static int launch(clstate *s, int kid, size_t n, const karg *args, int nargs, ch
 }
 
 static clstate *S(sl_backend *b) { return (clstate *)b->impl; }
+static void release_mem(cl_mem *m) { if (*m) clReleaseMemObject(*m); *m = NULL; }
 static size_t sl_nonzero(size_t bytes) { return bytes > 0 ? bytes : 8; }
 static size_t sl_nonzero_count(size_t n) { return n > 0 ? n : 1; }
 
@@ -266,6 +270,7 @@ static int write_buf(clstate *s, cl_mem m, size_t bytes, const void *src, const 
 
 static int cl_upload(sl_backend *b, const sl_particles *pt, char *err, size_t errlen)
 {
+    S(b)->vl_ok = 0;
     return sl_stage_upload(b, pt, err, errlen);
 }
 
@@ -291,6 +296,7 @@ static int cl_write_field(sl_backend *b, sl_field f, const void *src, char *err,
         snprintf(err, errlen, "OpenCL backend: field %s not allocated", sl_field_name(f));
         return -1;
     }
+    s->vl_ok = 0;
     return write_buf(s, s->f[f], s->n * s->rs, src, sl_field_name(f), err, errlen);
 }
 
@@ -303,6 +309,7 @@ static int cl_read_ufield(sl_backend *b, sl_ufield f, uint32_t *dst, char *err, 
 static int cl_write_ufield(sl_backend *b, sl_ufield f, const uint32_t *src, char *err, size_t errlen)
 {
     clstate *s = S(b);
+    s->vl_ok = 0;
     return write_buf(s, s->u[f], s->n * 4, src, f == SL_U_ID ? "id" : "kind", err, errlen);
 }
 
@@ -312,6 +319,7 @@ static int cl_sort(sl_backend *b, char *err, size_t errlen)
 {
     clstate *s = S(b);
     cl_uint n = (cl_uint)s->n, nc = (cl_uint)s->ncells, nk = (cl_uint)s->ncell_chunks;
+    s->vl_ok = 0;
     karg zero[] = {AU32(nc), AMEM(s->cend)};
     karg count[] = {AMEM(s->params), AU32(n), AMEM(s->f[SL_F_X]), AMEM(s->f[SL_F_Y]),
                     AMEM(s->f[SL_F_Z]), AMEM(s->pcell), AMEM(s->cend)};
@@ -375,8 +383,9 @@ static int cl_rheology(sl_backend *b, char *err, size_t errlen)
     karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
                 AMEM(f[SL_F_VX]), AMEM(f[SL_F_VY]), AMEM(f[SL_F_VZ]), AMEM(f[SL_F_WVX]),
                 AMEM(f[SL_F_WVY]), AMEM(f[SL_F_WVZ]), AMEM(f[SL_F_RHO]), AMEM(s->u[SL_U_KIND]),
-                AMEM(s->cbeg), AMEM(s->cend), AMEM(f[SL_F_MU]), AMEM(f[SL_F_GDOT])};
-    return launch(s, K_STRAIN_RATE, n, a, 17, err, errlen);
+                AMEM(s->cbeg), AMEM(s->cend), AMEM(s->vlist), AMEM(s->vcount), AMEM(f[SL_F_MU]),
+                AMEM(f[SL_F_GDOT])};
+    return launch(s, K_STRAIN_RATE, n, a, 19, err, errlen);
 }
 
 static int cl_forces(sl_backend *b, char *err, size_t errlen)
@@ -387,10 +396,10 @@ static int cl_forces(sl_backend *b, char *err, size_t errlen)
     karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
                 AMEM(f[SL_F_VX]), AMEM(f[SL_F_VY]), AMEM(f[SL_F_VZ]), AMEM(f[SL_F_RHO]),
                 AMEM(f[SL_F_P]), AMEM(s->u[SL_U_KIND]), AMEM(s->cbeg), AMEM(s->cend),
-                AMEM(f[SL_F_MU]), AMEM(f[SL_F_WVX]), AMEM(f[SL_F_WVY]), AMEM(f[SL_F_WVZ]),
-                AMEM(f[SL_F_AX]), AMEM(f[SL_F_AY]), AMEM(f[SL_F_AZ]), AMEM(f[SL_F_DRHO]),
-                AMEM(f[SL_F_DTP])};
-    return launch(s, K_FORCES, n, a, 22, err, errlen);
+                AMEM(s->vlist), AMEM(s->vcount), AMEM(f[SL_F_MU]), AMEM(f[SL_F_WVX]),
+                AMEM(f[SL_F_WVY]), AMEM(f[SL_F_WVZ]), AMEM(f[SL_F_AX]), AMEM(f[SL_F_AY]),
+                AMEM(f[SL_F_AZ]), AMEM(f[SL_F_DRHO]), AMEM(f[SL_F_DTP])};
+    return launch(s, K_FORCES, n, a, 24, err, errlen);
 }
 
 static int cl_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
@@ -486,7 +495,11 @@ static int copy_state(clstate *s, int to_backup, char *err, size_t errlen)
 }
 
 static int cl_backup(sl_backend *b, char *err, size_t errlen) { return copy_state(S(b), 1, err, errlen); }
-static int cl_restore(sl_backend *b, char *err, size_t errlen) { return copy_state(S(b), 0, err, errlen); }
+static int cl_restore(sl_backend *b, char *err, size_t errlen)
+{
+    S(b)->vl_ok = 0;
+    return copy_state(S(b), 0, err, errlen);
+}
 
 static int cl_count_neighbours(sl_backend *b, uint32_t *count, uint32_t *idsum, uint32_t *idsq,
                                char *err, size_t errlen)
@@ -495,12 +508,92 @@ static int cl_count_neighbours(sl_backend *b, uint32_t *count, uint32_t *idsum, 
     cl_uint n = (cl_uint)s->n;
     cl_mem *f = s->f;
     karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
-                AMEM(s->u[SL_U_ID]), AMEM(s->cbeg), AMEM(s->cend), AMEM(s->nb_count),
-                AMEM(s->nb_sum), AMEM(s->nb_sq)};
-    if (launch(s, K_COUNT_NB, n, a, 11, err, errlen)) return -1;
+                AMEM(s->u[SL_U_ID]), AMEM(s->cbeg), AMEM(s->cend), AMEM(s->vlist),
+                AMEM(s->vcount), AMEM(s->nb_count), AMEM(s->nb_sum), AMEM(s->nb_sq)};
+    if (launch(s, K_COUNT_NB, n, a, 13, err, errlen)) return -1;
     if (read_buf(s, s->nb_count, n * 4, count, "count_neighbours", err, errlen)) return -1;
     if (read_buf(s, s->nb_sum, n * 4, idsum, "count_neighbours", err, errlen)) return -1;
     return read_buf(s, s->nb_sq, n * 4, idsq, "count_neighbours", err, errlen);
+}
+
+static int cl_list_drift(sl_backend *b, double *d2, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    cl_uint n = (cl_uint)s->n, nch = (cl_uint)s->nchunks, chunk = SL_CHUNK;
+    cl_mem *f = s->f;
+    if (!s->vl_ok) {
+        *d2 = INFINITY;
+        return 0;
+    }
+    karg a[] = {AMEM(s->params), AU32(nch), AU32(n), AU32(chunk), AMEM(f[SL_F_X]),
+                AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]), AMEM(s->vref[0]), AMEM(s->vref[1]),
+                AMEM(s->vref[2]), AMEM(s->chunk_real)};
+    if (launch(s, K_VLIST_DRIFT, nch, a, 11, err, errlen)) return -1;
+    double *v = calloc(nch, sizeof(double));
+    void *raw = calloc(nch, s->rs);
+    int rc = (!v || !raw) ? -1 : read_buf(s, s->chunk_real, nch * s->rs, raw, "vlist_drift_chunk", err, errlen);
+    if (!v || !raw) snprintf(err, errlen, "OpenCL backend: out of host memory");
+    if (rc == 0) {
+        sl_stage_from_real(v, raw, nch, s->rs);
+        *d2 = sl_combine_max(v, nch);
+    }
+    free(v);
+    free(raw);
+    return rc;
+}
+
+/* the longest list of the last build */
+static int longest_list(clstate *s, size_t *need, char *err, size_t errlen)
+{
+    cl_uint n = (cl_uint)s->n, nch = (cl_uint)s->nchunks, chunk = SL_CHUNK;
+    karg a[] = {AU32(nch), AU32(n), AU32(chunk), AMEM(s->vcount), AMEM(s->chunk_u32)};
+    if (launch(s, K_MAX_U32, nch, a, 5, err, errlen)) return -1;
+    cl_uint *v = calloc(nch, sizeof(cl_uint));
+    int rc = v ? read_buf(s, s->chunk_u32, nch * 4, v, "max_u32_chunk", err, errlen) : -1;
+    if (!v) snprintf(err, errlen, "OpenCL backend: out of host memory");
+    *need = 0;
+    for (cl_uint c = 0; rc == 0 && c < nch; c++) *need = v[c] > *need ? v[c] : *need;
+    free(v);
+    return rc;
+}
+
+/* a longer stride: a new list buffer and the parameter block that carries the stride */
+static int grow_list(sl_backend *b, size_t stride, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    cl_int e;
+    unsigned char blob[sizeof(double) * 64];
+    release_mem(&s->vlist);
+    s->vlist = clCreateBuffer(s->ctx, CL_MEM_READ_WRITE, s->n * stride * 4 + 4, NULL, &e);
+    if (e != CL_SUCCESS) return clfail(err, errlen, e, "clCreateBuffer", "the grown Verlet list");
+    b->model.list_stride = stride;
+    size_t psize = sl_params_fill(&b->model, blob);
+    return write_buf(s, s->params, psize, blob, "parameter block", err, errlen);
+}
+
+static int cl_list_build(sl_backend *b, char *err, size_t errlen)
+{
+    clstate *s = S(b);
+    cl_uint n = (cl_uint)s->n;
+    cl_mem *f = s->f;
+    if (!b->model.verlet_list) {
+        snprintf(err, errlen, "OpenCL backend: list_build: the model keeps no Verlet list");
+        return -1;
+    }
+    for (;;) {
+        karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
+                    AMEM(s->u[SL_U_KIND]), AMEM(s->cbeg), AMEM(s->cend), AMEM(s->vlist),
+                    AMEM(s->vcount), AMEM(s->vref[0]), AMEM(s->vref[1]), AMEM(s->vref[2])};
+        size_t need, stride = sl_model_vlist_stride(&b->model);
+        if (launch(s, K_VLIST_BUILD, n, a, 13, err, errlen) ||
+            longest_list(s, &need, err, errlen))
+            return -1;
+        size_t grown = sl_vlist_grow(need, stride);
+        if (grown == stride) break;
+        if (grow_list(b, grown, err, errlen) != 0) return -1;
+    }
+    s->vl_ok = 1;
+    return 0;
 }
 
 static int cl_bodies_upload(sl_backend *b, const uint32_t *first, const double *r0, char *err,
@@ -573,8 +666,6 @@ static int cl_finish(sl_backend *b, char *err, size_t errlen)
     return 0;
 }
 
-static void release_mem(cl_mem *m) { if (*m) clReleaseMemObject(*m); *m = NULL; }
-
 static void cl_destroy(sl_backend *b)
 {
     if (!b) return;
@@ -587,7 +678,8 @@ static void cl_destroy(sl_backend *b)
         cl_mem *misc[] = {&s->params, &s->pcell, &s->csum, &s->perm, &s->cbeg, &s->cend, &s->tmp, &s->utmp,
                           &s->chunk_real, &s->chunk_first, &s->chunk_code, &s->nb_count,
                           &s->nb_sum, &s->nb_sq, &s->bfirst, &s->slot, &s->r0[0], &s->r0[1],
-                          &s->r0[2], &s->bstate, &s->bsums};
+                          &s->r0[2], &s->bstate, &s->bsums, &s->vlist, &s->vcount,
+                          &s->vref[0], &s->vref[1], &s->vref[2], &s->chunk_u32};
         for (size_t i = 0; i < sizeof(misc) / sizeof(misc[0]); i++) release_mem(misc[i]);
         for (int k = 0; k < K_COUNT; k++) if (s->k[k]) clReleaseKernel(s->k[k]);
         for (int p = 0; p < 4; p++) if (s->prog[p]) clReleaseProgram(s->prog[p]);
@@ -602,7 +694,7 @@ static const sl_backend_ops cl_ops = {
     cl_upload, cl_download, cl_read_field, cl_write_field, cl_read_ufield, cl_write_ufield,
     cl_sort, cl_walls, cl_eos, cl_rheology, cl_forces, cl_min_dtp, cl_sym_predict, cl_sym_correct, cl_verlet, cl_health,
     cl_backup, cl_restore, cl_count_neighbours, cl_finish, cl_destroy,
-    cl_bodies_upload, cl_body_place, cl_body_sums,
+    cl_bodies_upload, cl_body_place, cl_body_sums, cl_list_drift, cl_list_build,
 };
 
 /* ---- devices ---- */
@@ -745,6 +837,12 @@ static int alloc_buffers(clstate *s, const sl_model *m, char *err, size_t errlen
     MK(s->nb_count, s->n * 4, "neighbour counts");
     MK(s->nb_sum, s->n * 4, "neighbour counts");
     MK(s->nb_sq, s->n * 4, "neighbour counts");
+    if (m->verlet_list) {
+        MK(s->vlist, s->n * sl_model_vlist_stride(m) * 4, "Verlet list");
+        MK(s->vcount, s->n * 4, "Verlet list counts");
+        MK(s->chunk_u32, s->nchunks * 4, "chunk results");
+        for (int a = 0; a < m->dim; a++) MK(s->vref[a], s->n * rs, "Verlet list positions");
+    }
     if (s->nb > 0) {
         MK(s->bfirst, (s->nb + 1) * 4, "body table");
         MK(s->slot, s->np * 4, "body slots");
@@ -774,7 +872,7 @@ static int check_device(clstate *s, const sl_model *m, char *err, size_t errlen)
         return -1;
     }
     double need = (double)s->n * (SL_F_COUNT + SL_F_SORTED_COUNT) * s->rs + (double)s->n * 56 +
-                  (double)s->ncells * 8;
+                  (double)s->ncells * 8 + (double)s->n * sl_model_vlist_bytes_per_particle(m);
     mem = (cl_ulong)sl_fault_device_memory((double)mem);
     if (need > (double)mem || (double)s->n * s->rs > (double)maxalloc) {
         snprintf(err, errlen, "OpenCL: the scene needs about %.1f MiB of device memory, the device "

@@ -70,6 +70,13 @@ typedef struct sl_backend_ops {
                           size_t errlen);
     int  (*body_place)(sl_backend *b, const double *state, char *err, size_t errlen);
     int  (*body_sums)(sl_backend *b, double *sums, char *err, size_t errlen);
+    /* The Verlet list (model.verlet_list, kernels/cells.h; src/sim.c decides when to build).
+     * list_drift: the largest squared displacement [m^2] of a particle since the last list_build
+     * (NaN where a position is NaN), or +inf where no list holds (none built since the last sort,
+     * upload, field write or restore). list_build: right after sort, every particle's list and
+     * reference position; the stride grows until the longest list fits. */
+    int  (*list_drift)(sl_backend *b, double *d2, char *err, size_t errlen);
+    int  (*list_build)(sl_backend *b, char *err, size_t errlen);
 } sl_backend_ops;
 
 struct sl_backend {
@@ -104,6 +111,11 @@ int sl_field_present(const sl_model *m, sl_field f);
 int sl_openmp_threads(void);
 /* the host side of every min reduction over chunk results: NaN-sticky, in chunk order */
 double sl_combine_min(const double *v, size_t n);
+/* the largest of chunk maxima; NaN if any is NaN */
+double sl_combine_max(const double *v, size_t n);
+/* the Verlet list's stride for a longest list of `need` entries: `stride` while it fits, else
+ * need plus an eighth (so that a slowly growing list is not rebuilt at every build) */
+size_t sl_vlist_grow(size_t need, size_t stride);
 const char *sl_host_cpu_name(void);
 const char *sl_field_name(sl_field f);
 

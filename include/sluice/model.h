@@ -11,8 +11,11 @@ typedef struct sl_model {
     int kernel_corr;             /* renormalised laminar viscosity (numerics.kernel_correction) */
     int periodic[3];
     int ncell[3];
-    int cell_reach;           /* cells of edge >= support / cell_reach, stencil +-cell_reach
-                               * cells (1 or 2; 0 in a hand-made model means 1) */
+    int cell_reach;           /* cells of edge >= (support + list_skin) / cell_reach, stencil
+                               * +-cell_reach cells (1 or 2; 0 in a hand-made model means 1) */
+    int verlet_list;          /* numerics.neighbour_list: verlet (kernels/cells.h) */
+    double list_skin;         /* its skin [m] (0 without the list) */
+    size_t list_stride;       /* its entries per particle (0: sl_model_vlist_stride) */
     size_t n;                 /* particles */
     int nbodies;              /* rigid bodies (sluice/bodies.h) */
     size_t body_id0, nbody_particles;  /* body particles: ids body_id0 .. body_id0 + count - 1 */
@@ -40,5 +43,10 @@ int sl_model_cell_reach(const sl_model *m);
  * particle, and its bytes per particle (index, periodic image, count) */
 size_t sl_model_nlist_stride(const sl_model *m);
 size_t sl_model_nlist_bytes_per_particle(const sl_model *m);
+/* The Verlet list (numerics.neighbour_list: verlet): the entries per particle it starts with
+ * (backends grow it when a particle has more) and its bytes per particle at that stride (index
+ * entries, count, reference position) */
+size_t sl_model_vlist_stride(const sl_model *m);
+size_t sl_model_vlist_bytes_per_particle(const sl_model *m);
 
 #endif

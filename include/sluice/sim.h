@@ -26,6 +26,7 @@ typedef struct sl_sim {
     sl_contacts contacts;     /* DEM contacts (on = 0 without a contacts section) */
     sl_contacts contacts_good;/* the committed contacts after the last good step */
     double dt_dem;            /* the contact limit of the last step (INFINITY: none) */
+    long list_builds;         /* Verlet list builds so far (numerics.neighbour_list: verlet) */
 } sl_sim;
 
 /* SL_STEP_BAD_DT: no usable time step, nothing was advanced (the state is the last good one) */
