@@ -267,66 +267,6 @@ static INLINE sl_u32 sl_vlist_count(CONST sl_params *P, GLOBAL const sl_u32 *vco
  * kept: the cells are those of the last build, so each candidate takes its nearest image */
 #define SL_FOR_EACH_STALE_PAIR(P, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, ...)                  SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, {                                                        (void)sx; (void)sy; (void)sz;                                                                     for (sl_u32 j = jb_; j < je_; j++) {                                                                  SL_NEAREST_IMAGE(P, xa, ya, za, x, y, z, j);                                                      SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                                      if (r2 >= P->support2) continue;                                                                  __VA_ARGS__                                                                                   }                                                                                             })
 
-/* the list of particle i after a sort: its count may exceed the stride, and then the host grows
- * the stride and builds again (only the first stride entries are written) */
-static INLINE void k_vlist_build(uint i, CONST sl_params *P, GLOBAL const REAL *x,
-                                 GLOBAL const REAL *y, GLOBAL const REAL *z,
-                                 GLOBAL const sl_u32 *kind, GLOBAL const sl_u32 *cbeg,
-                                 GLOBAL const sl_u32 *cend, GLOBAL sl_u32 *vlist,
-                                 GLOBAL sl_u32 *vcount, GLOBAL REAL *x0, GLOBAL REAL *y0,
-                                 GLOBAL REAL *z0)
-{
-    const int three = CFG(dim) == 3;
-    const REAL xa = x[i], ya = y[i], za = three ? z[i] : R(0.0);
-    const sl_u32 ka = kind[i], stride = (sl_u32)P->list_stride;
-    const int fluid_a = ka == (sl_u32)SL_KIND_FLUID;
-    const int body_a = (CFG(bodies) != 0) & (ka >= (sl_u32)SL_KIND_BODY);
-    sl_u32 cnt = 0;
-    x0[i] = xa;
-    y0[i] = ya;
-    if (three) z0[i] = za;
-    if ((CFG(walls) == SL_WALLS_MDBC) & !fluid_a & !body_a) {
-        vcount[i] = 0;
-        return;
-    }
-    const int cx = sl_cell_coord(xa, P->lo[0], P->inv_cell[0], P->ncell[0]);
-    const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
-    const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
-    SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, {
-        for (sl_u32 j = jb_; j < je_; j++) {
-            SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);
-            if (r2 >= P->list_r2 || j == i) continue;
-            if (!fluid_a && kind[j] != (sl_u32)SL_KIND_FLUID) continue;
-            if (cnt < stride) vlist[SL_VL_AT(i, cnt)] = j;
-            cnt++;
-        }
-    })
-    vcount[i] = cnt;
-}
-
-/* the largest squared displacement of chunk c's particles since the list was built (nearest
- * image on periodic axes); NaN if any is NaN, so a broken state forces a rebuild */
-static INLINE void k_vlist_drift_chunk(uint c, CONST sl_params *P, uint n, uint chunk,
-                                       GLOBAL const REAL *x, GLOBAL const REAL *y,
-                                       GLOBAL const REAL *z, GLOBAL const REAL *x0,
-                                       GLOBAL const REAL *y0, GLOBAL const REAL *z0,
-                                       GLOBAL REAL *out)
-{
-    const int three = CFG(dim) == 3;
-    uint b = c * chunk, e = sl_min(n, b + chunk);
-    REAL m = R(0.0);
-    for (uint j = b; j < e; j++) {
-        REAL dx = x[j] - x0[j], dy = y[j] - y0[j], dz = three ? z[j] - z0[j] : R(0.0);
-        dx -= sl_image_shift(dx, P->len[0], CFG(periodic_x));
-        dy -= sl_image_shift(dy, P->len[1], CFG(periodic_y));
-        if (three) dz -= sl_image_shift(dz, P->len[2], CFG(periodic_z));
-        const REAL d2 = dx * dx + dy * dy + dz * dz;
-        if (d2 > m || d2 != d2) m = d2;
-        if (m != m) break;
-    }
-    out[c] = m;
-}
-
 /* Every particle j != self within the support of the centre (xa, ya, za) in cell (cx, cy, cz),
  * in the canonical order; the body sees j, dx, dy, dz and r2 (and sx, sy, sz).
  * SL_PAIR_BLOCK > 0 (the C backend, OpenCL on CPUs): the distance test runs first over a block
@@ -403,16 +343,27 @@ static INLINE void k_vlist_drift_chunk(uint c, CONST sl_params *P, uint n, uint 
     {                                                                                             \
         const sl_u32 nk_ = sl_vlist_count(P, vcount, self);                                       \
         const sl_u32 *lj_ = vlist + SL_VL_AT(self, 0);                                            \
+        REAL r2_[SL_PAIR_BLOCK], sx_[SL_PAIR_BLOCK], sy_[SL_PAIR_BLOCK], sz_[SL_PAIR_BLOCK];      \
         if (nk_ > SL_HIT_MAX) nb = SL_HIT_FULL;                                                   \
-        for (sl_u32 k_ = 0; k_ < nk_ && nb != SL_HIT_FULL; k_++) {                                \
-            const sl_u32 j = lj_[k_];                                                             \
-            SL_NEAREST_IMAGE(P, xa, ya, za, x, y, z, j);                                          \
-            SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                          \
-            buf[nb] = j;                                                                          \
-            hsx[nb] = sx;                                                                         \
-            hsy[nb] = sy;                                                                         \
-            hsz[nb] = sz;                                                                         \
-            nb += (uint)(r2 < P->support2);                                                       \
+        for (sl_u32 k0_ = 0; k0_ < nk_ && nb != SL_HIT_FULL; k0_ += SL_PAIR_BLOCK) {              \
+            const sl_u32 k1_ = nk_ - k0_ < SL_PAIR_BLOCK ? nk_ : k0_ + SL_PAIR_BLOCK;             \
+            SL_SIMD                                                                               \
+            for (sl_u32 k_ = k0_; k_ < k1_; k_++) {                                               \
+                const sl_u32 j = lj_[k_];                                                         \
+                SL_NEAREST_IMAGE(P, xa, ya, za, x, y, z, j);                                      \
+                SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                      \
+                r2_[k_ - k0_] = r2;                                                               \
+                sx_[k_ - k0_] = sx;                                                               \
+                sy_[k_ - k0_] = sy;                                                               \
+                sz_[k_ - k0_] = sz;                                                               \
+            }                                                                                     \
+            for (sl_u32 k_ = k0_; k_ < k1_; k_++) {                                               \
+                buf[nb] = lj_[k_];                                                                \
+                hsx[nb] = sx_[k_ - k0_];                                                          \
+                hsy[nb] = sy_[k_ - k0_];                                                          \
+                hsz[nb] = sz_[k_ - k0_];                                                          \
+                nb += (uint)(r2_[k_ - k0_] < P->support2);                                        \
+            }                                                                                     \
         }                                                                                         \
     }
 #define SL_COLLECT_HITS_INTO(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, buf, hsx, hsy,  \
@@ -447,6 +398,86 @@ static INLINE void k_vlist_drift_chunk(uint c, CONST sl_params *P, uint n, uint 
         }                                                                                         \
     })
 #endif
+
+/* the list of particle i after a sort: its count may exceed the stride, and then the host grows
+ * the stride and builds again (only the first stride entries are written) */
+static INLINE void k_vlist_build(uint i, CONST sl_params *P, GLOBAL const REAL *x,
+                                 GLOBAL const REAL *y, GLOBAL const REAL *z,
+                                 GLOBAL const sl_u32 *kind, GLOBAL const sl_u32 *cbeg,
+                                 GLOBAL const sl_u32 *cend, GLOBAL sl_u32 *vlist,
+                                 GLOBAL sl_u32 *vcount, GLOBAL REAL *x0, GLOBAL REAL *y0,
+                                 GLOBAL REAL *z0)
+{
+    const int three = CFG(dim) == 3;
+    const REAL xa = x[i], ya = y[i], za = three ? z[i] : R(0.0);
+    const sl_u32 ka = kind[i], stride = (sl_u32)P->list_stride;
+    const int fluid_a = ka == (sl_u32)SL_KIND_FLUID;
+    const int body_a = (CFG(bodies) != 0) & (ka >= (sl_u32)SL_KIND_BODY);
+    sl_u32 cnt = 0;
+    x0[i] = xa;
+    y0[i] = ya;
+    if (three) z0[i] = za;
+    if ((CFG(walls) == SL_WALLS_MDBC) & !fluid_a & !body_a) {
+        vcount[i] = 0;
+        return;
+    }
+    const int cx = sl_cell_coord(xa, P->lo[0], P->inv_cell[0], P->ncell[0]);
+    const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
+    const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
+#if SL_PAIR_BLOCK > 0
+    /* the blocked, branch-free distance test of SL_FOR_EACH_PAIR (CPUs), with the same entries */
+    REAL r2_[SL_PAIR_BLOCK];
+    sl_u32 hit_[SL_PAIR_BLOCK];
+    SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, {
+        for (sl_u32 j0_ = jb_; j0_ < je_; j0_ += SL_PAIR_BLOCK) {
+            const sl_u32 j1_ = je_ - j0_ < SL_PAIR_BLOCK ? je_ : j0_ + SL_PAIR_BLOCK;
+            uint nh_ = 0;
+            SL_BLOCK_R2(P, xa, ya, za, x, y, z, j0_, j1_, r2_);
+            for (sl_u32 j = j0_; j < j1_; j++) {
+                hit_[nh_] = j;
+                nh_ += (uint)((r2_[j - j0_] < P->list_r2) & (j != i) &
+                              (fluid_a | (kind[j] == (sl_u32)SL_KIND_FLUID)));
+            }
+            for (uint h_ = 0; h_ < nh_; h_++, cnt++)
+                if (cnt < stride) vlist[SL_VL_AT(i, cnt)] = hit_[h_];
+        }
+    })
+#else
+    SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, {
+        for (sl_u32 j = jb_; j < je_; j++) {
+            SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);
+            if (r2 >= P->list_r2 || j == i) continue;
+            if (!fluid_a && kind[j] != (sl_u32)SL_KIND_FLUID) continue;
+            if (cnt < stride) vlist[SL_VL_AT(i, cnt)] = j;
+            cnt++;
+        }
+    })
+#endif
+    vcount[i] = cnt;
+}
+
+/* the largest squared displacement of chunk c's particles since the list was built (nearest
+ * image on periodic axes); NaN if any is NaN, so a broken state forces a rebuild */
+static INLINE void k_vlist_drift_chunk(uint c, CONST sl_params *P, uint n, uint chunk,
+                                       GLOBAL const REAL *x, GLOBAL const REAL *y,
+                                       GLOBAL const REAL *z, GLOBAL const REAL *x0,
+                                       GLOBAL const REAL *y0, GLOBAL const REAL *z0,
+                                       GLOBAL REAL *out)
+{
+    const int three = CFG(dim) == 3;
+    uint b = c * chunk, e = sl_min(n, b + chunk);
+    REAL m = R(0.0);
+    for (uint j = b; j < e; j++) {
+        REAL dx = x[j] - x0[j], dy = y[j] - y0[j], dz = three ? z[j] - z0[j] : R(0.0);
+        dx -= sl_image_shift(dx, P->len[0], CFG(periodic_x));
+        dy -= sl_image_shift(dy, P->len[1], CFG(periodic_y));
+        if (three) dz -= sl_image_shift(dz, P->len[2], CFG(periodic_z));
+        const REAL d2 = dx * dx + dy * dy + dz * dz;
+        if (d2 > m || d2 != d2) m = d2;
+        if (m != m) break;
+    }
+    out[c] = m;
+}
 
 /* the pairs of particle self: from its Verlet list when one is kept, else the cell loop */
 #define SL_FOR_EACH_NEIGHBOUR(P, self, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist,       \

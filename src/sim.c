@@ -704,6 +704,12 @@ static void summarise(run_ctx *c, sl_run_summary *sum)
     sl_log("summary: %ld steps to t = %.6g s in %.2f s wall, %zu particles, %.3e particle-steps/s, "
            "max |rho/rho0 - 1| = %.3e, %d snapshots in %s\n", sum->steps, sum->t_end, sum->wall_s,
            sum->n, sum->particle_steps_per_s, sum->max_rho_dev, sum->snapshots, sum->out_dir);
+    long steps = sum->steps - c->steps0;
+    if (c->sim.model.verlet_list)
+        sl_log("Verlet list: %ld builds in %ld steps (one per %.1f steps), skin %.3g h, %zu "
+               "entries per particle\n", c->sim.list_builds, steps,
+               c->sim.list_builds > 0 ? (double)steps / (double)c->sim.list_builds : 0.0,
+               c->sim.model.list_skin / c->sim.model.h, sl_model_vlist_stride(&c->sim.b->model));
 }
 
 static int run_and_close(run_ctx *c, const sl_run_options *o, int first_snapshot,

@@ -335,16 +335,25 @@ static void test_bodies_2d_vlist_mdbc_f32(void **s) { check_bodies("bodies 2D la
 
 /* ---- whole runs ---- */
 
-static void run_steps(const char *scene, int kind, long steps, sl_sim *s)
+static const char *const verlet_list_override[] = {"numerics.neighbour_list=verlet"};
+
+static void run_steps_with(const char *scene, int kind, long steps, int verlet_list, sl_sim *s)
 {
     char path[1024], err[2048];
     sl_scene sc;
     snprintf(path, sizeof(path), "%s/cases/%s", tu_source_dir(), scene);
-    if (sl_scene_load(path, NULL, 0, &sc, err, sizeof(err)) != 0) fail_msg("%s", err);
+    if (sl_scene_load(path, verlet_list ? verlet_list_override : NULL, verlet_list, &sc, err,
+                      sizeof(err)) != 0)
+        fail_msg("%s", err);
     sl_backend_request req = {kind, -1, -1};
     if (sl_sim_create(s, &sc, &req, err, sizeof(err)) != 0) fail_msg("%s", err);
     for (long k = 0; k < steps; k++)
         if (sl_sim_step(s, 0.0, err, sizeof(err)) != SL_STEP_OK) fail_msg("%s step %ld: %s", scene, k, err);
+}
+
+static void run_steps(const char *scene, int kind, long steps, sl_sim *s)
+{
+    run_steps_with(scene, kind, steps, 0, s);
 }
 
 static void assert_same_runs(sl_sim *a, sl_sim *b, const char *what)
@@ -369,6 +378,30 @@ static void compare_scene(const char *scene, long steps)
 
 /* the scene file name is the test's prestate */
 static void test_run_scene(void **state) { compare_scene((const char *)*state, 200); }
+
+/* 200 steps with a Verlet list: both backends build it at the same evaluations, at least
+ * min_builds times and far less often than every evaluation */
+static void compare_scene_verlet_list(const char *scene, long min_builds)
+{
+    if (!have_cl) skip();
+    sl_sim c, cl;
+    run_steps_with(scene, SL_BACKEND_C, 200, 1, &c);
+    run_steps_with(scene, candidate, 200, 1, &cl);
+    assert_same_runs(&c, &cl, scene);
+    long evaluations = c.scene.integrator == SL_INTEG_VERLET ? 200 : 400;
+    printf("# %s with a Verlet list: 200 steps, %ld list builds in %ld evaluations, t = %.6g s: "
+           "C and %s byte-identical\n", scene, c.list_builds, evaluations, c.t, cand_name);
+    assert_true(c.list_builds == cl.list_builds);
+    assert_true(c.list_builds >= min_builds && c.list_builds < evaluations / 4);
+    sl_sim_destroy(&c);
+    sl_sim_destroy(&cl);
+}
+
+/* the dam break's falling column and the bodies' channel rebuild; the pipe, a slow steady flow,
+ * keeps its first list */
+static void test_verlet_list_dam_break_2d(void **s) { compare_scene_verlet_list("dam_break_2d.yaml", 2); }
+static void test_verlet_list_bodies_channel_2d(void **s) { compare_scene_verlet_list("bodies_channel_2d.yaml", 2); }
+static void test_verlet_list_pipe_cmc_3d(void **s) { compare_scene_verlet_list("pipe_cmc_3d.yaml", 1); }
 
 static void test_repeat_same_backend(void **state)
 {
@@ -478,6 +511,9 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_bodies_3d_mdbc_f64),
         cmocka_unit_test(test_bodies_2d_laminar_mdbc_f32),
         cmocka_unit_test(test_bodies_2d_vlist_mdbc_f32),
+        cmocka_unit_test(test_verlet_list_dam_break_2d),
+        cmocka_unit_test(test_verlet_list_bodies_channel_2d),
+        cmocka_unit_test(test_verlet_list_pipe_cmc_3d),
     };
     int nt = 0;
     while (tests[nt].test_func) nt++;   /* the unit tests above; the scenes follow */
