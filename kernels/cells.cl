@@ -87,12 +87,14 @@ SL_KERNEL count_neighbours(CONST sl_params *P, uint n, GLOBAL const REAL *x,
 }
 
 SL_KERNEL vlist_build(CONST sl_params *P, uint n, GLOBAL const REAL *x, GLOBAL const REAL *y,
-                      GLOBAL const REAL *z, GLOBAL const sl_u32 *kind, GLOBAL const sl_u32 *cbeg,
+                      GLOBAL const REAL *z, GLOBAL const sl_u32 *kind, GLOBAL const REAL *gox,
+                      GLOBAL const REAL *goy, GLOBAL const REAL *goz, GLOBAL const sl_u32 *cbeg,
                       GLOBAL const sl_u32 *cend, GLOBAL sl_u32 *vlist, GLOBAL sl_u32 *vcount,
                       GLOBAL REAL *x0, GLOBAL REAL *y0, GLOBAL REAL *z0)
 {
     uint i = SL_GID;
-    if (i < n) k_vlist_build(i, P, x, y, z, kind, cbeg, cend, vlist, vcount, x0, y0, z0);
+    if (i < n)
+        k_vlist_build(i, P, x, y, z, kind, gox, goy, goz, cbeg, cend, vlist, vcount, x0, y0, z0);
 }
 
 SL_KERNEL vlist_drift_chunk(CONST sl_params *P, uint nchunks, uint n, uint chunk,

@@ -10,6 +10,28 @@
 
 #define SL_KEY_PAD (~(sl_u64)0)
 
+/* a coordinate within one length of a periodic axis, wrapped into [lo, lo + len) */
+static INLINE REAL sl_wrap(REAL x, REAL lo, REAL len)
+{
+    if (x < lo) return x + len;
+    if (x >= lo + len) return x - len;
+    return x;
+}
+
+/* the ghost node of an mDBC wall or body particle (mdbc.h): its position plus its ghost offset,
+ * wrapped into the periodic axes */
+static INLINE void sl_ghost_node(CONST sl_params *P, REAL px, REAL py, REAL pz, REAL ox, REAL oy,
+                                 REAL oz, REAL *gx, REAL *gy, REAL *gz)
+{
+    *gx = px + ox;
+    *gy = py + oy;
+    *gz = CFG(dim) == 3 ? pz + oz : R(0.0);
+    if (CFG(periodic_x)) *gx = sl_wrap(*gx, P->lo[0], P->len[0]);
+    if (CFG(periodic_y)) *gy = sl_wrap(*gy, P->lo[1], P->len[1]);
+    if (CFG(dim) == 3)
+        if (CFG(periodic_z)) *gz = sl_wrap(*gz, P->lo[2], P->len[2]);
+}
+
 /* cell coordinate of a position along one axis, clamped into the grid (NaN goes to 0) */
 static INLINE int sl_cell_coord(REAL x, REAL lo, REAL inv_cell, int nc)
 {
@@ -231,8 +253,8 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
 /* ---- the Verlet list (numerics.neighbour_list: verlet, CFG(verlet_list)) ----
  * Built right after a sort (k_vlist_build): the entries of particle i are the particles within
  * 2h + skin of it at that moment, in the canonical order of the cell loop; a wall or body
- * particle keeps its fluid neighbours only (its other pairs add nothing), and an mDBC wall,
- * which takes no pair pass, none. Between builds the particles keep their sorted order and the
+ * particle keeps its fluid neighbours only (its other pairs add nothing), and an mDBC wall, which
+ * takes no pair pass, the fluid particles around its ghost node (mdbc.h). Between builds the particles keep their sorted order and the
  * cells their contents. The host rebuilds as soon as some particle has moved skin / 2 from its
  * position at the build (k_vlist_drift_chunk, src/sim.c), so that every pair within 2h is still
  * in the list and every particle within 2h of a point still lies in the cells of that point's
@@ -251,7 +273,11 @@ static INLINE REAL sl_image_shift(REAL d, REAL len, int periodic)
 }
 
 /* sx, sy, sz of neighbour j's nearest image */
-#define SL_NEAREST_IMAGE(P, xa, ya, za, x, y, z, j)                                                  const REAL sx = sl_image_shift((xa) - (x)[j], P->len[0], CFG(periodic_x));                        const REAL sy = sl_image_shift((ya) - (y)[j], P->len[1], CFG(periodic_y));                        const REAL sz = CFG(dim) == 3 ? sl_image_shift((za) - (z)[j], P->len[2], CFG(periodic_z))                                       : R(0.0)
+#define SL_NEAREST_IMAGE(P, xa, ya, za, x, y, z, j)                                              \
+    const REAL sx = sl_image_shift((xa) - (x)[j], P->len[0], CFG(periodic_x));                    \
+    const REAL sy = sl_image_shift((ya) - (y)[j], P->len[1], CFG(periodic_y));                    \
+    const REAL sz = CFG(dim) == 3 ? sl_image_shift((za) - (z)[j], P->len[2], CFG(periodic_z))     \
+                                  : R(0.0)
 
 /* the entries of particle self (at most the stride; the host keeps counts within it) */
 static INLINE sl_u32 sl_vlist_count(CONST sl_params *P, GLOBAL const sl_u32 *vcount, sl_u32 self)
@@ -261,11 +287,58 @@ static INLINE sl_u32 sl_vlist_count(CONST sl_params *P, GLOBAL const sl_u32 *vco
 
 /* every listed neighbour j of particle self within the support, in the list's order; the body
  * sees j, dx, dy, dz, r2 (and sx, sy, sz) */
-#define SL_FOR_EACH_LISTED_PAIR(P, self, xa, ya, za, x, y, z, vlist, vcount, ...)                   for (sl_u32 k_ = 0, nk_ = sl_vlist_count(P, vcount, self); k_ < nk_; k_++) {                         const sl_u32 j = vlist[SL_VL_AT(self, k_)];                                                       SL_NEAREST_IMAGE(P, xa, ya, za, x, y, z, j);                                                      SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                                      if (r2 >= P->support2) continue;                                                                  __VA_ARGS__                                                                                   }
+#define SL_FOR_EACH_LISTED_PAIR(P, self, xa, ya, za, x, y, z, vlist, vcount, ...)               \
+    for (sl_u32 k_ = 0, nk_ = sl_vlist_count(P, vcount, self); k_ < nk_; k_++) {                 \
+        const sl_u32 j = vlist[SL_VL_AT(self, k_)];                                               \
+        SL_NEAREST_IMAGE(P, xa, ya, za, x, y, z, j);                                              \
+        SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                              \
+        if (r2 >= P->support2) continue;                                                          \
+        __VA_ARGS__                                                                               \
+    }
 
-/* the cell loop of a point that is not a particle (mDBC's ghost nodes) while a Verlet list is
- * kept: the cells are those of the last build, so each candidate takes its nearest image */
-#define SL_FOR_EACH_STALE_PAIR(P, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, ...)                  SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, {                                                        (void)sx; (void)sy; (void)sz;                                                                     for (sl_u32 j = jb_; j < je_; j++) {                                                                  SL_NEAREST_IMAGE(P, xa, ya, za, x, y, z, j);                                                      SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                                      if (r2 >= P->support2) continue;                                                                  __VA_ARGS__                                                                                   }                                                                                             })
+/* The cell loop of a point that is not a particle (mDBC's ghost nodes) while a Verlet list is
+ * kept: the cells are those of the last build, so each candidate takes its nearest image.
+ * SL_PAIR_BLOCK > 0: the blocked distance test of SL_FOR_EACH_PAIR below (same pairs, same
+ * order). */
+#if defined(SL_PAIR_BLOCK) && SL_PAIR_BLOCK > 0
+#define SL_FOR_EACH_STALE_PAIR(P, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, ...)              \
+    SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, {                                                \
+        (void)sx; (void)sy; (void)sz;                                                             \
+        for (sl_u32 j0_ = jb_; j0_ < je_; j0_ += SL_PAIR_BLOCK) {                                 \
+            const sl_u32 j1_ = je_ - j0_ < SL_PAIR_BLOCK ? je_ : j0_ + SL_PAIR_BLOCK;             \
+            sl_u32 hit_[SL_PAIR_BLOCK];                                                           \
+            REAL r2_[SL_PAIR_BLOCK];                                                              \
+            uint nh_ = 0;                                                                         \
+            SL_SIMD                                                                               \
+            for (sl_u32 j = j0_; j < j1_; j++) {                                                  \
+                SL_NEAREST_IMAGE(P, xa, ya, za, x, y, z, j);                                      \
+                SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                      \
+                r2_[j - j0_] = r2;                                                                \
+            }                                                                                     \
+            for (sl_u32 j = j0_; j < j1_; j++) {                                                  \
+                hit_[nh_] = j;                                                                    \
+                nh_ += (uint)(r2_[j - j0_] < P->support2);                                        \
+            }                                                                                     \
+            for (uint h_ = 0; h_ < nh_; h_++) {                                                   \
+                const sl_u32 j = hit_[h_];                                                        \
+                SL_NEAREST_IMAGE(P, xa, ya, za, x, y, z, j);                                      \
+                SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                      \
+                __VA_ARGS__                                                                       \
+            }                                                                                     \
+        }                                                                                         \
+    })
+#else
+#define SL_FOR_EACH_STALE_PAIR(P, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, ...)              \
+    SL_FOR_EACH_RANGE(P, cx, cy, cz, cbeg, cend, {                                                \
+        (void)sx; (void)sy; (void)sz;                                                             \
+        for (sl_u32 j = jb_; j < je_; j++) {                                                      \
+            SL_NEAREST_IMAGE(P, xa, ya, za, x, y, z, j);                                          \
+            SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                          \
+            if (r2 >= P->support2) continue;                                                      \
+            __VA_ARGS__                                                                           \
+        }                                                                                         \
+    })
+#endif
 
 /* Every particle j != self within the support of the centre (xa, ya, za) in cell (cx, cy, cz),
  * in the canonical order; the body sees j, dx, dy, dz and r2 (and sx, sy, sz).
@@ -403,13 +476,14 @@ static INLINE sl_u32 sl_vlist_count(CONST sl_params *P, GLOBAL const sl_u32 *vco
  * the stride and builds again (only the first stride entries are written) */
 static INLINE void k_vlist_build(uint i, CONST sl_params *P, GLOBAL const REAL *x,
                                  GLOBAL const REAL *y, GLOBAL const REAL *z,
-                                 GLOBAL const sl_u32 *kind, GLOBAL const sl_u32 *cbeg,
-                                 GLOBAL const sl_u32 *cend, GLOBAL sl_u32 *vlist,
-                                 GLOBAL sl_u32 *vcount, GLOBAL REAL *x0, GLOBAL REAL *y0,
-                                 GLOBAL REAL *z0)
+                                 GLOBAL const sl_u32 *kind, GLOBAL const REAL *gox,
+                                 GLOBAL const REAL *goy, GLOBAL const REAL *goz,
+                                 GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                                 GLOBAL sl_u32 *vlist, GLOBAL sl_u32 *vcount, GLOBAL REAL *x0,
+                                 GLOBAL REAL *y0, GLOBAL REAL *z0)
 {
     const int three = CFG(dim) == 3;
-    const REAL xa = x[i], ya = y[i], za = three ? z[i] : R(0.0);
+    REAL xa = x[i], ya = y[i], za = three ? z[i] : R(0.0);
     const sl_u32 ka = kind[i], stride = (sl_u32)P->list_stride;
     const int fluid_a = ka == (sl_u32)SL_KIND_FLUID;
     const int body_a = (CFG(bodies) != 0) & (ka >= (sl_u32)SL_KIND_BODY);
@@ -417,10 +491,9 @@ static INLINE void k_vlist_build(uint i, CONST sl_params *P, GLOBAL const REAL *
     x0[i] = xa;
     y0[i] = ya;
     if (three) z0[i] = za;
-    if ((CFG(walls) == SL_WALLS_MDBC) & !fluid_a & !body_a) {
-        vcount[i] = 0;
-        return;
-    }
+    /* an mDBC wall, which never moves, lists the fluid around its ghost node instead */
+    if ((CFG(walls) == SL_WALLS_MDBC) & !fluid_a & !body_a)
+        sl_ghost_node(P, xa, ya, za, gox[i], goy[i], three ? goz[i] : R(0.0), &xa, &ya, &za);
     const int cx = sl_cell_coord(xa, P->lo[0], P->inv_cell[0], P->ncell[0]);
     const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
     const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
@@ -573,7 +646,8 @@ static INLINE REAL sl_nl_shift(int digit, REAL len)
 
 /* neighbour statistics of particle i: how many j != i lie within the support, and two id
  * checksums (for the brute-force test and for interactions/s in the bench); from the Verlet
- * list when one is kept (a wall or body particle's list then holds its fluid neighbours only) */
+ * list when one is kept (where a wall or body particle lists its fluid neighbours only, and an
+ * mDBC wall those of its ghost node) */
 static INLINE void k_count_neighbours(uint i, CONST sl_params *P, GLOBAL const REAL *x,
                                       GLOBAL const REAL *y, GLOBAL const REAL *z,
                                       GLOBAL const sl_u32 *id, GLOBAL const sl_u32 *cbeg,

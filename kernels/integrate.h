@@ -15,14 +15,7 @@
  * broke after 6e4 steps, bench/README.md "Long-run stability"). */
 #ifndef SL_INTEGRATE_H
 #define SL_INTEGRATE_H
-#include "params.h"
-
-static INLINE REAL sl_wrap(REAL x, REAL lo, REAL len)
-{
-    if (x < lo) return x + len;
-    if (x >= lo + len) return x - len;
-    return x;
-}
+#include "cells.h"
 
 static INLINE REAL sl_wall_density(CONST sl_params *P, REAL rho)
 {

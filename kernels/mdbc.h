@@ -73,6 +73,7 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
                           GLOBAL REAL *rho, GLOBAL const sl_u32 *kind,
                           GLOBAL const REAL *gox, GLOBAL const REAL *goy, GLOBAL const REAL *goz,
                           GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                          GLOBAL const sl_u32 *vlist, GLOBAL const sl_u32 *vcount,
                           GLOBAL REAL *wvx, GLOBAL REAL *wvy, GLOBAL REAL *wvz)
 {
     if (kind[i] == SL_KIND_FLUID) return;
@@ -87,10 +88,8 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
         if (three) wvz[i] = vz[i];
         return;
     }
-    REAL gx = x[i] + ox, gy = y[i] + oy, gz = three ? z[i] + oz : R(0.0);
-    if (CFG(periodic_x)) gx = sl_wrap(gx, P->lo[0], P->len[0]);
-    if (CFG(periodic_y)) gy = sl_wrap(gy, P->lo[1], P->len[1]);
-    if (three && CFG(periodic_z)) gz = sl_wrap(gz, P->lo[2], P->len[2]);
+    REAL gx, gy, gz;
+    sl_ghost_node(P, x[i], y[i], three ? z[i] : R(0.0), ox, oy, oz, &gx, &gy, &gz);
     const REAL m = P->mass, inv_h = R(1.0) / P->h;
     /* columns of b: rho, vx, vy (, vz in 3D): n of them, as many as unknowns */
     REAL a[16], b[16];
@@ -118,7 +117,11 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
             for (int k = 0; k < n; k++) b[r * 4 + k] += val[k] * row[r];                          \
         }                                                                                         \
     }
-    if (CFG(verlet_list)) {
+    /* with a Verlet list, a fixed wall's ghost has its own (k_vlist_build); a body particle's
+     * ghost turns with the body, so it walks the cells of the last build */
+    if (CFG(verlet_list) && !body) {
+        SL_FOR_EACH_LISTED_PAIR(P, i, gx, gy, gz, x, y, z, vlist, vcount, SL_MDBC_ONE_PAIR)
+    } else if (CFG(verlet_list)) {
         SL_FOR_EACH_STALE_PAIR(P, gx, gy, gz, cx, cy, cz, x, y, z, cbeg, cend, SL_MDBC_ONE_PAIR)
     } else {
         SL_FOR_EACH_PAIR(P, SL_NO_SELF, gx, gy, gz, cx, cy, cz, x, y, z, cbeg, cend,

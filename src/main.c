@@ -192,6 +192,14 @@ static void print_memory(const sl_sim *s)
     size_t other = 2 * m->n * 4 * 2 + npad * 12 + ncells * 8 + m->n * (rs + 4) + m->n * 12;
     total += other;
     printf("  id, kind, sort keys, cells (%zu), scratch: %.3f MiB\n", ncells, other / 1048576.0);
+    const sl_model *bm = &s->b->model;   /* the list's stride after the first step's build */
+    size_t vlist = m->n * sl_model_vlist_bytes_per_particle(bm);
+    if (vlist) {
+        total += vlist;
+        printf("  Verlet list (%zu entries per particle, skin %.3g h; grows if a particle has "
+               "more): %.3f MiB\n", sl_model_vlist_stride(bm), m->list_skin / m->h,
+               vlist / 1048576.0);
+    }
     size_t list = m->n * sl_model_nlist_bytes_per_particle(m);
     if (list && !strcmp(s->b->name, "c")) {
         total += list;

@@ -1,6 +1,6 @@
 /* test_validation.c: error norms against analytic solutions (shared/reference/validation.md).
  *  - 2D Poiseuille start-up against the Morris, Fox & Zhu (1997) series at tau = 0.1 and 0.5,
- *    at three resolutions (error must fall with dp);
+ *    at three resolutions (error must fall with dp); the same error with a Verlet list;
  *  - hydrostatic tank: pressure against rho0 g depth, and spurious velocities over a long run;
  *  - 2D dam break: the shipped scene runs to its end time without a health-check failure. */
 #include <stdarg.h>
@@ -107,6 +107,39 @@ static void test_poiseuille_cubic_spline(void **state)
     printf("# Poiseuille L/dp = 20, cubic spline: L2_rel(tau=0.5) = %.4f\n", e);
     assert_true(e < 0.20);
     sl_sim_destroy(&s);
+}
+
+/* The Verlet list (numerics.neighbour_list: verlet) finds the pairs the cell search finds, in
+ * another order: the Poiseuille error is the same but for round-off, with DBC walls and with
+ * mDBC (whose wall ghosts keep lists of their own), the flow crossing the periodic ends */
+static double poiseuille_tau05(const char *walls, const char *search, long *builds)
+{
+    const double L = 1e-3, nu = 1e-6;
+    const char *ov[] = {walls, search};
+    sl_scene sc;
+    sl_sim s;
+    load_case("poiseuille_2d.yaml", ov, 2, &sc);
+    start(&s, &sc);
+    run_to(&s, 0.5 * L * L / nu);
+    double e = poiseuille_l2(&s, L);
+    *builds = s.list_builds;
+    sl_sim_destroy(&s);
+    return e;
+}
+
+static void test_verlet_list_poiseuille(void **state)
+{
+    const char *walls[2] = {"numerics.walls=dbc", "numerics.walls=mdbc"};
+    for (int w = 0; w < 2; w++) {
+        long b0, b1;
+        double ec = poiseuille_tau05(walls[w], "numerics.neighbour_list=cells", &b0);
+        double ev = poiseuille_tau05(walls[w], "numerics.neighbour_list=verlet", &b1);
+        printf("# Poiseuille L/dp = 20, %s: L2_rel(tau=0.5) cells %.6f, Verlet list %.6f (%ld "
+               "builds)\n", walls[w], ec, ev, b1);
+        assert_true(b0 == 0 && b1 >= 1);
+        assert_true(fabs(ev - ec) < 1e-3 * ec);
+        assert_true(ev < 0.20);
+    }
 }
 
 /* Verlet (3.21-3.23) against symplectic on a Courant-limited flow: the dam-break surge front.
@@ -273,6 +306,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_poiseuille_morris),
         cmocka_unit_test(test_poiseuille_cubic_spline),
+        cmocka_unit_test(test_verlet_list_poiseuille),
         cmocka_unit_test(test_verlet_against_symplectic),
         cmocka_unit_test(test_hydrostatic_tank),
         cmocka_unit_test(test_dam_break_to_end),

@@ -316,8 +316,8 @@ static int c_walls(sl_backend *b, char *err, size_t errlen)
     if (P->walls != SL_WALLS_MDBC) return 0;
     SL_LOOP_HEAVY(s->n, k_mdbc(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
                                f[SL_F_VZ], f[SL_F_RHO], s->u[SL_U_KIND], f[SL_F_GOX], f[SL_F_GOY],
-                               f[SL_F_GOZ], s->cbeg, s->cend, f[SL_F_WVX], f[SL_F_WVY],
-                               f[SL_F_WVZ]));
+                               f[SL_F_GOZ], s->cbeg, s->cend, s->vlist, s->vcount,
+                               f[SL_F_WVX], f[SL_F_WVY], f[SL_F_WVZ]));
     return 0;
 }
 
@@ -482,8 +482,9 @@ static int c_list_build(sl_backend *b, char *err, size_t errlen)
     for (;;) {
         const sl_params *P = &s->P;
         SL_LOOP_HEAVY(s->n, k_vlist_build(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], s->u[SL_U_KIND],
-                                          s->cbeg, s->cend, s->vlist, s->vcount, s->vref[0],
-                                          s->vref[1], s->vref[2]));
+                                          f[SL_F_GOX], f[SL_F_GOY], f[SL_F_GOZ], s->cbeg,
+                                          s->cend, s->vlist, s->vcount, s->vref[0], s->vref[1],
+                                          s->vref[2]));
         size_t need = c_longest_list(s), stride = sl_vlist_grow(need, (size_t)s->P.list_stride);
         if (stride == (size_t)s->P.list_stride) break;
         sl_u32 *grown = realloc(s->vlist, s->n * stride * sizeof(sl_u32) + sizeof(sl_u32));

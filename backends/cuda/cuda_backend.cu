@@ -250,7 +250,8 @@ static int cu_walls(sl_backend *b, char *err, size_t errlen)
     REAL **f = s->f;
     SL_LAUNCH(s, K_MDBC, mdbc, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX],
               f[SL_F_VY], f[SL_F_VZ], f[SL_F_RHO], s->u[SL_U_KIND], f[SL_F_GOX], f[SL_F_GOY],
-              f[SL_F_GOZ], s->cbeg, s->cend, f[SL_F_WVX], f[SL_F_WVY], f[SL_F_WVZ]);
+              f[SL_F_GOZ], s->cbeg, s->cend, s->vlist, s->vcount, f[SL_F_WVX], f[SL_F_WVY],
+              f[SL_F_WVZ]);
     return 0;
 }
 
@@ -456,8 +457,8 @@ static int cu_list_build(sl_backend *b, char *err, size_t errlen)
     for (;;) {
         size_t need, stride = sl_model_vlist_stride(&b->model);
         SL_LAUNCH(s, K_VLIST_BUILD, vlist_build, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
-                  s->u[SL_U_KIND], s->cbeg, s->cend, s->vlist, s->vcount, s->vref[0], s->vref[1],
-                  s->vref[2]);
+                  s->u[SL_U_KIND], f[SL_F_GOX], f[SL_F_GOY], f[SL_F_GOZ], s->cbeg, s->cend,
+                  s->vlist, s->vcount, s->vref[0], s->vref[1], s->vref[2]);
         if (longest_list(s, &need, err, errlen) != 0) return -1;
         size_t grown = sl_vlist_grow(need, stride);
         if (grown == stride) break;

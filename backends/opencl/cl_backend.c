@@ -369,9 +369,9 @@ static int cl_walls(sl_backend *b, char *err, size_t errlen)
     karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
                 AMEM(f[SL_F_VX]), AMEM(f[SL_F_VY]), AMEM(f[SL_F_VZ]), AMEM(f[SL_F_RHO]),
                 AMEM(s->u[SL_U_KIND]), AMEM(f[SL_F_GOX]), AMEM(f[SL_F_GOY]), AMEM(f[SL_F_GOZ]),
-                AMEM(s->cbeg), AMEM(s->cend), AMEM(f[SL_F_WVX]), AMEM(f[SL_F_WVY]),
-                AMEM(f[SL_F_WVZ])};
-    return launch(s, K_MDBC, n, a, 18, err, errlen);
+                AMEM(s->cbeg), AMEM(s->cend), AMEM(s->vlist), AMEM(s->vcount),
+                AMEM(f[SL_F_WVX]), AMEM(f[SL_F_WVY]), AMEM(f[SL_F_WVZ])};
+    return launch(s, K_MDBC, n, a, 20, err, errlen);
 }
 
 static int cl_rheology(sl_backend *b, char *err, size_t errlen)
@@ -582,10 +582,11 @@ static int cl_list_build(sl_backend *b, char *err, size_t errlen)
     }
     for (;;) {
         karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
-                    AMEM(s->u[SL_U_KIND]), AMEM(s->cbeg), AMEM(s->cend), AMEM(s->vlist),
+                    AMEM(s->u[SL_U_KIND]), AMEM(f[SL_F_GOX]), AMEM(f[SL_F_GOY]),
+                    AMEM(f[SL_F_GOZ]), AMEM(s->cbeg), AMEM(s->cend), AMEM(s->vlist),
                     AMEM(s->vcount), AMEM(s->vref[0]), AMEM(s->vref[1]), AMEM(s->vref[2])};
         size_t need, stride = sl_model_vlist_stride(&b->model);
-        if (launch(s, K_VLIST_BUILD, n, a, 13, err, errlen) ||
+        if (launch(s, K_VLIST_BUILD, n, a, 16, err, errlen) ||
             longest_list(s, &need, err, errlen))
             return -1;
         size_t grown = sl_vlist_grow(need, stride);
