@@ -19,6 +19,13 @@ static double cells_per_particle(const sl_model *m)
     return (double)m->ncell[0] * m->ncell[1] * m->ncell[2] / (double)m->n;
 }
 
+/* what a pass reads to find its candidates: the cell tables, or a Verlet list's entries and
+ * count */
+static double search_bytes(const sl_model *m, double candidates)
+{
+    return m->verlet_list ? (candidates + 1.0) * U32 : 2.0 * U32 * cells_per_particle(m);
+}
+
 /* keys from positions and id, the permutation, the gather of every sorted field and of id and
  * kind (read perm, read source, write destination), and the two cell tables */
 static sl_stage_cost sort_cost(const sl_model *m, double R)
@@ -35,12 +42,22 @@ static double candidate_flops(int d)
     return 2.0 * d + (2.0 * d - 1.0) + 1.0;
 }
 
+/* the build of a Verlet list after the sort: the cell search over the stencil's candidates,
+ * each entry written, the count and the reference position */
+static sl_stage_cost list_build_cost(const sl_model *m, double R, double stencil, double entries)
+{
+    sl_stage_cost c = {m->dim * R + 2.0 * U32 * cells_per_particle(m) + U32 +
+                           (entries + 1.0) * U32 + m->dim * R,
+                       10.0 + stencil * candidate_flops(m->dim)};
+    return c;
+}
+
 /* the neighbour search of count_neighbours (kernels/cells.h): positions and cell tables in, three
  * counters out; per hit one count and two checksum updates */
 static sl_stage_cost search_cost(const sl_model *m, double R, double neighbours,
                                  double candidates)
 {
-    sl_stage_cost c = {m->dim * R + 2.0 * U32 * cells_per_particle(m) + 3.0 * U32,
+    sl_stage_cost c = {m->dim * R + search_bytes(m, candidates) + 3.0 * U32,
                        10.0 + candidates * candidate_flops(m->dim) + neighbours * 4.0};
     return c;
 }
@@ -65,7 +82,7 @@ static sl_stage_cost interaction_cost(const sl_model *m, double R, double neighb
     double own = (2.0 * d + 2.0) * R + U32;          /* x, v, rho, p, kind */
     double written = (d + 2.0) * R;                   /* a, drho, dtp */
     double eos = 2.0 * R;                             /* rho in, p out */
-    double bytes = own + written + eos + 2.0 * U32 * cells_per_particle(m);
+    double bytes = own + written + eos + search_bytes(m, candidates);
     if (m->rheology) bytes += R + (2.0 * d + 2.0) * R + U32 + 2.0 * R;   /* strain-rate pass */
     if (m->walls == SL_WALLS_MDBC) bytes += (2.0 * d + 1.0) * R + d * R + (d + 1.0) * R;
 
@@ -116,13 +133,25 @@ static double stencil_candidates(const sl_model *m, double neighbours)
     return (neighbours + 1.0) * stencil / ball;
 }
 
+/* mean entries of a Verlet list: the particles within 2h + skin */
+static double list_entries(const sl_model *m, double neighbours)
+{
+    return (neighbours + 1.0) * pow((m->support + m->list_skin) / m->support, m->dim) - 1.0;
+}
+
 void sl_bench_cost(const sl_model *m, int verlet, double neighbours, sl_step_cost *out)
 {
     double R = m->float64 ? 8.0 : 4.0;
     int d = m->dim;
     out->passes = verlet ? 1 : 2;
-    out->candidates = stencil_candidates(m, neighbours);
+    double stencil = stencil_candidates(m, neighbours);
+    out->candidates = m->verlet_list ? list_entries(m, neighbours) : stencil;
     out->sort = sort_cost(m, R);
+    if (m->verlet_list) {   /* the bench's sort stage builds the list after each sort */
+        sl_stage_cost b = list_build_cost(m, R, stencil, out->candidates);
+        out->sort.bytes += b.bytes;
+        out->sort.flops += b.flops;
+    }
     out->interaction = interaction_cost(m, R, neighbours, out->candidates);
     out->search = search_cost(m, R, neighbours, out->candidates);
     out->bodies = bodies_cost(m, R);
@@ -131,8 +160,15 @@ void sl_bench_cost(const sl_model *m, int verlet, double neighbours, sl_step_cos
      * fields and id/kind read and written) */
     double health = U32 + (2.0 * d + 1.0) * R;
     double backup = 2.0 * (sorted_fields(m) * R + 2.0 * U32);
-    out->step.bytes = out->passes * (out->sort.bytes + out->interaction.bytes + R) +
+    /* per pass the sort, or with a Verlet list the displacement check (position and reference
+     * read); the list's builds, every few to few hundred passes, are left out */
+    sl_stage_cost search = out->sort;
+    if (m->verlet_list) {
+        search.bytes = 2.0 * d * R;
+        search.flops = 3.0 * d + 1.0;
+    }
+    out->step.bytes = out->passes * (search.bytes + out->interaction.bytes + R) +
                       out->integration.bytes + health + backup;
-    out->step.flops = out->passes * (out->sort.flops + out->interaction.flops + 1.0) +
+    out->step.flops = out->passes * (search.flops + out->interaction.flops + 1.0) +
                       out->integration.flops + 2.0 * d + 4.0;
 }

@@ -19,7 +19,8 @@ typedef struct sl_step_cost {
     sl_stage_cost sort, interaction, integration, step;
     sl_stage_cost search;   /* the neighbour search alone: the candidate scan and the hits */
     sl_stage_cost bodies;   /* body sums and placement, per particle of the scene */
-    double candidates;   /* pair candidates per particle (the cell stencil's particles) */
+    double candidates;   /* pair candidates per particle (the cell stencil's particles, or a
+                          * Verlet list's entries) */
     int passes;          /* interaction passes per step (1 Verlet, 2 symplectic) */
 } sl_step_cost;
 

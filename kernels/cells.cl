@@ -77,13 +77,15 @@ SL_KERNEL gather_u32(uint n, GLOBAL const sl_u32 *perm, GLOBAL const sl_u32 *src
 
 SL_KERNEL count_neighbours(CONST sl_params *P, uint n, GLOBAL const REAL *x,
                            GLOBAL const REAL *y, GLOBAL const REAL *z, GLOBAL const sl_u32 *id,
-                           GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                           GLOBAL const sl_u32 *kind, GLOBAL const sl_u32 *cbeg,
+                           GLOBAL const sl_u32 *cend,
                            GLOBAL const sl_u32 *vlist, GLOBAL const sl_u32 *vcount,
                            GLOBAL sl_u32 *count, GLOBAL sl_u32 *idsum, GLOBAL sl_u32 *idsq)
 {
     uint i = SL_GID;
     if (i < n)
-        k_count_neighbours(i, P, x, y, z, id, cbeg, cend, vlist, vcount, count, idsum, idsq);
+        k_count_neighbours(i, P, x, y, z, id, kind, cbeg, cend, vlist, vcount, count, idsum,
+                           idsq);
 }
 
 SL_KERNEL vlist_build(CONST sl_params *P, uint n, GLOBAL const REAL *x, GLOBAL const REAL *y,

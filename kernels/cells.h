@@ -1,9 +1,9 @@
 /* cells.h: the cell sort of DESIGN.md 4.1, as kernel bodies.
  * Key = (cell index << 32) | persistent id, so the sorted order is a function of the positions
- * alone. Cells have edge >= 2h / cell_reach (the kernel support 2h, or h), so the support of a
- * particle lies in the cells up to cell_reach away along each axis; periodic axes wrap the grid,
- * and the position shift of a wrapped neighbour cell is returned so distances use the nearest
- * image. */
+ * alone. Cells have edge >= 2h / cell_reach (the kernel support 2h, or h; with a Verlet list
+ * (2h + skin) / cell_reach), so the support of a particle lies in the cells up to cell_reach away
+ * along each axis; periodic axes wrap the grid, and the position shift of a wrapped neighbour
+ * cell is returned so distances use the nearest image. */
 #ifndef SL_CELLS_H
 #define SL_CELLS_H
 #include "params.h"
@@ -254,15 +254,16 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
  * Built right after a sort (k_vlist_build): the entries of particle i are the particles within
  * 2h + skin of it at that moment, in the canonical order of the cell loop; a wall or body
  * particle keeps its fluid neighbours only (its other pairs add nothing), and an mDBC wall, which
- * takes no pair pass, the fluid particles around its ghost node (mdbc.h). Between builds the particles keep their sorted order and the
- * cells their contents. The host rebuilds as soon as some particle has moved skin / 2 from its
- * position at the build (k_vlist_drift_chunk, src/sim.c), so that every pair within 2h is still
+ * takes no pair pass, the fluid particles around its ghost node (mdbc.h). Between builds the
+ * particles keep their sorted order and the cells their contents. The host rebuilds as soon as
+ * some particle has moved skin / 2 from its position at the build (k_vlist_drift_chunk,
+ * src/sim.c), so that every pair within 2h is still
  * in the list and every particle within 2h of a point still lies in the cells of that point's
  * stencil: cells have edge >= (2h + skin) / cell_reach (src/setup.c). A particle may have
  * crossed a periodic boundary since the build, so the image of a neighbour is the nearest one
  * (a periodic axis is longer than 2 (2h + skin)), found where the pair is used. The pairs of a
  * pass are those of the cell loop; their order is the list's, the same on every backend. */
-#define SL_VL_AT(i, k) ((size_t)(i) * (size_t)P->list_stride + (size_t)(k))
+#define SL_VL_AT(P, i, k) ((size_t)(i) * (size_t)(P)->list_stride + (size_t)(k))
 
 /* the shift to add to a neighbour's coordinate for its image nearest the centre; d is centre -
  * neighbour along the axis */
@@ -289,7 +290,7 @@ static INLINE sl_u32 sl_vlist_count(CONST sl_params *P, GLOBAL const sl_u32 *vco
  * sees j, dx, dy, dz, r2 (and sx, sy, sz) */
 #define SL_FOR_EACH_LISTED_PAIR(P, self, xa, ya, za, x, y, z, vlist, vcount, ...)               \
     for (sl_u32 k_ = 0, nk_ = sl_vlist_count(P, vcount, self); k_ < nk_; k_++) {                 \
-        const sl_u32 j = vlist[SL_VL_AT(self, k_)];                                               \
+        const sl_u32 j = vlist[SL_VL_AT(P, self, k_)];                                             \
         SL_NEAREST_IMAGE(P, xa, ya, za, x, y, z, j);                                              \
         SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                              \
         if (r2 >= P->support2) continue;                                                          \
@@ -415,7 +416,7 @@ static INLINE sl_u32 sl_vlist_count(CONST sl_params *P, GLOBAL const sl_u32 *vco
                                    hsz, nb)                                                       \
     {                                                                                             \
         const sl_u32 nk_ = sl_vlist_count(P, vcount, self);                                       \
-        const sl_u32 *lj_ = vlist + SL_VL_AT(self, 0);                                            \
+        const sl_u32 *lj_ = vlist + SL_VL_AT(P, self, 0);                                          \
         REAL r2_[SL_PAIR_BLOCK], sx_[SL_PAIR_BLOCK], sy_[SL_PAIR_BLOCK], sz_[SL_PAIR_BLOCK];      \
         if (nk_ > SL_HIT_MAX) nb = SL_HIT_FULL;                                                   \
         for (sl_u32 k0_ = 0; k0_ < nk_ && nb != SL_HIT_FULL; k0_ += SL_PAIR_BLOCK) {              \
@@ -512,7 +513,7 @@ static INLINE void k_vlist_build(uint i, CONST sl_params *P, GLOBAL const REAL *
                               (fluid_a | (kind[j] == (sl_u32)SL_KIND_FLUID)));
             }
             for (uint h_ = 0; h_ < nh_; h_++, cnt++)
-                if (cnt < stride) vlist[SL_VL_AT(i, cnt)] = hit_[h_];
+                if (cnt < stride) vlist[SL_VL_AT(P, i, cnt)] = hit_[h_];
         }
     })
 #else
@@ -521,7 +522,7 @@ static INLINE void k_vlist_build(uint i, CONST sl_params *P, GLOBAL const REAL *
             SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);
             if (r2 >= P->list_r2 || j == i) continue;
             if (!fluid_a && kind[j] != (sl_u32)SL_KIND_FLUID) continue;
-            if (cnt < stride) vlist[SL_VL_AT(i, cnt)] = j;
+            if (cnt < stride) vlist[SL_VL_AT(P, i, cnt)] = j;
             cnt++;
         }
     })
@@ -645,12 +646,13 @@ static INLINE REAL sl_nl_shift(int digit, REAL len)
 #endif
 
 /* neighbour statistics of particle i: how many j != i lie within the support, and two id
- * checksums (for the brute-force test and for interactions/s in the bench); from the Verlet
- * list when one is kept (where a wall or body particle lists its fluid neighbours only, and an
- * mDBC wall those of its ghost node) */
+ * checksums (for the brute-force test and for interactions/s in the bench). With a Verlet list,
+ * the pairs the force pass takes: a wall or body particle has its fluid neighbours only, and an
+ * mDBC wall, whose list is its ghost node's, none. */
 static INLINE void k_count_neighbours(uint i, CONST sl_params *P, GLOBAL const REAL *x,
                                       GLOBAL const REAL *y, GLOBAL const REAL *z,
-                                      GLOBAL const sl_u32 *id, GLOBAL const sl_u32 *cbeg,
+                                      GLOBAL const sl_u32 *id, GLOBAL const sl_u32 *kind,
+                                      GLOBAL const sl_u32 *cbeg,
                                       GLOBAL const sl_u32 *cend, GLOBAL const sl_u32 *vlist,
                                       GLOBAL const sl_u32 *vcount, GLOBAL sl_u32 *count,
                                       GLOBAL sl_u32 *idsum, GLOBAL sl_u32 *idsq)
@@ -660,6 +662,10 @@ static INLINE void k_count_neighbours(uint i, CONST sl_params *P, GLOBAL const R
     int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
     int cz = CFG(dim) == 3 ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
     sl_u32 cnt = 0, s1 = 0, s2 = 0;
+    if (CFG(verlet_list) && (CFG(walls) == SL_WALLS_MDBC) && kind[i] == (sl_u32)SL_KIND_BOUNDARY) {
+        count[i] = idsum[i] = idsq[i] = 0;
+        return;
+    }
     SL_FOR_EACH_NEIGHBOUR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist, vcount, {
         (void)r2;
         cnt++;

@@ -227,10 +227,11 @@ static int cmd_check(cli *c)
     char bodies[96] = "";
     if (s.bodies.n > 0)
         snprintf(bodies, sizeof bodies, ", %zu in %d bod%s", nbp, s.bodies.n, s.bodies.n == 1 ? "y" : "ies");
-    printf("particles: %zu (%zu fluid, %zu fixed boundary%s), %dD, dp %.4g m, h %.4g m, cells %d x %d x %d of %s\n",
+    printf("particles: %zu (%zu fluid, %zu fixed boundary%s), %dD, dp %.4g m, h %.4g m, cells %d x %d x %d of %s%s\n",
            s.model.n, nf, s.model.n - nf - nbp, bodies, s.model.dim, sc.dp, s.model.h,
            s.model.ncell[0], s.model.ncell[1], s.model.ncell[2],
-           sl_model_cell_reach(&s.model) == 2 ? "h" : "2h");
+           sl_model_cell_reach(&s.model) == 2 ? "h" : "2h",
+           s.model.verlet_list ? " + the Verlet skin" : "");
     if (s.contacts.on)
         printf("contacts: %s, %d walls (DEM, docs/bodies.md)\n",
                s.contacts.model == SL_CONTACT_LINEAR ? "linear spring-dashpot" : "Hertz-Mindlin",

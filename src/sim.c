@@ -110,7 +110,9 @@ static int neighbours(sl_sim *s, char *err, size_t errlen)
 {
     sl_backend *b = s->b;
     if (!b->model.verlet_list) return b->ops->sort(b, err, errlen);
-    double d2, half = 0.5 * b->model.list_skin;
+    /* the margin keeps the argument exact through the working precision's rounding of the
+     * distances the list was built from */
+    double d2, half = 0.5 * b->model.list_skin * (1.0 - 1e-5);
     if (b->ops->list_drift(b, &d2, err, errlen) != 0) return -1;
     if (d2 <= half * half) return 0;
     s->list_builds++;

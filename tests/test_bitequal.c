@@ -138,7 +138,7 @@ static void neighbours_both(pair *pp, int *rebuilt)
         BOTH(sort(b_, err, sizeof(err)));
         return;
     }
-    double d2[2], half = 0.5 * p.m.list_skin;
+    double d2[2], half = 0.5 * p.m.list_skin * (1.0 - 1e-5);   /* as src/sim.c */
     for (int k = 0; k < 2; k++) assert_int_equal(p.b[k]->ops->list_drift(p.b[k], &d2[k], err, sizeof(err)), 0);
     assert_memory_equal(&d2[0], &d2[1], sizeof(double));
     if (d2[0] <= half * half) {
@@ -321,6 +321,16 @@ static void check_bodies(const char *name, int dim, const int periodic[3], int v
     BOTH(sym_predict(b_, 1e-3, err, sizeof(err)));
     BOTH(body_place(b_, state, err, sizeof(err)));
     assert_same_bytes(&p, "sym_predict and body_place");
+    /* the bodies move by 2 mm (with a Verlet list, less than half its skin: the passes walk the
+     * lists, and the mDBC body ghosts the cells, of the first build) */
+    for (int b = 0; b < nb; b++)
+        for (int a = 0; a < dim; a++) state[SL_BODY_STATE * b + a] += 0.002;
+    BOTH(body_place(b_, state, err, sizeof(err)));
+    assert_true(rates_both(&p, modules) == !m.verlet_list);
+    assert_same_bytes(&p, "forces after the bodies moved");
+    for (int k = 0; k < 2; k++)
+        assert_int_equal(p.b[k]->ops->body_sums(p.b[k], sums[k], err, sizeof(err)), 0);
+    assert_memory_equal(sums[0], sums[1], sizeof(sums[0]));
     printf("# %s: body_place, forces, body_sums byte-identical on C and %s (%d bodies, %zu of "
            "%zu particles; F0 = %.6g N)\n", name, cand_name, nb, np, n, sums[0][0]);
     free_pair(&p);

@@ -299,6 +299,15 @@ static int c_sort(sl_backend *b, char *err, size_t errlen)
     return 0;
 }
 
+/* a pass of a model with a Verlet list needs one built since the last sort */
+static int list_ready(cstate *s, const char *pass, char *err, size_t errlen)
+{
+    if (!s->P.verlet_list || s->vl_ok) return 1;
+    snprintf(err, errlen, "C backend: %s: the Verlet list is not built (list_build after sort)",
+             pass);
+    return 0;
+}
+
 static int c_eos(sl_backend *b, char *err, size_t errlen)
 {
     cstate *s = S(b);
@@ -314,6 +323,7 @@ static int c_walls(sl_backend *b, char *err, size_t errlen)
     const sl_params *P = &s->P;
     REAL **f = s->f;
     if (P->walls != SL_WALLS_MDBC) return 0;
+    if (!list_ready(s, "walls", err, errlen)) return -1;
     SL_LOOP_HEAVY(s->n, k_mdbc(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
                                f[SL_F_VZ], f[SL_F_RHO], s->u[SL_U_KIND], f[SL_F_GOX], f[SL_F_GOY],
                                f[SL_F_GOZ], s->cbeg, s->cend, s->vlist, s->vcount,
@@ -326,6 +336,7 @@ static int c_rheology(sl_backend *b, char *err, size_t errlen)
     cstate *s = S(b);
     REAL **f = s->f;
     if (!s->P.rheology) return 0;
+    if (!list_ready(s, "rheology", err, errlen)) return -1;
     s->nl.mode = SL_NL_RECORD;
     const sl_nlist *nl = s->P.verlet_list ? NULL : &s->nl;
     SL_HEAVY_FLAVOURED(s, k_strain_rate(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX],
@@ -341,6 +352,7 @@ static int c_forces(sl_backend *b, char *err, size_t errlen)
 {
     cstate *s = S(b);
     REAL **f = s->f;
+    if (!list_ready(s, "forces", err, errlen)) return -1;
     s->nl.mode = SL_NL_REPLAY;
     const sl_nlist *nl = s->nl_ready ? &s->nl : NULL;
     s->nl_ready = 0;   /* one replay per recording */
@@ -443,8 +455,10 @@ static int c_count_neighbours(sl_backend *b, uint32_t *count, uint32_t *idsum, u
     cstate *s = S(b);
     const sl_params *P = &s->P;
     REAL **f = s->f;
+    if (!list_ready(s, "count_neighbours", err, errlen)) return -1;
     SL_LOOP_HEAVY(s->n, k_count_neighbours(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], s->u[SL_U_ID],
-                                     s->cbeg, s->cend, s->vlist, s->vcount, count, idsum, idsq));
+                                     s->u[SL_U_KIND], s->cbeg, s->cend, s->vlist, s->vcount,
+                                     count, idsum, idsq));
     return 0;
 }
 

@@ -117,7 +117,7 @@ size_t sl_model_vlist_stride(const sl_model *m)
 size_t sl_model_vlist_bytes_per_particle(const sl_model *m)
 {
     if (!m->verlet_list) return 0;
-    return sl_model_vlist_stride(m) * 4 + 4 + 3 * (m->float64 ? 8 : 4);
+    return sl_model_vlist_stride(m) * 4 + 4 + (size_t)m->dim * (m->float64 ? 8 : 4);
 }
 
 size_t sl_model_nlist_bytes_per_particle(const sl_model *m)

@@ -233,6 +233,15 @@ static int cu_sort(sl_backend *b, char *err, size_t errlen)
     return 0;
 }
 
+/* a pass of a model with a Verlet list needs one built since the last sort */
+static int list_ready(sl_backend *b, const char *pass, char *err, size_t errlen)
+{
+    if (!b->model.verlet_list || ((custate *)b->impl)->vl_ok) return 1;
+    snprintf(err, errlen, "CUDA backend: %s: the Verlet list is not built (list_build after "
+             "sort)", pass);
+    return 0;
+}
+
 static int cu_eos(sl_backend *b, char *err, size_t errlen)
 {
     custate *s = S(b);
@@ -246,6 +255,7 @@ static int cu_walls(sl_backend *b, char *err, size_t errlen)
 {
     custate *s = S(b);
     if (b->model.walls != SL_WALLS_MDBC) return 0;
+    if (!list_ready(b, "walls", err, errlen)) return -1;
     uint n = (uint)s->n;
     REAL **f = s->f;
     SL_LAUNCH(s, K_MDBC, mdbc, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX],
@@ -259,6 +269,7 @@ static int cu_rheology(sl_backend *b, char *err, size_t errlen)
 {
     custate *s = S(b);
     if (!b->model.rheology) return 0;
+    if (!list_ready(b, "rheology", err, errlen)) return -1;
     uint n = (uint)s->n;
     REAL **f = s->f;
     SL_LAUNCH(s, K_STRAIN_RATE, strain_rate, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
@@ -271,6 +282,7 @@ static int cu_rheology(sl_backend *b, char *err, size_t errlen)
 static int cu_forces(sl_backend *b, char *err, size_t errlen)
 {
     custate *s = S(b);
+    if (!list_ready(b, "forces", err, errlen)) return -1;
     uint n = (uint)s->n;
     REAL **f = s->f;
     SL_LAUNCH(s, K_FORCES, fluid_forces, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
@@ -385,9 +397,10 @@ static int cu_count_neighbours(sl_backend *b, uint32_t *count, uint32_t *idsum, 
     custate *s = S(b);
     uint n = (uint)s->n;
     REAL **f = s->f;
+    if (!list_ready(b, "count_neighbours", err, errlen)) return -1;
     SL_LAUNCH(s, K_COUNT_NB, count_neighbours, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
-              s->u[SL_U_ID], s->cbeg, s->cend, s->vlist, s->vcount, s->nb_count, s->nb_sum,
-              s->nb_sq);
+              s->u[SL_U_ID], s->u[SL_U_KIND], s->cbeg, s->cend, s->vlist, s->vcount, s->nb_count,
+              s->nb_sum, s->nb_sq);
     size_t bytes = (size_t)n * 4;
     if (to_host(s, count, s->nb_count, bytes, err, errlen)) return -1;
     if (to_host(s, idsum, s->nb_sum, bytes, err, errlen)) return -1;

@@ -350,6 +350,15 @@ static int cl_sort(sl_backend *b, char *err, size_t errlen)
     return 0;
 }
 
+/* a pass of a model with a Verlet list needs one built since the last sort */
+static int list_ready(sl_backend *b, const char *pass, char *err, size_t errlen)
+{
+    if (!b->model.verlet_list || S(b)->vl_ok) return 1;
+    snprintf(err, errlen, "OpenCL backend: %s: the Verlet list is not built (list_build after "
+             "sort)", pass);
+    return 0;
+}
+
 static int cl_eos(sl_backend *b, char *err, size_t errlen)
 {
     clstate *s = S(b);
@@ -364,6 +373,7 @@ static int cl_walls(sl_backend *b, char *err, size_t errlen)
 {
     clstate *s = S(b);
     if (b->model.walls != SL_WALLS_MDBC) return 0;
+    if (!list_ready(b, "walls", err, errlen)) return -1;
     cl_uint n = (cl_uint)s->n;
     cl_mem *f = s->f;
     karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
@@ -378,6 +388,7 @@ static int cl_rheology(sl_backend *b, char *err, size_t errlen)
 {
     clstate *s = S(b);
     if (!b->model.rheology) return 0;
+    if (!list_ready(b, "rheology", err, errlen)) return -1;
     cl_uint n = (cl_uint)s->n;
     cl_mem *f = s->f;
     karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
@@ -391,6 +402,7 @@ static int cl_rheology(sl_backend *b, char *err, size_t errlen)
 static int cl_forces(sl_backend *b, char *err, size_t errlen)
 {
     clstate *s = S(b);
+    if (!list_ready(b, "forces", err, errlen)) return -1;
     cl_uint n = (cl_uint)s->n;
     cl_mem *f = s->f;
     karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
@@ -507,10 +519,12 @@ static int cl_count_neighbours(sl_backend *b, uint32_t *count, uint32_t *idsum, 
     clstate *s = S(b);
     cl_uint n = (cl_uint)s->n;
     cl_mem *f = s->f;
+    if (!list_ready(b, "count_neighbours", err, errlen)) return -1;
     karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
-                AMEM(s->u[SL_U_ID]), AMEM(s->cbeg), AMEM(s->cend), AMEM(s->vlist),
-                AMEM(s->vcount), AMEM(s->nb_count), AMEM(s->nb_sum), AMEM(s->nb_sq)};
-    if (launch(s, K_COUNT_NB, n, a, 13, err, errlen)) return -1;
+                AMEM(s->u[SL_U_ID]), AMEM(s->u[SL_U_KIND]), AMEM(s->cbeg), AMEM(s->cend),
+                AMEM(s->vlist), AMEM(s->vcount), AMEM(s->nb_count), AMEM(s->nb_sum),
+                AMEM(s->nb_sq)};
+    if (launch(s, K_COUNT_NB, n, a, 14, err, errlen)) return -1;
     if (read_buf(s, s->nb_count, n * 4, count, "count_neighbours", err, errlen)) return -1;
     if (read_buf(s, s->nb_sum, n * 4, idsum, "count_neighbours", err, errlen)) return -1;
     return read_buf(s, s->nb_sq, n * 4, idsq, "count_neighbours", err, errlen);
@@ -565,7 +579,15 @@ static int grow_list(sl_backend *b, size_t stride, char *err, size_t errlen)
     unsigned char blob[sizeof(double) * 64];
     release_mem(&s->vlist);
     s->vlist = clCreateBuffer(s->ctx, CL_MEM_READ_WRITE, s->n * stride * 4 + 4, NULL, &e);
-    if (e != CL_SUCCESS) return clfail(err, errlen, e, "clCreateBuffer", "the grown Verlet list");
+    if (e != CL_SUCCESS) {
+        clfail(err, errlen, e, "clCreateBuffer", "the grown Verlet list");
+        size_t used = strlen(err);
+        snprintf(err + used, errlen - used, " (%zu entries per particle, %.1f MiB: a denser "
+                 "liquid than the lattice; a smaller numerics.list_skin_over_h or "
+                 "numerics.neighbour_list: cells needs less)", stride,
+                 (double)s->n * stride * 4 / 1048576.0);
+        return -1;
+    }
     b->model.list_stride = stride;
     size_t psize = sl_params_fill(&b->model, blob);
     return write_buf(s, s->params, psize, blob, "parameter block", err, errlen);
@@ -841,6 +863,9 @@ static int alloc_buffers(clstate *s, const sl_model *m, char *err, size_t errlen
     if (m->verlet_list) {
         MK(s->vlist, s->n * sl_model_vlist_stride(m) * 4, "Verlet list");
         MK(s->vcount, s->n * 4, "Verlet list counts");
+        e = clEnqueueFillBuffer(s->q, s->vcount, zero, 4, 0, sl_nonzero(s->n * 4) / 4 * 4, 0,
+                                NULL, NULL);
+        if (e != CL_SUCCESS) return clfail(err, errlen, e, "clEnqueueFillBuffer", "Verlet list counts");
         MK(s->chunk_u32, s->nchunks * 4, "chunk results");
         for (int a = 0; a < m->dim; a++) MK(s->vref[a], s->n * rs, "Verlet list positions");
     }
@@ -875,7 +900,8 @@ static int check_device(clstate *s, const sl_model *m, char *err, size_t errlen)
     double need = (double)s->n * (SL_F_COUNT + SL_F_SORTED_COUNT) * s->rs + (double)s->n * 56 +
                   (double)s->ncells * 8 + (double)s->n * sl_model_vlist_bytes_per_particle(m);
     mem = (cl_ulong)sl_fault_device_memory((double)mem);
-    if (need > (double)mem || (double)s->n * s->rs > (double)maxalloc) {
+    double list = (double)s->n * (double)sl_model_vlist_stride(m) * 4.0;
+    if (need > (double)mem || (double)s->n * s->rs > (double)maxalloc || list > (double)maxalloc) {
         snprintf(err, errlen, "OpenCL: the scene needs about %.1f MiB of device memory, the device "
                  "has %.1f MiB (largest buffer %.1f MiB): use --backend c or a coarser numerics.dp",
                  need / 1048576.0, (double)mem / 1048576.0, (double)maxalloc / 1048576.0);

@@ -73,8 +73,10 @@ typedef struct sl_backend_ops {
     /* The Verlet list (model.verlet_list, kernels/cells.h; src/sim.c decides when to build).
      * list_drift: the largest squared displacement [m^2] of a particle since the last list_build
      * (NaN where a position is NaN), or +inf where no list holds (none built since the last sort,
-     * upload, field write or restore). list_build: right after sort, every particle's list and
-     * reference position; the stride grows until the longest list fits. */
+     * upload, field write or restore). list_build: right after sort (before anything moves the
+     * particles), every particle's list and reference position; the stride grows until the
+     * longest list fits. With a Verlet list the pair passes (walls, rheology, forces,
+     * count_neighbours) fail until a list is built. */
     int  (*list_drift)(sl_backend *b, double *d2, char *err, size_t errlen);
     int  (*list_build)(sl_backend *b, char *err, size_t errlen);
 } sl_backend_ops;
@@ -114,7 +116,7 @@ double sl_combine_min(const double *v, size_t n);
 /* the largest of chunk maxima; NaN if any is NaN */
 double sl_combine_max(const double *v, size_t n);
 /* the Verlet list's stride for a longest list of `need` entries: `stride` while it fits, else
- * need plus an eighth (so that a slowly growing list is not rebuilt at every build) */
+ * need plus an eighth plus 8 (so that a slowly growing list is not rebuilt at every build) */
 size_t sl_vlist_grow(size_t need, size_t stride);
 const char *sl_host_cpu_name(void);
 const char *sl_field_name(sl_field f);
