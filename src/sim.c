@@ -369,6 +369,71 @@ static int write_snapshot(run_ctx *c, const char *name, int in_series, char *err
 }
 
 /* the backend's arrays, as they are, with the loop state */
+/* A Verlet list's state: its reference positions, as checkpoint fields list_x0, list_y0 (and
+ * list_z0), when a list holds. With them a resumed run rebuilds the very list (same positions,
+ * same order), so it gives the bytes of the run that did not stop. */
+static const char *const list_ref_name[3] = {"list_x0", "list_y0", "list_z0"};
+
+static int add_list_reference(sl_sim *s, sl_checkpoint *k, char *err, size_t errlen)
+{
+    for (int a = 0; a < s->model.dim; a++) {
+        int i = k->nfields, valid = 0;
+        k->field[i] = malloc(k->n * k->real_size + 8);
+        if (!k->field[i]) return -1;
+        k->nfields++;   /* sl_checkpoint_free frees it */
+        if (s->b->ops->list_reference(s->b, a, k->field[i], &valid, err, errlen) != 0) return -1;
+        if (!valid) {   /* no list holds (the same for every axis, so a == 0): no list fields */
+            free(k->field[i]);
+            k->field[i] = NULL;
+            k->nfields--;
+            return 0;
+        }
+        snprintf(k->field_name[i], sizeof(k->field_name[i]), "%s", list_ref_name[a]);
+    }
+    return 0;
+}
+
+/* the checkpoint's field named name, or -1 */
+static int checkpoint_field(const sl_checkpoint *k, const char *name)
+{
+    for (int i = 0; i < k->nfields; i++)
+        if (!strcmp(k->field_name[i], name)) return i;
+    return -1;
+}
+
+/* the list of the checkpoint: the cells and the list made at the reference positions (whose
+ * sort keeps the checkpoint's order), then the positions put back */
+static int restore_list(sl_sim *s, const sl_checkpoint *k, const char *path, char *err,
+                        size_t errlen)
+{
+    sl_backend *b = s->b;
+    const int dim = s->model.dim;
+    void *cur[3] = {NULL, NULL, NULL};
+    uint32_t *ids = malloc(k->n * 4 + 4);
+    int rc = ids ? 0 : -1;
+    for (int a = 0; a < dim && rc == 0; a++) {
+        cur[a] = malloc(k->n * k->real_size + 8);
+        rc = cur[a] ? b->ops->read_field(b, (sl_field)(SL_F_X + a), cur[a], err, errlen) : -1;
+        if (rc == 0)
+            rc = b->ops->write_field(b, (sl_field)(SL_F_X + a),
+                                     k->field[checkpoint_field(k, list_ref_name[a])], err, errlen);
+    }
+    if (rc == 0) rc = b->ops->sort(b, err, errlen);
+    if (rc == 0) rc = b->ops->list_build(b, err, errlen);
+    if (rc == 0) rc = b->ops->read_ufield(b, SL_U_ID, ids, err, errlen);
+    if (rc == 0 && memcmp(ids, k->id, k->n * 4) != 0) {
+        snprintf(err, errlen, "%s: its Verlet list positions do not give its particle order",
+                 path);
+        rc = -1;
+    }
+    for (int a = 0; a < dim && rc == 0; a++)
+        rc = b->ops->write_field(b, (sl_field)(SL_F_X + a), cur[a], err, errlen);
+    if (rc != 0 && !err[0]) snprintf(err, errlen, "%s: out of memory for its Verlet list", path);
+    for (int a = 0; a < dim; a++) free(cur[a]);
+    free(ids);
+    return rc;
+}
+
 static int write_checkpoint(run_ctx *c, char *err, size_t errlen)
 {
     sl_sim *s = &c->sim;
@@ -396,6 +461,7 @@ static int write_checkpoint(run_ctx *c, char *err, size_t errlen)
         k.field[i] = malloc(k.n * k.real_size + 8);
         rc = k.field[i] ? b->ops->read_field(b, (sl_field)f, k.field[i], err, errlen) : -1;
     }
+    if (rc == 0 && s->model.verlet_list) rc = add_list_reference(s, &k, err, errlen);
     k.id = malloc(k.n * 4 + 4);
     k.kind = malloc(k.n * 4 + 4);
     if (rc == 0 && (!k.id || !k.kind)) rc = -1;
@@ -467,9 +533,16 @@ static int load_checkpoint(run_ctx *c, const sl_checkpoint *k, const char *path,
         }
         if (b->ops->write_field(b, (sl_field)f, k->field[i], err, errlen) != 0) return -1;
     }
-    if (expected != k->nfields) {
-        snprintf(err, errlen, "%s: has %d fields, this scene's modules use %d", path, k->nfields,
-                 expected);
+    int listed = 0;
+    for (int a = 0; a < 3; a++) listed += checkpoint_field(k, list_ref_name[a]) >= 0;
+    if (listed != 0 && (!s->model.verlet_list || listed != s->model.dim)) {
+        snprintf(err, errlen, "%s: holds %d Verlet list axes, this scene %s", path, listed,
+                 s->model.verlet_list ? "needs one per dimension" : "keeps no Verlet list");
+        return -1;
+    }
+    if (expected + listed != k->nfields) {
+        snprintf(err, errlen, "%s: has %d fields, this scene's modules use %d", path,
+                 k->nfields - listed, expected);
         return -1;
     }
     if (k->nbody_values != (size_t)s->bodies.n * SL_BODY_PACKED) {
@@ -495,6 +568,7 @@ static int load_checkpoint(run_ctx *c, const sl_checkpoint *k, const char *path,
     if (b->ops->write_ufield(b, SL_U_ID, k->id, err, errlen) != 0 ||
         b->ops->write_ufield(b, SL_U_KIND, k->kind, err, errlen) != 0 ||
         place_bodies(s, err, errlen) != 0 ||
+        (listed && restore_list(s, k, path, err, errlen) != 0) ||
         b->ops->backup(b, err, errlen) != 0 || b->ops->health(b, &s->health, err, errlen) != 0)
         return -1;
     s->t = k->time;
@@ -707,11 +781,15 @@ static void summarise(run_ctx *c, sl_run_summary *sum)
            "max |rho/rho0 - 1| = %.3e, %d snapshots in %s\n", sum->steps, sum->t_end, sum->wall_s,
            sum->n, sum->particle_steps_per_s, sum->max_rho_dev, sum->snapshots, sum->out_dir);
     long steps = sum->steps - c->steps0;
-    if (c->sim.model.verlet_list)
-        sl_log("Verlet list: %ld builds in %ld steps (one per %.1f steps), skin %.3g h, %zu "
-               "entries per particle\n", c->sim.list_builds, steps,
-               c->sim.list_builds > 0 ? (double)steps / (double)c->sim.list_builds : 0.0,
-               c->sim.model.list_skin / c->sim.model.h, sl_model_vlist_stride(&c->sim.b->model));
+    if (c->sim.model.verlet_list) {
+        char every[48] = "";
+        if (c->sim.list_builds > 0)
+            snprintf(every, sizeof every, " (one per %.1f steps)",
+                     (double)steps / (double)c->sim.list_builds);
+        sl_log("Verlet list: %ld builds in %ld steps%s, skin %.3g h, %zu entries per particle\n",
+               c->sim.list_builds, steps, every, c->sim.model.list_skin / c->sim.model.h,
+               sl_model_vlist_stride(&c->sim.b->model));
+    }
 }
 
 static int run_and_close(run_ctx *c, const sl_run_options *o, int first_snapshot,

@@ -145,6 +145,24 @@ static void test_resume_bodies_contacts_c(void **s)
                  "bodies_channel_2d (8 bodies, contacts), C, stopped at 90");
 }
 
+/* with a Verlet list: the checkpoint holds the list's reference positions, so the resumed run
+ * rebuilds the very list and gives the same bytes (the dam break rebuilds its list on the way;
+ * the HB channel has mDBC walls, whose ghosts keep lists, and a periodic axis) */
+static void test_resume_verlet_list(void **s)
+{
+    const char *ov[] = {"numerics.neighbour_list=verlet"};
+    check_resume("dam_break_2d.yaml", ov, 1, SL_BACKEND_C, SL_BACKEND_C, 97, 240, 0.004,
+                 "dam_break_2d with a Verlet list, C, stopped at 97");
+    check_resume("channel_hb_2d.yaml", ov, 1, SL_BACKEND_C, SL_BACKEND_C, 60, 150, 0.0005,
+                 "channel_hb_2d with a Verlet list, C, stopped at 60");
+    if (!have_cl) {
+        printf("# the Verlet list resume across backends skipped: no OpenCL device\n");
+        return;
+    }
+    check_resume("channel_hb_2d.yaml", ov, 1, SL_BACKEND_C, SL_BACKEND_OPENCL, 60, 150, 0.0005,
+                 "channel_hb_2d with a Verlet list, C stopped at 60, resumed on OpenCL");
+}
+
 static void test_resume_opencl(void **s)
 {
     if (!have_cl) skip();
@@ -445,6 +463,7 @@ int main(void)
         cmocka_unit_test(test_resume_verlet_c),
         cmocka_unit_test(test_resume_hbp_mdbc_c),
         cmocka_unit_test(test_resume_bodies_contacts_c),
+        cmocka_unit_test(test_resume_verlet_list),
         cmocka_unit_test(test_resume_opencl),
         cmocka_unit_test(test_resume_across_backends),
         cmocka_unit_test(test_resume_cuda),

@@ -220,7 +220,6 @@ static int c_write_field(sl_backend *b, sl_field f, const void *src, char *err, 
 {
     cstate *s = S(b);
     s->nl_ready = 0;
-    s->vl_ok = 0;
     if (!s->f[f]) return fail(err, errlen, "write_field: field not allocated for this model");
     memcpy(s->f[f], src, s->n * sizeof(REAL));
     return 0;
@@ -479,6 +478,15 @@ static int c_list_drift(sl_backend *b, double *d2, char *err, size_t errlen)
     return 0;
 }
 
+static int c_list_reference(sl_backend *b, int a, void *dst, int *valid, char *err,
+                            size_t errlen)
+{
+    cstate *s = S(b);
+    *valid = s->vl_ok && a < s->P.dim;
+    if (*valid) memcpy(dst, s->vref[a], s->n * sizeof(REAL));
+    return 0;
+}
+
 static sl_u32 c_longest_list(cstate *s)
 {
     uint n = (uint)s->n, nch = (uint)s->nchunks;
@@ -584,7 +592,7 @@ static const sl_backend_ops c_ops = {
     c_upload, c_download, c_read_field, c_write_field, c_read_ufield, c_write_ufield,
     c_sort, c_walls, c_eos, c_rheology, c_forces, c_min_dtp, c_sym_predict, c_sym_correct, c_verlet, c_health,
     c_backup, c_restore, c_count_neighbours, c_finish, c_destroy,
-    c_bodies_upload, c_body_place, c_body_sums, c_list_drift, c_list_build,
+    c_bodies_upload, c_body_place, c_body_sums, c_list_drift, c_list_build, c_list_reference,
 };
 
 static int alloc_all(cstate *s, const sl_model *m)

@@ -182,7 +182,6 @@ static int cu_write_field(sl_backend *b, sl_field f, const void *src, char *err,
         snprintf(err, errlen, "CUDA backend: field %s not allocated", sl_field_name(f));
         return -1;
     }
-    s->vl_ok = 0;
     return to_device(s, s->f[f], src, s->n * sizeof(REAL), err, errlen);
 }
 
@@ -431,6 +430,14 @@ static int cu_list_drift(sl_backend *b, double *d2, char *err, size_t errlen)
     return rc;
 }
 
+static int cu_list_reference(sl_backend *b, int a, void *dst, int *valid, char *err,
+                             size_t errlen)
+{
+    custate *s = S(b);
+    *valid = s->vl_ok && a < b->model.dim;
+    return *valid ? to_host(s, dst, s->vref[a], s->n * sizeof(REAL), err, errlen) : 0;
+}
+
 /* the longest list of the last build */
 static int longest_list(custate *s, size_t *need, char *err, size_t errlen)
 {
@@ -596,7 +603,7 @@ static const sl_backend_ops cu_ops = {
     cu_sort, cu_walls, cu_eos, cu_rheology, cu_forces, cu_min_dtp, cu_sym_predict,
     cu_sym_correct, cu_verlet, cu_health, cu_backup, cu_restore, cu_count_neighbours,
     cu_finish, cu_destroy, cu_bodies_upload, cu_body_place, cu_body_sums, cu_list_drift,
-    cu_list_build,
+    cu_list_build, cu_list_reference,
 };
 
 /* device memory the buffers below take, in bytes, with about 16 bytes per particle for the

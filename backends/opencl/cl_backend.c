@@ -296,7 +296,6 @@ static int cl_write_field(sl_backend *b, sl_field f, const void *src, char *err,
         snprintf(err, errlen, "OpenCL backend: field %s not allocated", sl_field_name(f));
         return -1;
     }
-    s->vl_ok = 0;
     return write_buf(s, s->f[f], s->n * s->rs, src, sl_field_name(f), err, errlen);
 }
 
@@ -556,6 +555,16 @@ static int cl_list_drift(sl_backend *b, double *d2, char *err, size_t errlen)
     return rc;
 }
 
+static int cl_list_reference(sl_backend *b, int a, void *dst, int *valid, char *err,
+                             size_t errlen)
+{
+    clstate *s = S(b);
+    *valid = s->vl_ok && a < b->model.dim;
+    return *valid ? read_buf(s, s->vref[a], s->n * s->rs, dst, "Verlet list positions", err,
+                             errlen)
+                  : 0;
+}
+
 /* the longest list of the last build */
 static int longest_list(clstate *s, size_t *need, char *err, size_t errlen)
 {
@@ -718,6 +727,7 @@ static const sl_backend_ops cl_ops = {
     cl_sort, cl_walls, cl_eos, cl_rheology, cl_forces, cl_min_dtp, cl_sym_predict, cl_sym_correct, cl_verlet, cl_health,
     cl_backup, cl_restore, cl_count_neighbours, cl_finish, cl_destroy,
     cl_bodies_upload, cl_body_place, cl_body_sums, cl_list_drift, cl_list_build,
+    cl_list_reference,
 };
 
 /* ---- devices ---- */

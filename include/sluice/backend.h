@@ -73,12 +73,16 @@ typedef struct sl_backend_ops {
     /* The Verlet list (model.verlet_list, kernels/cells.h; src/sim.c decides when to build).
      * list_drift: the largest squared displacement [m^2] of a particle since the last list_build
      * (NaN where a position is NaN), or +inf where no list holds (none built since the last sort,
-     * upload, field write or restore). list_build: right after sort (before anything moves the
+     * upload, id/kind write or restore; a position written with write_field is a displacement
+     * like any other, which the next list_drift measures). list_build: right after sort (before anything moves the
      * particles), every particle's list and reference position; the stride grows until the
      * longest list fits. With a Verlet list the pair passes (walls, rheology, forces,
      * count_neighbours) fail until a list is built. */
     int  (*list_drift)(sl_backend *b, double *d2, char *err, size_t errlen);
     int  (*list_build)(sl_backend *b, char *err, size_t errlen);
+    /* the list's reference positions along axis a (n working-precision values), for a
+     * checkpoint; *valid = 0 (and nothing copied) where no list holds */
+    int  (*list_reference)(sl_backend *b, int a, void *dst, int *valid, char *err, size_t errlen);
 } sl_backend_ops;
 
 struct sl_backend {
