@@ -257,12 +257,12 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
  * takes no pair pass, the fluid particles around its ghost node (mdbc.h). Between builds the
  * particles keep their sorted order and the cells their contents. The host rebuilds as soon as
  * some particle has moved skin / 2 from its position at the build (k_vlist_drift_chunk,
- * src/sim.c), so that every pair within 2h is still
- * in the list and every particle within 2h of a point still lies in the cells of that point's
- * stencil: cells have edge >= (2h + skin) / cell_reach (src/setup.c). A particle may have
- * crossed a periodic boundary since the build, so the image of a neighbour is the nearest one
- * (a periodic axis is longer than 2 (2h + skin)), found where the pair is used. The pairs of a
- * pass are those of the cell loop; their order is the list's, the same on every backend. */
+ * src/sim.c), so that every pair within 2h is still in the list and every particle within 2h of
+ * a point still lies in the cells of that point's stencil: cells have edge >= (2h + skin) /
+ * cell_reach (src/setup.c). A particle may have crossed a periodic boundary since the build, so
+ * the image of a neighbour is the nearest one (a periodic axis is longer than 2 (2h + skin)),
+ * found where the pair is used. The pairs of a pass are those of the cell loop; their order is
+ * the list's, the same on every backend. */
 #define SL_VL_AT(P, i, k) ((size_t)(i) * (size_t)(P)->list_stride + (size_t)(k))
 
 /* the shift to add to a neighbour's coordinate for its image nearest the centre; d is centre -

@@ -368,7 +368,6 @@ static int write_snapshot(run_ctx *c, const char *name, int in_series, char *err
                                     in_series, err, errlen);
 }
 
-/* the backend's arrays, as they are, with the loop state */
 /* A Verlet list's state: its reference positions, as checkpoint fields list_x0, list_y0 (and
  * list_z0), when a list holds. With them a resumed run rebuilds the very list (same positions,
  * same order), so it gives the bytes of the run that did not stop. */
@@ -434,6 +433,7 @@ static int restore_list(sl_sim *s, const sl_checkpoint *k, const char *path, cha
     return rc;
 }
 
+/* the backend's arrays, as they are, with the loop state */
 static int write_checkpoint(run_ctx *c, char *err, size_t errlen)
 {
     sl_sim *s = &c->sim;

@@ -161,7 +161,7 @@ typedef struct cstate {
     int nl_ready;                   /* the list holds the current positions and order */
     sl_u32 *vlist, *vcount, *chunk_u32;   /* the Verlet list (model.verlet_list) */
     REAL *vref[3];                  /* positions at its build */
-    int vl_ok;                      /* built since the last sort, upload, write or restore */
+    int vl_ok;                      /* built since the last sort, upload, id/kind write, restore */
 } cstate;
 
 static cstate *S(sl_backend *b) { return (cstate *)b->impl; }

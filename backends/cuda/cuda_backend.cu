@@ -62,7 +62,7 @@ typedef struct custate {
     REAL *r0x, *r0y, *r0z, *bstate, *bsums;
     sl_u32 *vlist, *vcount, *chunk_u32;   /* the Verlet list (model.verlet_list) */
     REAL *vref[3];            /* positions at its build */
-    int vl_ok;                /* built since the last sort, upload, write or restore */
+    int vl_ok;                /* built since the last sort, upload, id/kind write, restore */
 } custate;
 
 /* every operation first makes the backend's device current (another backend in the process,

@@ -49,7 +49,7 @@ typedef struct clstate {
     size_t nb, np;        /* rigid bodies and their particles */
     cl_mem bfirst, slot, r0[3], bstate, bsums;
     cl_mem vlist, vcount, vref[3], chunk_u32;   /* the Verlet list (model.verlet_list) */
-    int vl_ok;            /* built since the last sort, upload, write or restore */
+    int vl_ok;            /* built since the last sort, upload, id/kind write, restore */
     int exact_div_sqrt;   /* device rounds float32 / and sqrt correctly (bit-comparable) */
 } clstate;
 
