@@ -87,6 +87,9 @@ bench() {   # bench SECONDS SCENE [options]: one row per backend (C on the host 
 bench 30 cases/bench_dam_break_2d.yaml --steps 20 --machine gpu-host
 bench 60 cases/bench_dam_break_3d.yaml --steps 10 --machine gpu-host
 bench 30 cases/pipe_cmc_3d.yaml --steps 20 --machine gpu-host
+# the Verlet list on the GPU (laid out per particle, the CPU's layout: unmeasured on a GPU)
+bench 30 cases/pipe_cmc_3d.yaml --steps 20 --set numerics.neighbour_list=verlet \
+  --set name=pipe_cmc_3d_verlet --machine gpu-host
 # about 1.7 million particles (dp = 4 mm): the size a GPU is for
 bench 90 cases/bench_dam_break_3d.yaml --steps 5 --warmup 1 --set numerics.dp=0.004 \
   --set name=scaling_3d --machine gpu-host
