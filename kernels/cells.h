@@ -498,6 +498,11 @@ static INLINE void k_vlist_build(uint i, CONST sl_params *P, GLOBAL const REAL *
     const int cx = sl_cell_coord(xa, P->lo[0], P->inv_cell[0], P->ncell[0]);
     const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
     const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
+    /* a wall or body particle with no fluid in its stencil lists nothing (most of a tank's) */
+    if (!fluid_a && !sl_fluid_in_stencil(P, cx, cy, cz, kind, cbeg, cend)) {
+        vcount[i] = 0;
+        return;
+    }
 #if SL_PAIR_BLOCK > 0
     /* the blocked, branch-free distance test of SL_FOR_EACH_PAIR (CPUs), with the same entries */
     REAL r2_[SL_PAIR_BLOCK];
