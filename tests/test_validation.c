@@ -91,34 +91,14 @@ static void test_poiseuille_morris(void **state)
     }
 }
 
-/* sum_b V_b (-F_ab) x_ab^2 over a regular lattice around a node: the factor by which the SPH
- * pressure gradient of a linear field falls short at this h/dp (1 in the continuum limit) */
-/* the other kernel on the shipped Poiseuille resolution */
-static void test_poiseuille_cubic_spline(void **state)
+/* the shipped Poiseuille resolution (L/dp = 20) with the overrides ov: L2_rel at tau = 0.5, and
+ * the Verlet list's builds */
+static double poiseuille_tau05(const char *const *ov, int nov, long *builds)
 {
     const double L = 1e-3, nu = 1e-6;
-    const char *ov[] = {"numerics.kernel=cubic_spline"};
     sl_scene sc;
     sl_sim s;
-    load_case("poiseuille_2d.yaml", ov, 1, &sc);
-    start(&s, &sc);
-    run_to(&s, 0.5 * L * L / nu);
-    double e = poiseuille_l2(&s, L);
-    printf("# Poiseuille L/dp = 20, cubic spline: L2_rel(tau=0.5) = %.4f\n", e);
-    assert_true(e < 0.20);
-    sl_sim_destroy(&s);
-}
-
-/* The Verlet list (numerics.neighbour_list: verlet) finds the pairs the cell search finds, in
- * another order: the Poiseuille error is the same but for round-off, with DBC walls and with
- * mDBC (whose wall ghosts keep lists of their own), the flow crossing the periodic ends */
-static double poiseuille_tau05(const char *walls, const char *search, long *builds)
-{
-    const double L = 1e-3, nu = 1e-6;
-    const char *ov[] = {walls, search};
-    sl_scene sc;
-    sl_sim s;
-    load_case("poiseuille_2d.yaml", ov, 2, &sc);
+    load_case("poiseuille_2d.yaml", ov, nov, &sc);
     start(&s, &sc);
     run_to(&s, 0.5 * L * L / nu);
     double e = poiseuille_l2(&s, L);
@@ -127,13 +107,30 @@ static double poiseuille_tau05(const char *walls, const char *search, long *buil
     return e;
 }
 
+/* sum_b V_b (-F_ab) x_ab^2 over a regular lattice around a node: the factor by which the SPH
+ * pressure gradient of a linear field falls short at this h/dp (1 in the continuum limit) */
+/* the other kernel on the shipped Poiseuille resolution */
+static void test_poiseuille_cubic_spline(void **state)
+{
+    const char *ov[] = {"numerics.kernel=cubic_spline"};
+    long builds;
+    double e = poiseuille_tau05(ov, 1, &builds);
+    printf("# Poiseuille L/dp = 20, cubic spline: L2_rel(tau=0.5) = %.4f\n", e);
+    assert_true(e < 0.20);
+}
+
+/* The Verlet list (numerics.neighbour_list: verlet) finds the pairs the cell search finds, in
+ * another order: the Poiseuille error is the same but for round-off, with DBC walls and with
+ * mDBC (whose wall ghosts keep lists of their own), the flow crossing the periodic ends */
 static void test_verlet_list_poiseuille(void **state)
 {
     const char *walls[2] = {"numerics.walls=dbc", "numerics.walls=mdbc"};
     for (int w = 0; w < 2; w++) {
         long b0, b1;
-        double ec = poiseuille_tau05(walls[w], "numerics.neighbour_list=cells", &b0);
-        double ev = poiseuille_tau05(walls[w], "numerics.neighbour_list=verlet", &b1);
+        const char *cells[2] = {walls[w], "numerics.neighbour_list=cells"};
+        const char *verlet[2] = {walls[w], "numerics.neighbour_list=verlet"};
+        double ec = poiseuille_tau05(cells, 2, &b0);
+        double ev = poiseuille_tau05(verlet, 2, &b1);
         printf("# Poiseuille L/dp = 20, %s: L2_rel(tau=0.5) cells %.6f, Verlet list %.6f (%ld "
                "builds)\n", walls[w], ec, ev, b1);
         assert_true(b0 == 0 && b1 >= 1);

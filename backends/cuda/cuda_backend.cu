@@ -291,22 +291,29 @@ static int cu_forces(sl_backend *b, char *err, size_t errlen)
     return 0;
 }
 
+/* the chunk results of a reduction (chunk_real) combined on the host in chunk order */
+static int combine_chunks(custate *s, uint nch, double (*combine)(const double *, size_t),
+                          double *out, const char *what, char *err, size_t errlen)
+{
+    REAL *raw = (REAL *)malloc(nch * sizeof(REAL) + 8);
+    double *v = (double *)malloc(nch * sizeof(double) + 8);
+    int rc = (!raw || !v) ? -1 : to_host(s, raw, s->chunk_real, nch * sizeof(REAL), err, errlen);
+    if (!raw || !v) snprintf(err, errlen, "CUDA backend: %s: out of host memory", what);
+    if (rc == 0) {
+        sl_stage_from_real(v, raw, nch, sizeof(REAL));
+        *out = combine(v, nch);
+    }
+    free(raw);
+    free(v);
+    return rc;
+}
+
 static int cu_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
 {
     custate *s = S(b);
     uint n = (uint)s->n, nch = (uint)s->nchunks;
     SL_LAUNCH(s, K_MIN_CHUNK, min_chunk, nch, nch, n, SL_CHUNK, s->f[SL_F_DTP], s->chunk_real);
-    REAL *raw = (REAL *)malloc(nch * sizeof(REAL) + 8);
-    double *v = (double *)malloc(nch * sizeof(double) + 8);
-    int rc = (!raw || !v) ? -1 : to_host(s, raw, s->chunk_real, nch * sizeof(REAL), err, errlen);
-    if (!raw || !v) snprintf(err, errlen, "CUDA backend: min_dtp: out of host memory");
-    if (rc == 0) {
-        sl_stage_from_real(v, raw, nch, sizeof(REAL));
-        *dt = sl_combine_min(v, nch);
-    }
-    free(raw);
-    free(v);
-    return rc;
+    return combine_chunks(s, nch, sl_combine_min, dt, "min_dtp", err, errlen);
 }
 
 /* the arguments every integration entry point takes after dt (kernels/integrate.cl order) */
@@ -417,17 +424,7 @@ static int cu_list_drift(sl_backend *b, double *d2, char *err, size_t errlen)
     }
     SL_LAUNCH(s, K_VLIST_DRIFT, vlist_drift_chunk, nch, s->params, nch, n, SL_CHUNK, f[SL_F_X],
               f[SL_F_Y], f[SL_F_Z], s->vref[0], s->vref[1], s->vref[2], s->chunk_real);
-    REAL *raw = (REAL *)malloc(nch * sizeof(REAL) + 8);
-    double *v = (double *)malloc(nch * sizeof(double) + 8);
-    int rc = (!raw || !v) ? -1 : to_host(s, raw, s->chunk_real, nch * sizeof(REAL), err, errlen);
-    if (!raw || !v) snprintf(err, errlen, "CUDA backend: list_drift: out of host memory");
-    if (rc == 0) {
-        sl_stage_from_real(v, raw, nch, sizeof(REAL));
-        *d2 = sl_combine_max(v, nch);
-    }
-    free(raw);
-    free(v);
-    return rc;
+    return combine_chunks(s, nch, sl_combine_max, d2, "list_drift", err, errlen);
 }
 
 static int cu_list_reference(sl_backend *b, int a, void *dst, int *valid, char *err,

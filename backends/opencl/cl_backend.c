@@ -413,22 +413,31 @@ static int cl_forces(sl_backend *b, char *err, size_t errlen)
     return launch(s, K_FORCES, n, a, 24, err, errlen);
 }
 
+/* the chunk results of a reduction (chunk_real, written by kernel `what`) combined on the host
+ * in chunk order */
+static int combine_chunks(clstate *s, cl_uint nch, double (*combine)(const double *, size_t),
+                          double *out, const char *what, char *err, size_t errlen)
+{
+    double *v = calloc(nch, sizeof(double));
+    void *raw = calloc(nch, s->rs);
+    int rc = (!v || !raw) ? -1 : read_buf(s, s->chunk_real, nch * s->rs, raw, what, err, errlen);
+    if (!v || !raw) snprintf(err, errlen, "OpenCL backend: out of host memory");
+    if (rc == 0) {
+        sl_stage_from_real(v, raw, nch, s->rs);
+        *out = combine(v, nch);
+    }
+    free(v);
+    free(raw);
+    return rc;
+}
+
 static int cl_min_dtp(sl_backend *b, double *dt, char *err, size_t errlen)
 {
     clstate *s = S(b);
     cl_uint n = (cl_uint)s->n, nch = (cl_uint)s->nchunks, chunk = SL_CHUNK;
     karg a[] = {AU32(nch), AU32(n), AU32(chunk), AMEM(s->f[SL_F_DTP]), AMEM(s->chunk_real)};
     if (launch(s, K_MIN_CHUNK, nch, a, 5, err, errlen)) return -1;
-    double *v = calloc(nch, sizeof(double));
-    void *raw = calloc(nch, s->rs);
-    int rc = (!v || !raw) ? -1 : read_buf(s, s->chunk_real, nch * s->rs, raw, "min_chunk", err, errlen);
-    if (rc == 0) {
-        sl_stage_from_real(v, raw, nch, s->rs);
-        *dt = sl_combine_min(v, nch);
-    }
-    free(v);
-    free(raw);
-    return rc;
+    return combine_chunks(s, nch, sl_combine_min, dt, "min_chunk", err, errlen);
 }
 
 static int integrate(sl_backend *b, int kid, double dt, int euler, char *err, size_t errlen)
@@ -542,17 +551,7 @@ static int cl_list_drift(sl_backend *b, double *d2, char *err, size_t errlen)
                 AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]), AMEM(s->vref[0]), AMEM(s->vref[1]),
                 AMEM(s->vref[2]), AMEM(s->chunk_real)};
     if (launch(s, K_VLIST_DRIFT, nch, a, 11, err, errlen)) return -1;
-    double *v = calloc(nch, sizeof(double));
-    void *raw = calloc(nch, s->rs);
-    int rc = (!v || !raw) ? -1 : read_buf(s, s->chunk_real, nch * s->rs, raw, "vlist_drift_chunk", err, errlen);
-    if (!v || !raw) snprintf(err, errlen, "OpenCL backend: out of host memory");
-    if (rc == 0) {
-        sl_stage_from_real(v, raw, nch, s->rs);
-        *d2 = sl_combine_max(v, nch);
-    }
-    free(v);
-    free(raw);
-    return rc;
+    return combine_chunks(s, nch, sl_combine_max, d2, "vlist_drift_chunk", err, errlen);
 }
 
 static int cl_list_reference(sl_backend *b, int a, void *dst, int *valid, char *err,
