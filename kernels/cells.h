@@ -264,6 +264,9 @@ static INLINE int sl_fluid_in_stencil(CONST sl_params *P, int cx, int cy, int cz
  * found where the pair is used. The pairs of a pass are those of the cell loop; their order is
  * the list's, the same on every backend. */
 #define SL_VL_AT(P, i, k) ((size_t)(i) * (size_t)(P)->list_stride + (size_t)(k))
+/* an mDBC wall lists the fluid around its ghost node, not its own (a macro, so that a compiler
+ * does not take the constant operand of '&&' where it is used for a mistake) */
+#define SL_VLIST_GHOSTS (CFG(verlet_list) && CFG(walls) == SL_WALLS_MDBC)
 
 /* the shift to add to a neighbour's coordinate for its image nearest the centre; d is centre -
  * neighbour along the axis */
@@ -667,7 +670,7 @@ static INLINE void k_count_neighbours(uint i, CONST sl_params *P, GLOBAL const R
     int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
     int cz = CFG(dim) == 3 ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
     sl_u32 cnt = 0, s1 = 0, s2 = 0;
-    if (CFG(verlet_list) && (CFG(walls) == SL_WALLS_MDBC) && kind[i] == (sl_u32)SL_KIND_BOUNDARY) {
+    if (SL_VLIST_GHOSTS && kind[i] == (sl_u32)SL_KIND_BOUNDARY) {
         count[i] = idsum[i] = idsq[i] = 0;
         return;
     }

@@ -119,10 +119,12 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
     }
     /* with a Verlet list, a fixed wall's ghost has its own (k_vlist_build); a body particle's
      * ghost turns with the body, so it walks the cells of the last build */
-    if (CFG(verlet_list) && !body) {
-        SL_FOR_EACH_LISTED_PAIR(P, i, gx, gy, gz, x, y, z, vlist, vcount, SL_MDBC_ONE_PAIR)
-    } else if (CFG(verlet_list)) {
-        SL_FOR_EACH_STALE_PAIR(P, gx, gy, gz, cx, cy, cz, x, y, z, cbeg, cend, SL_MDBC_ONE_PAIR)
+    if (CFG(verlet_list)) {
+        if (!body) {
+            SL_FOR_EACH_LISTED_PAIR(P, i, gx, gy, gz, x, y, z, vlist, vcount, SL_MDBC_ONE_PAIR)
+        } else {
+            SL_FOR_EACH_STALE_PAIR(P, gx, gy, gz, cx, cy, cz, x, y, z, cbeg, cend, SL_MDBC_ONE_PAIR)
+        }
     } else {
         SL_FOR_EACH_PAIR(P, SL_NO_SELF, gx, gy, gz, cx, cy, cz, x, y, z, cbeg, cend,
                          SL_MDBC_ONE_PAIR)

@@ -12,6 +12,9 @@ foreach(src ${SL_TEST_SOURCES})
   set_tests_properties(${name} PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77
                        ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endforeach()
+# the OpenCL kernels of every flavour test_bitequal builds compile without a warning on PoCL
+set_tests_properties(test_bitequal PROPERTIES
+                     ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;SLUICE_CL_OPTIONS=-Werror")
 
 # the same comparisons against the CUDA backend: skipped (exit 77) without a CUDA device
 if(SL_WITH_CUDA)

@@ -457,6 +457,7 @@ static int pick_candidate(int argc, char **argv)
 {
     if (argc < 2 || !strcmp(argv[1], "opencl")) {
         have_cl = tu_have_opencl();
+        if (have_cl < 0) return 1;
         if (!have_cl) printf("# SKIP: the C-vs-OpenCL comparisons need an OpenCL device; none found\n");
         return 0;
     }

@@ -457,6 +457,7 @@ static void test_resume_refusals(void **s)
 int main(void)
 {
     have_cl = tu_have_opencl();
+    if (have_cl < 0) return 1;
     if (!have_cl) printf("# the OpenCL cases skip: no OpenCL device\n");
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_resume_symplectic_c),

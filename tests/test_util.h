@@ -131,15 +131,21 @@ static inline sl_backend *tu_c_backend_random(const sl_model *m, uint64_t seed, 
     return b;
 }
 
+/* 1: an OpenCL device builds the kernels; 0: there is no device (the OpenCL tests skip);
+ * -1: there is a device but the backend fails on it (a kernel build error): the tests fail */
 static inline int tu_have_opencl(void)
 {
 #ifdef SLUICE_HAVE_OPENCL
+    char err[2048];
+    if (sl_opencl_device_count(err, sizeof(err)) == 0) {
+        printf("# no OpenCL device: %s\n", err);
+        return 0;
+    }
     sl_model m = tu_model(2, (int[3]){0, 0, 0}, 1.0, 0.1, 4, 0, 0, 0);
     sl_backend *b = NULL;
-    char err[2048];
     if (sl_backend_opencl_create(&m, -1, -1, &b, err, sizeof(err)) != 0) {
-        printf("# no usable OpenCL device: %s\n", err);
-        return 0;
+        fprintf(stderr, "an OpenCL device is present, but the backend fails on it: %s\n", err);
+        return -1;
     }
     b->ops->destroy(b);
     return 1;

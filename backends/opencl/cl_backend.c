@@ -834,6 +834,21 @@ int sl_opencl_list_devices(void)
     return total;
 }
 
+int sl_opencl_device_count(char *why, size_t whylen)
+{
+    cl_platform_id *plats = NULL;
+    cl_uint nplat = 0;
+    if (get_devices(&plats, &nplat, why, whylen) != 0) return 0;
+    int total = 0;
+    for (cl_uint p = 0; p < nplat; p++) {
+        cl_uint nd = 0;
+        if (clGetDeviceIDs(plats[p], CL_DEVICE_TYPE_ALL, 0, NULL, &nd) == CL_SUCCESS) total += (int)nd;
+    }
+    free(plats);
+    if (total == 0) snprintf(why, whylen, "%u OpenCL platform(s), none with a device", nplat);
+    return total;
+}
+
 
 static int alloc_buffers(clstate *s, const sl_model *m, char *err, size_t errlen)
 {

@@ -109,6 +109,8 @@ int sl_backend_cuda_create(const sl_model *m, int device, sl_backend **out, char
                            size_t errlen);
 /* prints OpenCL platforms and devices; returns the number of devices */
 int sl_opencl_list_devices(void);
+/* number of OpenCL devices on all platforms; when 0, why says why (no platform, no device) */
+int sl_opencl_device_count(char *why, size_t whylen);
 /* prints the CUDA devices (or why there is none); returns their number */
 int sl_cuda_list_devices(void);
 /* number of CUDA devices; when 0, why says why (no driver, no device) */
