@@ -518,7 +518,8 @@ static void write_summary(sbuf *o, const char *run, const sl_scene *sc, const sl
     else
         sb_printf(o, "fluid: rho0 = %.6g kg/m^3, Newtonian, mu = rho0 nu = %.6g Pa s\n", f->rho0, f->k);
     sb_printf(o, "driving: G = -dp/dx = rho0 * body_force_x = %.6g Pa/m\n", f->G);
-    sb_printf(o, "reference: %s (closed form)%s\n", sl_reference_name(f->kind),
+    sb_printf(o, "reference: %s (closed form)%s%s\n", sl_reference_name(f->kind),
+              res->own_model ? ", the fluid's own model (analysis.reference is not set)" : "",
               rh->on ? "; regularised exact profile of the HBP model as well" : "");
     sb_printf(o, "window: %d snapshots, t = %.6g .. %.6g s (requested %.6g <= t <= %.6g s)\n",
               res->n_snapshots, res->t_first, res->t_last, op->from, op->to);
@@ -649,6 +650,12 @@ int sl_analyze_profile_scene(const char *run, const sl_scene *sc, const sl_profi
     if (op.bins < 2 || op.bins > MAX_BINS)
         return fail(err, errlen, 2, "%s: bins must be 2 .. %d (got %d)", run, MAX_BINS, op.bins);
     if (sl_flow_ref_from_scene(sc, &res->ref, err, errlen) != 0) return 2;
+    /* without analysis.reference a Newtonian duct driven along x is compared with its own
+     * closed form (an HBP liquid has the regularised profile either way) */
+    if (res->ref.kind == SL_REF_NONE && !sc->rheology.on && res->ref.G != 0.0) {
+        res->ref.kind = SL_REF_NEWTONIAN;
+        res->own_model = 1;
+    }
     const sl_flow_ref *f = &res->ref;
     int pipe = f->geometry == SL_FLOW_PIPE;
     if (op.semi && !pipe)

@@ -557,6 +557,61 @@ static void test_profile_empty_bins(void **state)
     free(tmp);
 }
 
+/* without analysis.reference a Newtonian channel is compared with its own closed form, and an
+ * HBP channel with its regularised profile only */
+static void test_profile_own_model(void **state)
+{
+    (void)state;
+    char *tmp = tu_make_tmpdir("sluice_test_analyze"), run[1024], err[ERRLEN], path[4096];
+    snprintf(run, sizeof run, "%s/run", tmp);
+    sl_scene s;
+    sl_flow_ref f;
+    channel_scene(&s, 0.0, 0.01);
+    assert_int_equal(sl_flow_ref_from_scene(&s, &f, err, sizeof err), 0);
+    static const double times[2] = { 0.5, 1.0 };
+    write_run(run, &f, sl_flow_ref_velocity, 0.01 / 50, 1, times, 2);
+    sl_profile_result with, r;
+    sl_profile_options o = quiet_options();
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &with, err, sizeof err), 0);
+    assert_int_equal(with.own_model, 0);
+    s.reference = SL_REF_NONE;
+    o.force = 1;
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 0);
+    printf("# no analysis.reference, Newtonian: Q/Q_ref %.6f, L2 %.2e (with the reference set: "
+           "%.6f, %.2e)\n", r.q_sim / r.q_ref, r.l2_ref, with.q_sim / with.q_ref, with.l2_ref);
+    assert_int_equal(r.own_model, 1);
+    assert_int_equal(r.ref.kind, SL_REF_NEWTONIAN);
+    assert_true(isfinite(r.q_ref) && r.q_ref > 0.0);
+    assert_true(r.q_ref == with.q_ref && r.l2_ref == with.l2_ref && r.linf_ref == with.linf_ref);
+    sl_profile_result_free(&with);
+    snprintf(path, sizeof path, "%s/profile_summary.txt", run);
+    char *text = tu_slurp(path);
+    assert_non_null(text);
+    assert_non_null(strstr(text, "reference: newtonian (closed form), the fluid's own model "
+                                 "(analysis.reference is not set)"));
+    free(text);
+    sl_profile_result_free(&r);
+
+    /* no driving force: nothing to compare with */
+    s.body_force[0] = 0.0;
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 0);
+    assert_int_equal(r.own_model, 0);
+    assert_true(isnan(r.q_ref));
+    sl_profile_result_free(&r);
+
+    /* HBP: the closed-form column stays empty, the regularised one is filled */
+    channel_scene(&s, 0.0, 0.01);
+    set_rheology(&s, 1.0, 0.6, 2.0, 1000.0, 1e3);
+    s.reference = SL_REF_NONE;
+    assert_int_equal(sl_analyze_profile_scene(run, &s, &o, &r, err, sizeof err), 0);
+    assert_int_equal(r.own_model, 0);
+    assert_true(isnan(r.q_ref));
+    assert_true(isfinite(r.q_hbp) && r.q_hbp > 0.0);
+    sl_profile_result_free(&r);
+    tu_rm_rf(tmp);
+    free(tmp);
+}
+
 static void test_profile_pipe(void **state)
 {
     (void)state;
@@ -1281,6 +1336,7 @@ int main(void)
         cmocka_unit_test(test_hbp_limits),
         cmocka_unit_test(test_from_scene),
         cmocka_unit_test(test_profile_channel_hbp),
+        cmocka_unit_test(test_profile_own_model),
         cmocka_unit_test(test_profile_pipe),
         cmocka_unit_test(test_profile_empty_bins),
         cmocka_unit_test(test_profile_errors),

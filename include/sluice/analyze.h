@@ -39,13 +39,15 @@ typedef struct sl_profile_bin {
     double pos;         /* centroid: channel y - y_c, pipe (2/3)(hi^3 - lo^3)/(hi^2 - lo^2) [m] */
     double area;        /* channel: width (area per unit depth) [m]; pipe: (semi-)annulus area [m^2] */
     double u_sim;       /* mean axial velocity of the fluid samples, NAN if none [m/s] */
-    double u_ref;       /* closed form averaged over the bin (NAN without analysis.reference) [m/s] */
+    double u_ref;       /* closed form averaged over the bin (NAN: HBP without analysis.reference) [m/s] */
     double u_hbp;       /* regularised exact profile averaged over the bin (= u_ref without rheology) [m/s] */
     size_t samples;     /* fluid particle samples (particles x snapshots) */
 } sl_profile_bin;
 
 typedef struct sl_profile_result {
     sl_flow_ref ref;
+    int own_model;              /* 1: analysis.reference was not set, so ref is the closed form of
+                                 * the fluid's own (Newtonian) model */
     int n_snapshots;            /* snapshots averaged */
     double t_first, t_last;     /* their first and last time [s] */
     size_t samples;             /* fluid samples in all bins */
