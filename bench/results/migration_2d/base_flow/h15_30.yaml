@@ -13,6 +13,9 @@
 # fluid velocity u(y) = f (R^2 - y^2) / (2 nu) = 0.0566 m/s at r/R = -0.5.
 # The study (five release positions, resolution, density, Reynolds and size sweeps):
 # bench/migration.sh and bench/migration_sweeps.sh, results in bench/results/migration_2d/.
+# Even from the steady profile the flow rate drifts down after ~3 s (float32; ~10 s in float64):
+# the particle lattice breaks down next to the mDBC walls (bench/results/migration_2d/README.md,
+# "The base flow"; bench/base_flow.sh measures it).
 # The trajectory is written to RUN/bodies.csv every run.body_interval; then
 #   build/sluice analyze trajectory RUN --from 20
 name: base_flow
