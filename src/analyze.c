@@ -633,6 +633,15 @@ static int run_plot(const char *name, const char *csv, const char *png, const ch
 
 /* ---------------------------------------------------------------- the analysis */
 
+/* without analysis.reference a Newtonian liquid is compared with its own closed form (an HBP
+ * liquid with its regularised profile, which both analyses compute anyway); 1 when it chose it */
+static int own_newtonian_reference(const sl_scene *sc, sl_flow_ref *f)
+{
+    if (f->kind != SL_REF_NONE || sc->rheology.on) return 0;
+    f->kind = SL_REF_NEWTONIAN;
+    return 1;
+}
+
 int sl_analyze_profile_scene(const char *run, const sl_scene *sc, const sl_profile_options *o,
                              sl_profile_result *res, char *err, size_t errlen)
 {
@@ -650,12 +659,7 @@ int sl_analyze_profile_scene(const char *run, const sl_scene *sc, const sl_profi
     if (op.bins < 2 || op.bins > MAX_BINS)
         return fail(err, errlen, 2, "%s: bins must be 2 .. %d (got %d)", run, MAX_BINS, op.bins);
     if (sl_flow_ref_from_scene(sc, &res->ref, err, errlen) != 0) return 2;
-    /* without analysis.reference a Newtonian duct driven along x is compared with its own
-     * closed form (an HBP liquid has the regularised profile either way) */
-    if (res->ref.kind == SL_REF_NONE && !sc->rheology.on && res->ref.G != 0.0) {
-        res->ref.kind = SL_REF_NEWTONIAN;
-        res->own_model = 1;
-    }
+    if (res->ref.G != 0.0) res->own_model = own_newtonian_reference(sc, &res->ref);  /* G = 0: no flow */
     const sl_flow_ref *f = &res->ref;
     int pipe = f->geometry == SL_FLOW_PIPE;
     if (op.semi && !pipe)
@@ -1159,10 +1163,8 @@ int sl_analyze_trajectory_scene(const char *run, const sl_scene *sc, const sl_tr
     res->radial = ducts == 1;
     if (res->radial) {
         if (sl_flow_ref_from_scene(sc, &m.f, err, errlen) != 0) return 2;
-        if (m.f.kind == SL_REF_NONE) { /* the steady profile of the fluid's own model */
-            if (sc->rheology.on) m.regularised = 1;
-            else m.f.kind = SL_REF_NEWTONIAN;
-        }
+        m.regularised = m.f.kind == SL_REF_NONE && sc->rheology.on;
+        own_newtonian_reference(sc, &m.f);
         m.omega_wall = 0.5 * fabs(fm_shear(&m, m.f.half_width));
         res->ref = m.f;
         res->regularised = m.regularised;

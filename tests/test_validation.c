@@ -107,8 +107,6 @@ static double poiseuille_tau05(const char *const *ov, int nov, long *builds)
     return e;
 }
 
-/* sum_b V_b (-F_ab) x_ab^2 over a regular lattice around a node: the factor by which the SPH
- * pressure gradient of a linear field falls short at this h/dp (1 in the continuum limit) */
 /* the other kernel on the shipped Poiseuille resolution */
 static void test_poiseuille_cubic_spline(void **state)
 {
@@ -166,6 +164,8 @@ static void test_verlet_against_symplectic(void **state)
     assert_true(fabs(fv - fs) < 0.02 * fs);
 }
 
+/* sum_b V_b (-F_ab) x_ab^2 over a regular lattice around a node: the factor by which the SPH
+ * pressure gradient of a linear field falls short at this h/dp (1 in the continuum limit) */
 static double lattice_first_moment(const sl_sim *s)
 {
     sl_params P;

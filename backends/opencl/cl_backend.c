@@ -421,7 +421,7 @@ static int combine_chunks(clstate *s, cl_uint nch, double (*combine)(const doubl
     double *v = calloc(nch, sizeof(double));
     void *raw = calloc(nch, s->rs);
     int rc = (!v || !raw) ? -1 : read_buf(s, s->chunk_real, nch * s->rs, raw, what, err, errlen);
-    if (!v || !raw) snprintf(err, errlen, "OpenCL backend: out of host memory");
+    if (!v || !raw) snprintf(err, errlen, "OpenCL backend: %s: out of host memory", what);
     if (rc == 0) {
         sl_stage_from_real(v, raw, nch, s->rs);
         *out = combine(v, nch);
