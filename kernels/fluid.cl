@@ -39,6 +39,17 @@ SL_KERNEL strain_rate(CONST sl_params *P, uint n,
                       vcount, mu, gdot);
 }
 
+SL_KERNEL laminar_factor(CONST sl_params *P, uint n,
+                         GLOBAL const REAL *x, GLOBAL const REAL *y, GLOBAL const REAL *z,
+                         GLOBAL const REAL *rho, GLOBAL const sl_u32 *kind,
+                         GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                         GLOBAL const sl_u32 *vlist, GLOBAL const sl_u32 *vcount,
+                         GLOBAL REAL *kc)
+{
+    uint i = SL_GID;
+    if (i < n) k_laminar_factor(i, P, x, y, z, rho, kind, cbeg, cend, vlist, vcount, kc);
+}
+
 SL_KERNEL fluid_forces(CONST sl_params *P, uint n,
                            GLOBAL const REAL *x, GLOBAL const REAL *y, GLOBAL const REAL *z,
                            GLOBAL const REAL *vx, GLOBAL const REAL *vy, GLOBAL const REAL *vz,
@@ -48,11 +59,11 @@ SL_KERNEL fluid_forces(CONST sl_params *P, uint n,
                            GLOBAL const sl_u32 *vlist, GLOBAL const sl_u32 *vcount,
                            GLOBAL const REAL *mu, GLOBAL const REAL *wvx,
                            GLOBAL const REAL *wvy, GLOBAL const REAL *wvz,
-                           GLOBAL REAL *ax, GLOBAL REAL *ay, GLOBAL REAL *az,
+                           GLOBAL const REAL *kc, GLOBAL REAL *ax, GLOBAL REAL *ay, GLOBAL REAL *az,
                            GLOBAL REAL *drho, GLOBAL REAL *dtp)
 {
     uint i = SL_GID;
     if (i < n)
         k_fluid_forces(i, P, x, y, z, vx, vy, vz, rho, press, kind, cbeg, cend, vlist, vcount, mu,
-                       wvx, wvy, wvz, ax, ay, az, drho, dtp);
+                       wvx, wvy, wvz, kc, ax, ay, az, drho, dtp);
 }

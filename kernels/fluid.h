@@ -78,7 +78,7 @@ static INLINE REAL sl_hydrostatic_drho(CONST sl_params *P, REAL dx, REAL dy, REA
 
 /* Particle a's side of each of its pairs in k_fluid_forces */
 typedef struct sl_force_a {
-    REAL xa, ya, za, vxa, vya, vza, rhoa, pa, ca, mua, wvxa, wvya, wvza, inv_h, diff_coef;
+    REAL xa, ya, za, vxa, vya, vza, rhoa, pa, ca, mua, wvxa, wvya, wvza, inv_h, diff_coef, kca;
     int fluid_a, body_a, moves_a;
 } sl_force_a;
 
@@ -112,6 +112,7 @@ static SL_FLATTEN sl_force_terms sl_force_pair(CONST sl_params *P, const sl_forc
                                                GLOBAL const REAL *press, GLOBAL const sl_u32 *kind,
                                                GLOBAL const REAL *mueff, GLOBAL const REAL *wvx,
                                                GLOBAL const REAL *wvy, GLOBAL const REAL *wvz,
+                                               GLOBAL const REAL *kc,
                                                const int delta, const int hydro, const int rheo,
                                                const int eager)
 {
@@ -170,6 +171,11 @@ static SL_FLATTEN sl_force_terms sl_force_pair(CONST sl_params *P, const sl_forc
             } else {
                 l = m * R(4.0) * P->nu0 * (f * r2) / ((A->rhoa + rhob) * (r2 + P->eta2));
             }
+            if (CFG(kernel_corr) == SL_KC_PAIR) {
+                /* the mean of the pair's fluid factors: the same number on both sides */
+                const REAL kb = kc[j];
+                l *= fluid_a & fluid_b ? R(0.5) * (A->kca + kb) : (fluid_a ? A->kca : kb);
+            }
             T.lx = l * dvx;
             T.ly = l * dvy;
             T.lz = l * dvz;
@@ -207,7 +213,7 @@ static INLINE void sl_force_add(CONST sl_params *P, sl_force_sums *S, int moves_
     S->lvy += T->ly;
     S->lvz += T->lz;
     if (T->body_b) S->near_body = 1;
-    if (CFG(kernel_corr)) S->moment += T->mom;
+    if (CFG(kernel_corr) == SL_KC_PARTICLE) S->moment += T->mom;
 }
 
 #ifdef SL_PAIR_SPLIT
@@ -228,7 +234,8 @@ typedef struct sl_force_batch {
         const REAL sx = hsx[k], sy = hsy[k], sz = hsz[k];                                         \
         SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);                                              \
         const sl_force_terms T = sl_force_pair(P, &a, j, dx, dy, dz, r2, vx, vy, vz, rho, press,  \
-                                               kind, mueff, wvx, wvy, wvz, DELTA, HYDRO, RHEO, 1); \
+                                               kind, mueff, wvx, wvy, wvz, kc, DELTA, HYDRO,     \
+                                               RHEO, 1);                                          \
         TB->amu[k] = T.amu;                                                                       \
         TB->d1[k] = T.d1;                                                                         \
         TB->d2[k] = T.d2;                                                                         \
@@ -249,7 +256,7 @@ static SL_FLATTEN void sl_force_eval_batch(CONST sl_params *P, const sl_force_a 
                                            const REAL *vz, const REAL *rho, const REAL *press,
                                            const sl_u32 *kind, const REAL *mueff,
                                            const REAL *wvx, const REAL *wvy, const REAL *wvz,
-                                           sl_force_batch *TB)
+                                           const REAL *kc, sl_force_batch *TB)
 {
     const sl_force_a a = *A;
     const REAL xa = a.xa, ya = a.ya, za = a.za;
@@ -265,6 +272,67 @@ static SL_FLATTEN void sl_force_eval_batch(CONST sl_params *P, const sl_force_a 
 }
 #endif
 
+/* numerics.kernel_correction: pair. The laminar factor of fluid particle i,
+ * k_i = dim / max(-m_i, 0.8 dim) with the second moment m_i = sum_b V_b F_ib r^2 r^2/(r^2 + eta^2)
+ * over all its neighbours, for the force pass that follows, which scales each pair's laminar term
+ * by the mean of the factors of the pair's fluid particles: one number on both sides, so the
+ * viscous exchange stays exactly antisymmetric (the factor of SL_KC_PARTICLE, applied to each
+ * particle's whole sum, is not). Other particles get 1 and take no part. */
+static INLINE REAL sl_laminar_moment_term(CONST sl_params *P, REAL inv_h, REAL rhob, REAL r2)
+{
+    const REAL f = sl_kernel_f(P, sl_sqrt(r2) * inv_h);
+    return P->mass / rhob * f * r2 * r2 / (r2 + P->eta2);
+}
+
+static SL_FLATTEN void k_laminar_factor(uint i, CONST sl_params *P, GLOBAL const REAL *x,
+                                        GLOBAL const REAL *y, GLOBAL const REAL *z,
+                                        GLOBAL const REAL *rho, GLOBAL const sl_u32 *kind,
+                                        GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                                        GLOBAL const sl_u32 *vlist, GLOBAL const sl_u32 *vcount,
+                                        GLOBAL REAL *kc SL_NL_PARAM)
+{
+    if (kind[i] != SL_KIND_FLUID) {
+        kc[i] = R(1.0);
+        SL_NL_SKIP(i);
+        return;
+    }
+    const int three = CFG(dim) == 3;
+    const REAL xa = x[i], ya = y[i], za = three ? z[i] : R(0.0);
+    const REAL inv_h = R(1.0) / P->h;
+    REAL moment = R(0.0);
+    const int cx = sl_cell_coord(xa, P->lo[0], P->inv_cell[0], P->ncell[0]);
+    const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
+    const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
+#ifdef SL_PAIR_SPLIT
+    /* the C backend: the hits collected (and recorded for the force pass when no strain-rate
+     * pass records them), their terms in a vectorised loop per chunk, summed in the hits' order */
+    SL_COLLECT_RECORDED_HITS(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist, vcount,
+                             hit_, hsx_, hsy_, hsz_, nb_);
+    if (nb_ != SL_HIT_FULL) {
+        for (uint c0_ = 0; c0_ < nb_; c0_ += SL_FORCE_CHUNK) {
+            const uint nc_ = nb_ - c0_ < SL_FORCE_CHUNK ? nb_ - c0_ : SL_FORCE_CHUNK;
+            REAL t_[SL_FORCE_CHUNK];
+            SL_SIMD
+            for (uint k = 0; k < nc_; k++) {
+                const sl_u32 j = hit_[c0_ + k];
+                const REAL sx = hsx_[c0_ + k], sy = hsy_[c0_ + k], sz = hsz_[c0_ + k];
+                SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);
+                t_[k] = sl_laminar_moment_term(P, inv_h, rho[j], r2);
+            }
+            for (uint k = 0; k < nc_; k++) moment += t_[k];
+        }
+    } else {
+        SL_FOR_EACH_NEIGHBOUR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist, vcount,
+                              { moment += sl_laminar_moment_term(P, inv_h, rho[j], r2); })
+    }
+#else
+    SL_FOR_EACH_NEIGHBOUR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist, vcount,
+                          { moment += sl_laminar_moment_term(P, inv_h, rho[j], r2); })
+#endif
+    const REAL dimr = three ? R(3.0) : R(2.0);
+    kc[i] = dimr / sl_max(-moment, R(0.8) * dimr);
+}
+
 /* All interactions of particle a: density rate, acceleration (fluid only; gravity and body
  * force included), and the particle's time-step limit min(dt_f, dt_cv) before the CFL factor. */
 static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
@@ -276,6 +344,7 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
                                   GLOBAL const sl_u32 *vlist, GLOBAL const sl_u32 *vcount,
                                   GLOBAL const REAL *mueff, GLOBAL const REAL *wvx,
                                   GLOBAL const REAL *wvy, GLOBAL const REAL *wvz,
+                                  GLOBAL const REAL *kc,
                                   GLOBAL REAL *ax, GLOBAL REAL *ay, GLOBAL REAL *az,
                                   GLOBAL REAL *drho, GLOBAL REAL *dtp SL_NL_PARAM)
 {
@@ -301,6 +370,7 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
     A.wvza = (mdbc & A.body_a & three) ? wvz[i] : R(0.0);
     A.inv_h = R(1.0) / P->h;
     A.diff_coef = R(2.0) * P->delta * h * P->c0;
+    A.kca = (CFG(kernel_corr) == SL_KC_PAIR) & A.fluid_a ? kc[i] : R(1.0);
     const REAL xa = A.xa, ya = A.ya, za = A.za;
     /* a fluid particle next to a body takes no kernel correction: the body particle's side
      * of each pair is not rescaled, so the exchange stays antisymmetric (docs/bodies.md) */
@@ -333,7 +403,7 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
 #define SL_FORCE_ONE_PAIR                                                                         \
     if (!A.fluid_a && kind[j] != (sl_u32)SL_KIND_FLUID) continue;                                 \
     const sl_force_terms T = sl_force_pair(P, &A, j, dx, dy, dz, r2, vx, vy, vz, rho, press, kind, \
-                                           mueff, wvx, wvy, wvz, CFG(use_delta) != 0,             \
+                                           mueff, wvx, wvy, wvz, kc, CFG(use_delta) != 0,         \
                                            CFG(hydrostatic), CFG(rheology), 0);                   \
     sl_force_add(P, &S, A.moves_a, &T);
 #ifdef SL_PAIR_SPLIT
@@ -347,7 +417,7 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
             const uint nc_ = nb_ - c0_ < SL_FORCE_CHUNK ? nb_ - c0_ : SL_FORCE_CHUNK;
             sl_force_batch TB;
             sl_force_eval_batch(P, &A, nc_, hit_ + c0_, hsx_ + c0_, hsy_ + c0_, hsz_ + c0_, x, y,
-                                z, vx, vy, vz, rho, press, kind, mueff, wvx, wvy, wvz, &TB);
+                                z, vx, vy, vz, rho, press, kind, mueff, wvx, wvy, wvz, kc, &TB);
             for (uint k_ = 0; k_ < nc_; k_++) {
                 sl_force_terms T;
                 if (TB.flags[k_] & 8) {
@@ -355,7 +425,7 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
                     const REAL sx = hsx_[c0_ + k_], sy = hsy_[c0_ + k_], sz = hsz_[c0_ + k_];
                     SL_PAIR_DISTANCE(P, xa, ya, za, x, y, z, j);
                     T = sl_force_pair(P, &A, j, dx, dy, dz, r2, vx, vy, vz, rho, press, kind,
-                                      mueff, wvx, wvy, wvz, CFG(use_delta) != 0,
+                                      mueff, wvx, wvy, wvz, kc, CFG(use_delta) != 0,
                                       CFG(hydrostatic), CFG(rheology), 0);
                 } else {
                     T.amu = TB.amu[k_];
@@ -390,7 +460,7 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
     const int fluid_a = A.fluid_a, body_a = A.body_a;
     REAL dt_cv = h / (P->c0 + S.visc_max);
     if (CFG(visc) == SL_VISC_LAMINAR) {
-        if ((CFG(kernel_corr) != 0) & fluid_a & !((CFG(bodies) != 0) & S.near_body)) {
+        if ((CFG(kernel_corr) == SL_KC_PARTICLE) & fluid_a & !((CFG(bodies) != 0) & S.near_body)) {
             /* the second moment sum V F r^2 is -dim for an exact Laplacian; near free surfaces
              * (truncated support) the factor is held at 1.25 */
             const REAL dimr = three ? R(3.0) : R(2.0);

@@ -11,6 +11,8 @@ enum { SL_KIND_FLUID = 0, SL_KIND_BOUNDARY = 1, SL_KIND_BODY = 2 };
 enum { SL_KERNEL_WENDLAND = 0, SL_KERNEL_CUBIC = 1 };
 enum { SL_VISC_ARTIFICIAL = 0, SL_VISC_LAMINAR = 1 };
 enum { SL_WALLS_DBC = 0, SL_WALLS_MDBC = 1 };
+/* numerics.kernel_correction: off, each particle's laminar sum rescaled, or each pair's term */
+enum { SL_KC_NONE = 0, SL_KC_PARTICLE = 1, SL_KC_PAIR = 2 };
 enum { SL_HEALTH_OK = 0, SL_HEALTH_NAN = 1, SL_HEALTH_DENSITY = 2, SL_HEALTH_DOMAIN = 3 };
 
 typedef struct sl_params {
@@ -55,7 +57,7 @@ typedef struct sl_params {
     sl_i32 hydrostatic;/* hydrostatic correction of the diffusion term (gravity non-zero) */
     sl_i32 rheology;   /* HBP effective viscosity per particle (needs visc = laminar) */
     sl_i32 walls;      /* SL_WALLS_*: DBC or mDBC boundary density and velocity */
-    sl_i32 kernel_corr;   /* laminar term renormalised by its discrete second moment (fluid.h) */
+    sl_i32 kernel_corr;   /* SL_KC_*: laminar term renormalised by its discrete second moment (fluid.h) */
     sl_i32 periodic_x; /* axis wraps (cell grid and positions) */
     sl_i32 periodic_y;
     sl_i32 periodic_z;

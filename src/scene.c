@@ -98,6 +98,9 @@ static const int V_INTEG[] = {SL_INTEG_SYMPLECTIC, SL_INTEG_VERLET};
 static const char *const N_PREC[] = {"float32", "float64", NULL};
 static const int V_PREC[] = {0, 1};
 static const char *const N_WALLS[] = {"dbc", "mdbc", NULL};
+/* numerics.kernel_correction: true is the default form */
+static const char *const N_KCORR[] = {"true", "false", "pair", "particle", NULL};
+static const int V_KCORR[] = {SL_KC_PARTICLE, SL_KC_NONE, SL_KC_PAIR, SL_KC_PARTICLE};
 static const int V_WALLS[] = {SL_WALL_DBC, SL_WALL_MDBC};
 static const char *const N_BACKEND[] = {"default", "c", "opencl", "cuda", NULL};
 static const int V_BACKEND[] = {SL_BACKEND_DEFAULT, SL_BACKEND_C, SL_BACKEND_OPENCL, SL_BACKEND_CUDA};
@@ -911,7 +914,7 @@ static int read_numerics_space(const ctx *c, const sect *n, sl_scene *s)
     if (num_field(c, n, "dp", 1, 0.0, GT(0.0), &s->dp) || read_h_over_dp(c, n, s) ||
         enum_field(c, n, "kernel", N_KERNEL, V_KERNEL, &s->kernel) || read_visc_model(c, n, s) ||
         enum_field(c, n, "walls", N_WALLS, V_WALLS, &walls) ||
-        bool_field(c, n, "kernel_correction", 1, &s->kernel_correction) ||
+        enum_field(c, n, "kernel_correction", N_KCORR, V_KCORR, &s->kernel_correction) ||
         enum_field(c, n, "cell_size", N_CELLS, V_CELLS, &s->cell_reach) ||
         enum_field(c, n, "neighbour_list", N_NLIST, V_NLIST, &s->verlet_list) ||
         num_field(c, n, "list_skin_over_h", 0, 0.2, range(0.0, 1, 1.0, 0), &s->list_skin_over_h))

@@ -97,7 +97,7 @@ static void derive_model(const sl_scene *sc, sl_model *m)
     m->rho_tol = sc->rho_tol;
     m->walls = sc->walls == SL_WALL_MDBC ? SL_WALLS_MDBC : SL_WALLS_DBC;
     m->mdbc_det_min = 1.0e-3;
-    m->kernel_corr = sc->visc == SL_VISC_LAMINAR && sc->kernel_correction;
+    m->kernel_corr = sc->visc == SL_VISC_LAMINAR ? sc->kernel_correction : SL_KC_NONE;
     m->shifting = sc->shifting > 0.0;
     m->shift_coef = sc->shifting;
     m->shift_free_surface = sc->shifting_free_surface;

@@ -93,7 +93,7 @@ static void assert_same_bytes(pair *p, const char *after)
     assert_int_equal(b_->ops->call, 0); }
 
 enum { MOD_NONE = 0, MOD_HBP = 1, MOD_MDBC = 2, MOD_CELLS_H = 4, MOD_CORR = 8, MOD_STEEP = 16, MOD_WIDE = 32, MOD_MID = 64,
-       MOD_VLIST = 128, MOD_VLIST_GROW = 256, MOD_SHIFT = 512 };
+       MOD_VLIST = 128, MOD_VLIST_GROW = 256, MOD_SHIFT = 512, MOD_PAIR = 1024 };
 
 static void add_modules(sl_model *m, int modules)
 {
@@ -103,7 +103,8 @@ static void add_modules(sl_model *m, int modules)
         m->mdbc_det_min = 1e-3;
     }
     if (modules & MOD_CELLS_H) tu_cells(m, 2);   /* the 5^dim stencil of cells of h */
-    if (modules & MOD_CORR) m->kernel_corr = 1;
+    if (modules & MOD_CORR) m->kernel_corr = SL_KC_PARTICLE;
+    if (modules & MOD_PAIR) m->kernel_corr = SL_KC_PAIR;   /* the factor pass, then the forces */
     /* gravity 10 g: hydrostatic density differences beyond sl_root7m1's series (|x| > 0.05 from
      * about 1.2 dp apart), the case the C backend's vectorised force loop hands back */
     if (modules & MOD_STEEP) m->gravity[m->dim - 1] *= 10.0;
@@ -331,6 +332,10 @@ static void test_3d_vlist_hbp_mdbc_cells_h_f32(void **s) { check_flavour_with("3
 static void test_3d_vlist_wide_f64(void **s) { check_flavour_with("3D Wendland artificial h = 3.25 dp Verlet list float64", 3, (int[3]){0, 0, 0}, 0, 0, 1, MOD_WIDE | MOD_VLIST); }
 static void test_2d_shift_mdbc_laminar_f32(void **s) { check_flavour_with("2D Wendland laminar mDBC shifting float32", 2, (int[3]){1, 0, 0}, 0, 1, 0, MOD_MDBC | MOD_SHIFT); }
 static void test_3d_shift_vlist_artificial_f64(void **s) { check_flavour_with("3D cubic artificial periodic-xz Verlet list shifting float64", 3, (int[3]){1, 0, 1}, 1, 0, 1, MOD_VLIST | MOD_SHIFT); }
+static void test_2d_pair_mdbc_periodic_f32(void **s) { check_flavour_with("2D Wendland laminar mDBC periodic-x pair kernel correction float32", 2, (int[3]){1, 0, 0}, 0, 1, 0, MOD_MDBC | MOD_PAIR); }
+static void test_3d_pair_hbp_mdbc_f64(void **s) { check_flavour_with("3D cubic HBP mDBC pair kernel correction float64", 3, (int[3]){0, 0, 0}, 1, 1, 1, MOD_HBP | MOD_MDBC | MOD_PAIR); }
+static void test_3d_pair_vlist_periodic_f32(void **s) { check_flavour_with("3D Wendland laminar periodic-xz Verlet list pair kernel correction float32", 3, (int[3]){1, 0, 1}, 0, 1, 0, MOD_VLIST | MOD_PAIR); }
+static void test_3d_pair_mid_f32(void **s) { check_flavour_with("3D Wendland laminar h = 2 dp pair kernel correction float32", 3, (int[3]){0, 0, 0}, 0, 1, 0, MOD_MID | MOD_PAIR); }
 static void test_3d_hbp_corr_mdbc_f32(void **s) { check_flavour_with("3D cubic HBP mDBC kernel correction float32", 3, (int[3]){0, 0, 0}, 1, 1, 0, MOD_HBP | MOD_MDBC | MOD_CORR); }
 
 /* Rigid bodies on random input: 3 bodies own the particles of the 150 highest ids (kinds set
@@ -414,6 +419,7 @@ static void test_bodies_2d_hbp_mdbc_f64(void **s) { check_bodies("bodies 2D HBP 
 static void test_bodies_3d_laminar_f32(void **s) { check_bodies("bodies 3D laminar periodic-xz float32", 3, (int[3]){1, 0, 1}, 1, 0, MOD_NONE); }
 static void test_bodies_2d_laminar_mdbc_f32(void **s) { check_bodies("bodies 2D laminar mDBC float32", 2, (int[3]){0, 0, 0}, 1, 0, MOD_MDBC); }
 static void test_bodies_3d_mdbc_f64(void **s) { check_bodies("bodies 3D artificial mDBC float64", 3, (int[3]){0, 0, 0}, 0, 1, MOD_MDBC); }
+static void test_bodies_2d_pair_mdbc_f32(void **s) { check_bodies("bodies 2D laminar mDBC pair kernel correction float32", 2, (int[3]){0, 0, 0}, 1, 0, MOD_MDBC | MOD_PAIR); }
 static void test_bodies_2d_vlist_mdbc_f32(void **s) { check_bodies("bodies 2D laminar mDBC Verlet list float32", 2, (int[3]){1, 0, 0}, 1, 0, MOD_MDBC | MOD_VLIST); }
 
 /* ---- whole runs ---- */
@@ -533,6 +539,24 @@ static void test_drive_bodies_channel_2d(void **st)
     sl_sim_destroy(&cl);
 }
 
+/* 200 steps of the bodies' channel with the pair form of the kernel correction: the factor
+ * pass records the hits the force pass replays on the C backend */
+static const char *const pair_override[] = {"numerics.kernel_correction=pair"};
+
+static void test_pair_correction_bodies_channel_2d(void **st)
+{
+    if (!have_cl) skip();
+    sl_sim c, cl;
+    run_steps_set("bodies_channel_2d.yaml", SL_BACKEND_C, 200, pair_override, 1, &c);
+    run_steps_set("bodies_channel_2d.yaml", candidate, 200, pair_override, 1, &cl);
+    assert_int_equal(c.model.kernel_corr, SL_KC_PAIR);
+    assert_same_runs(&c, &cl, "bodies_channel_2d.yaml with kernel_correction: pair");
+    printf("# bodies_channel_2d.yaml with kernel_correction: pair: 200 steps, t = %.6g s: C and %s "
+           "byte-identical\n", c.t, cand_name);
+    sl_sim_destroy(&c);
+    sl_sim_destroy(&cl);
+}
+
 static void test_shifting_dam_break_2d(void **s) { compare_scene_shifting("dam_break_2d.yaml"); }
 static void test_shifting_bodies_channel_2d(void **s) { compare_scene_shifting("bodies_channel_2d.yaml"); }
 
@@ -629,6 +653,12 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_2d_corr_steep_f32),
         cmocka_unit_test(test_3d_steep_f64),
         cmocka_unit_test(test_3d_hbp_corr_mdbc_f32),
+        cmocka_unit_test(test_2d_pair_mdbc_periodic_f32),
+        cmocka_unit_test(test_3d_pair_hbp_mdbc_f64),
+        cmocka_unit_test(test_3d_pair_vlist_periodic_f32),
+        cmocka_unit_test(test_3d_pair_mid_f32),
+        cmocka_unit_test(test_bodies_2d_pair_mdbc_f32),
+        cmocka_unit_test(test_pair_correction_bodies_channel_2d),
         cmocka_unit_test(test_3d_wide_laminar_f32),
         cmocka_unit_test(test_3d_mid_hbp_periodic_f32),
         cmocka_unit_test(test_3d_wide_hbp_f64),

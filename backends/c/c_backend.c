@@ -354,13 +354,23 @@ static int c_forces(sl_backend *b, char *err, size_t errlen)
     cstate *s = S(b);
     REAL **f = s->f;
     if (!list_ready(s, "forces", err, errlen)) return -1;
+    if (s->P.kernel_corr == SL_KC_PAIR) {
+        /* the factors first; this pass records the hits unless the strain-rate pass has */
+        const int record = !s->P.rheology && !s->P.verlet_list;
+        if (record) s->nl.mode = SL_NL_RECORD;
+        const sl_nlist *rl = record ? &s->nl : NULL;
+        SL_HEAVY_FLAVOURED(s, k_laminar_factor(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_RHO],
+                                               s->u[SL_U_KIND], s->cbeg, s->cend, s->vlist,
+                                               s->vcount, f[SL_F_KC] SL_NL_ARG(rl)));
+        if (record) s->nl_ready = 1;
+    }
     s->nl.mode = SL_NL_REPLAY;
     const sl_nlist *nl = s->nl_ready ? &s->nl : NULL;
     s->nl_ready = 0;   /* one replay per recording */
     SL_HEAVY_FLAVOURED(s, k_fluid_forces(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
                                  f[SL_F_VZ], f[SL_F_RHO], f[SL_F_P], s->u[SL_U_KIND], s->cbeg,
                                  s->cend, s->vlist, s->vcount, f[SL_F_MU], f[SL_F_WVX],
-                                 f[SL_F_WVY], f[SL_F_WVZ],
+                                 f[SL_F_WVY], f[SL_F_WVZ], f[SL_F_KC],
                                  f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_DTP]
                                  SL_NL_ARG(nl)));
     return 0;
@@ -680,7 +690,7 @@ static int alloc_all(cstate *s, const sl_model *m)
         ALLOC(s->chunk_u32, s->nchunks);
         for (int a = 0; a < m->dim; a++) ALLOC(s->vref[a], s->n);
     }
-    if (m->rheology && !m->verlet_list) {
+    if ((m->rheology || m->kernel_corr == SL_KC_PAIR) && !m->verlet_list) {
         s->nl.stride = (sl_u32)sl_model_nlist_stride(m);
         ALLOC(s->nl.j, s->n * s->nl.stride);
         ALLOC(s->nl.count, s->n);

@@ -129,8 +129,9 @@ size_t sl_model_vlist_bytes_per_particle(const sl_model *m)
 
 size_t sl_model_nlist_bytes_per_particle(const sl_model *m)
 {
-    /* the Verlet list replaces the list of one rate evaluation */
-    if (!m->rheology || m->verlet_list) return 0;
+    /* the Verlet list replaces the list of one rate evaluation (recorded by the strain-rate or
+     * the laminar-factor pass) */
+    if ((!m->rheology && m->kernel_corr != SL_KC_PAIR) || m->verlet_list) return 0;
     int periodic = m->periodic[0] || m->periodic[1] || m->periodic[2];
     return sl_model_nlist_stride(m) * (periodic ? 5 : 4) + 4;
 }
@@ -142,6 +143,7 @@ int sl_field_present(const sl_model *m, sl_field f)
         return 0;
     if (f == SL_F_GCX || f == SL_F_GCY || f == SL_F_GCZ || f == SL_F_SDRHO) return m->shifting;
     if (f == SL_F_MU || f == SL_F_GDOT) return m->rheology;
+    if (f == SL_F_KC) return m->kernel_corr == SL_KC_PAIR;
     if (f == SL_F_GOX || f == SL_F_GOY || f == SL_F_GOZ || f == SL_F_WVX || f == SL_F_WVY ||
         f == SL_F_WVZ)
         return m->walls == SL_WALLS_MDBC;
@@ -154,7 +156,7 @@ const char *sl_field_name(sl_field f)
                                             "vz0", "rho0", "cx", "cy", "cz", "gox", "goy", "goz",
                                             "p", "ax", "ay",
                                             "az", "drho", "dtp", "mu", "gdot", "wvx", "wvy",
-                                            "wvz", "gcx", "gcy", "gcz", "sdrho"};
+                                            "wvz", "gcx", "gcy", "gcz", "sdrho", "kc"};
     return (unsigned)f < SL_F_COUNT ? names[f] : "?";
 }
 

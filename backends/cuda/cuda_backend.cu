@@ -31,13 +31,13 @@ extern "C" {
 enum { K_CELL_KEYS, K_GATHER_REAL, K_GATHER_U32, K_CELL_RANGES, K_COUNT_NB, K_EOS,
        K_MDBC, K_STRAIN_RATE, K_FORCES, K_PREDICT, K_CORRECT, K_VERLET, K_MIN_CHUNK, K_HEALTH,
        K_BODY_SLOTS, K_BODY_SUM, K_BODY_PLACE, K_VLIST_BUILD, K_VLIST_DRIFT, K_MAX_U32, K_SHIFT_GRADIENT,
-       K_SHIFT_DISPLACEMENT, K_SHIFT_DENSITY, K_SHIFT_APPLY, K_FLUID_SUM, K_COUNT };
+       K_SHIFT_DISPLACEMENT, K_SHIFT_DENSITY, K_SHIFT_APPLY, K_FLUID_SUM, K_LAMINAR_FACTOR, K_COUNT };
 static const char *const kernel_names[K_COUNT] = {
     "cell_keys", "gather_real", "gather_u32", "cell_ranges", "count_neighbours",
     "eos", "mdbc", "strain_rate", "fluid_forces", "sym_predict", "sym_correct", "verlet",
     "min_chunk", "health_chunk", "body_slots", "body_sum", "body_place", "vlist_build",
     "vlist_drift_chunk", "max_u32_chunk", "shift_gradient", "shift_displacement", "shift_density", "shift_apply",
-    "fluid_sum_chunk"};
+    "fluid_sum_chunk", "laminar_factor"};
 
 typedef struct custate {
     int device;
@@ -95,6 +95,7 @@ static void pick_blocks(custate *s)
     s->block[K_MDBC] = pick_block(mdbc);
     s->block[K_STRAIN_RATE] = pick_block(strain_rate);
     s->block[K_FORCES] = pick_block(fluid_forces);
+    s->block[K_LAMINAR_FACTOR] = pick_block(laminar_factor);
     s->block[K_PREDICT] = pick_block(sym_predict);
     s->block[K_CORRECT] = pick_block(sym_correct);
     s->block[K_VERLET] = pick_block(verlet);
@@ -290,10 +291,14 @@ static int cu_forces(sl_backend *b, char *err, size_t errlen)
     if (!list_ready(b, "forces", err, errlen)) return -1;
     uint n = (uint)s->n;
     REAL **f = s->f;
+    if (b->model.kernel_corr == SL_KC_PAIR)
+        SL_LAUNCH(s, K_LAMINAR_FACTOR, laminar_factor, n, s->params, n, f[SL_F_X], f[SL_F_Y],
+                  f[SL_F_Z], f[SL_F_RHO], s->u[SL_U_KIND], s->cbeg, s->cend, s->vlist, s->vcount,
+                  f[SL_F_KC]);
     SL_LAUNCH(s, K_FORCES, fluid_forces, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z],
               f[SL_F_VX], f[SL_F_VY], f[SL_F_VZ], f[SL_F_RHO], f[SL_F_P], s->u[SL_U_KIND],
               s->cbeg, s->cend, s->vlist, s->vcount, f[SL_F_MU], f[SL_F_WVX], f[SL_F_WVY],
-              f[SL_F_WVZ], f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_DTP]);
+              f[SL_F_WVZ], f[SL_F_KC], f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_DRHO], f[SL_F_DTP]);
     return 0;
 }
 

@@ -21,7 +21,7 @@ extern const sl_kernel_file sl_kernel_files[];
 
 enum { K_CELL_ZERO, K_CELL_COUNT, K_CHUNK_SUM, K_CHUNK_SCAN, K_CELL_START, K_CELL_SCATTER,
        K_CELL_SORT_IDS, K_GATHER_REAL, K_GATHER_U32, K_COUNT_NB, K_EOS, K_MDBC, K_STRAIN_RATE, K_FORCES, K_PREDICT, K_CORRECT, K_VERLET, K_MIN_CHUNK, K_HEALTH,
-       K_BODY_SLOTS, K_BODY_SUM, K_BODY_PLACE, K_VLIST_BUILD, K_VLIST_DRIFT, K_MAX_U32, K_SHIFT_GRADIENT, K_SHIFT_DISPLACEMENT, K_SHIFT_DENSITY, K_SHIFT_APPLY, K_FLUID_SUM, K_COUNT };
+       K_BODY_SLOTS, K_BODY_SUM, K_BODY_PLACE, K_VLIST_BUILD, K_VLIST_DRIFT, K_MAX_U32, K_SHIFT_GRADIENT, K_SHIFT_DISPLACEMENT, K_SHIFT_DENSITY, K_SHIFT_APPLY, K_FLUID_SUM, K_LAMINAR_FACTOR, K_COUNT };
 static const struct { const char *name; int program; } kernel_table[K_COUNT] = {
     {"cell_zero", 0}, {"cell_count", 0}, {"chunk_sum", 0}, {"chunk_scan", 0}, {"cell_start", 0},
     {"cell_scatter", 0}, {"cell_sort_ids", 0}, {"gather_real", 0}, {"gather_u32", 0},
@@ -31,6 +31,7 @@ static const struct { const char *name; int program; } kernel_table[K_COUNT] = {
     {"body_slots", 2}, {"body_sum", 2}, {"body_place", 2},
     {"vlist_build", 0}, {"vlist_drift_chunk", 0}, {"max_u32_chunk", 3},
     {"shift_gradient", 2}, {"shift_displacement", 2}, {"shift_density", 2}, {"shift_apply", 2}, {"fluid_sum_chunk", 3},
+    {"laminar_factor", 1},
 };
 static const char *program_files[4] = {"cells.cl", "fluid.cl", "integrate.cl", "reduce.cl"};
 
@@ -404,13 +405,19 @@ static int cl_forces(sl_backend *b, char *err, size_t errlen)
     if (!list_ready(b, "forces", err, errlen)) return -1;
     cl_uint n = (cl_uint)s->n;
     cl_mem *f = s->f;
+    if (b->model.kernel_corr == SL_KC_PAIR) {
+        karg k[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
+                    AMEM(f[SL_F_RHO]), AMEM(s->u[SL_U_KIND]), AMEM(s->cbeg), AMEM(s->cend),
+                    AMEM(s->vlist), AMEM(s->vcount), AMEM(f[SL_F_KC])};
+        if (launch(s, K_LAMINAR_FACTOR, n, k, 12, err, errlen) != 0) return -1;
+    }
     karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
                 AMEM(f[SL_F_VX]), AMEM(f[SL_F_VY]), AMEM(f[SL_F_VZ]), AMEM(f[SL_F_RHO]),
                 AMEM(f[SL_F_P]), AMEM(s->u[SL_U_KIND]), AMEM(s->cbeg), AMEM(s->cend),
                 AMEM(s->vlist), AMEM(s->vcount), AMEM(f[SL_F_MU]), AMEM(f[SL_F_WVX]),
-                AMEM(f[SL_F_WVY]), AMEM(f[SL_F_WVZ]), AMEM(f[SL_F_AX]), AMEM(f[SL_F_AY]),
-                AMEM(f[SL_F_AZ]), AMEM(f[SL_F_DRHO]), AMEM(f[SL_F_DTP])};
-    return launch(s, K_FORCES, n, a, 24, err, errlen);
+                AMEM(f[SL_F_WVY]), AMEM(f[SL_F_WVZ]), AMEM(f[SL_F_KC]), AMEM(f[SL_F_AX]),
+                AMEM(f[SL_F_AY]), AMEM(f[SL_F_AZ]), AMEM(f[SL_F_DRHO]), AMEM(f[SL_F_DTP])};
+    return launch(s, K_FORCES, n, a, 25, err, errlen);
 }
 
 /* the chunk results of a reduction (chunk_real, written by kernel `what`) combined on the host

@@ -20,6 +20,7 @@ typedef enum {
     SL_F_WVX, SL_F_WVY, SL_F_WVZ,                                    /* mDBC: wall no-slip velocity */
     SL_F_GCX, SL_F_GCY, SL_F_GCZ,                                    /* shifting: grad C, shift */
     SL_F_SDRHO,                                                      /* shifting: density change */
+    SL_F_KC,                                                         /* kernel_correction: pair: laminar factor */
     SL_F_COUNT
 } sl_field;
 #define SL_F_SORTED_COUNT 17   /* fields SL_F_X .. SL_F_GOZ move with their particle on a sort */

@@ -8,7 +8,7 @@
 typedef struct sl_model {
     int dim, kernel, visc, use_delta, hydrostatic, float64;
     int rheology, walls;      /* HBP viscosity on; SL_WALLS_DBC | SL_WALLS_MDBC */
-    int kernel_corr;             /* renormalised laminar viscosity (numerics.kernel_correction) */
+    int kernel_corr;          /* SL_KC_*: renormalised laminar viscosity (numerics.kernel_correction) */
     int periodic[3];
     int ncell[3];
     int cell_reach;           /* cells of edge >= (support + list_skin) / cell_reach, stencil

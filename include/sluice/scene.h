@@ -143,7 +143,7 @@ typedef struct sl_scene {
     int verlet_steps;           /* `numerics.verlet_steps` */
     int float64;                /* `numerics.precision`: float32 (0) | float64 (1) */
     sl_wall_model walls;        /* `numerics.walls`: dbc | mdbc */
-    int kernel_correction;   /* `numerics.kernel_correction`: renormalise the viscous term */
+    int kernel_correction;   /* `numerics.kernel_correction`: SL_KC_* (kernels/params.h) */
     int cell_reach;          /* `numerics.cell_size`: 0 auto, 1 cells of 2h, 2 cells of h */
     int verlet_list;         /* `numerics.neighbour_list`: cells (0) | verlet (1) */
     double list_skin_over_h; /* `numerics.list_skin_over_h`: the Verlet list's skin / h [-] */
