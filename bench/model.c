@@ -85,6 +85,9 @@ static sl_stage_cost interaction_cost(const sl_model *m, double R, double neighb
     double bytes = own + written + eos + search_bytes(m, candidates);
     if (m->rheology) bytes += R + (2.0 * d + 2.0) * R + U32 + 2.0 * R;   /* strain-rate pass */
     if (m->walls == SL_WALLS_MDBC) bytes += (2.0 * d + 1.0) * R + d * R + (d + 1.0) * R;
+    /* the laminar-factor pass: x, rho, kind in, the factor out; the force pass reads it */
+    const int pair_pass = m->visc == SL_VISC_LAMINAR && m->kernel_corr == SL_KC_PAIR;
+    if (pair_pass) bytes += (d + 1.0) * R + U32 + R + R + search_bytes(m, candidates);
 
     double per_candidate = candidate_flops(d);
     double per_pair = 2.0 + 7.0                  /* q, kernel gradient */
@@ -95,7 +98,10 @@ static sl_stage_cost interaction_cost(const sl_model *m, double R, double neighb
     if (m->use_delta) per_pair += 1.0 + 7.0;                    /* diffusion */
     if (m->hydrostatic) per_pair += 2.0 * d + 2.0 + 10.0;       /* hydrostatic part, series */
     if (m->visc == SL_VISC_ARTIFICIAL) per_pair += 0.5 * 14.0;  /* approaching pairs only */
-    else per_pair += 8.0 + 2.0 * d + (m->kernel_corr ? 6.0 : 0.0);
+    else per_pair += 8.0 + 2.0 * d + (m->kernel_corr == SL_KC_PARTICLE ? 6.0 : 0.0);
+    /* the pair form: the moment in the factor pass (q, kernel, 7 more), the mean in the force pass */
+    if (pair_pass) per_pair += 9.0 + 7.0 + 3.0;
+    if (pair_pass) per_candidate *= 2.0;                        /* its own search */
     if (m->kernel == SL_KERNEL_CUBIC) per_pair += 1.0;          /* the division by q */
     double per_particle = 30.0;                                 /* cell, sound speed, dt limits */
     if (m->rheology) {                                          /* strain-rate pass */

@@ -30,15 +30,18 @@
  *    for Wendland on a lattice at
  *    h/dp = 1.3), the scalar renormalisation of the SPH Laplacian (Brookshaw 1985; Fatehi &
  *    Manzari 2011 give the tensor form). It removes the resolution-independent 3.7 % deficit
- *    that stalls the convergence of viscous flows at fixed h/dp.
+ *    that stalls the convergence of viscous flows at fixed h/dp. SL_KC_PARTICLE (the default)
+ *    scales particle a's whole sum by its own factor, which breaks the antisymmetry of pairs
+ *    with different factors; SL_KC_PAIR scales each pair's term by the mean of its fluid
+ *    particles' factors (k_laminar_factor, a pass before this one), which keeps it.
  *  - Rigid bodies (bodies.h): a body particle k takes the same pair terms from its fluid
  *    neighbours as a fluid particle would, f_k = -sum_a m ((p_k + p_a)/(rho_k rho_a) + Pi_ka)
  *    grad_k W + laminar, so m_k f_ka = -m_a f_ak (3.62) holds pair by pair and the body feels
  *    exactly the reaction of what it does to the fluid. Gravity and the body force act on the
  *    body as a whole (src/bodies.c). Its density follows continuity as a DBC wall's does (also
  *    under mDBC), and with a per-particle viscosity it takes 2 mu_a, the value the fluid
- *    particle a uses for it. The kernel-correction factor of the fluid particle is not applied
- *    to the body side (the only term where the pair is not exactly antisymmetric). */
+ *    particle a uses for it. With SL_KC_PARTICLE a fluid particle next to a body is not
+ *    rescaled, so that the fluid-body exchange stays exact; SL_KC_PAIR needs no exception. */
 #ifndef SL_FLUID_H
 #define SL_FLUID_H
 #include "cells.h"

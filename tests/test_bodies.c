@@ -268,20 +268,24 @@ static void test_free_rotation(void **state)
 }
 
 /* fully periodic still fluid, no gravity, a circle launched at 0.2 m/s: the body loses
- * momentum to the fluid and the sum is conserved (m_k f_ka = -m_a f_ak, pair by pair). The
- * kernel correction of the laminar term is off: it scales only the fluid side (fluid.h). */
-static const char *BOX =
-    "dimensions: 2\n"
-    "domain: {min: [0.0, 0.0], max: [0.4, 0.4], periodic: [true, true]}\n"
-    "fluid: {density: 1000.0, viscosity: 1.0e-4, sound_speed: 10.0}\n"
-    "numerics: {dp: 0.01, h_over_dp: 1.3, viscosity: laminar, density_diffusion: 0.1, cfl: 0.2,"
-    " precision: float64, kernel_correction: false}\n"
-    "run: {end_time: 1.0, density_tolerance: 0.1}\n"
-    "geometry:\n"
-    "  - fluid_block: {min: [0.0, 0.0], max: [0.4, 0.4]}\n"
-    "solids:\n"
-    "  - {shape: circle, centre: [0.2, 0.2], diameter: 0.08, density: 1500, velocity: [0.2, 0.1],"
-    " angular_velocity: 3.0}\n";
+ * momentum to the fluid and the sum is conserved (m_k f_ka = -m_a f_ak, pair by pair), with the
+ * kernel correction of the laminar term off (BOX) or in its pair form (test_momentum_exchange);
+ * its particle form scales each particle's whole sum and conserves nothing exactly (fluid.h). */
+#define BOX_WITH(KC)                                                                              \
+    "dimensions: 2\n"                                                                             \
+    "domain: {min: [0.0, 0.0], max: [0.4, 0.4], periodic: [true, true]}\n"                        \
+    "fluid: {density: 1000.0, viscosity: 1.0e-4, sound_speed: 10.0}\n"                            \
+    "numerics: {dp: 0.01, h_over_dp: 1.3, viscosity: laminar, density_diffusion: 0.1, cfl: 0.2,"  \
+    " precision: float64, kernel_correction: " KC "}\n"                                           \
+    "run: {end_time: 1.0, density_tolerance: 0.1}\n"                                              \
+    "geometry:\n"                                                                                 \
+    "  - fluid_block: {min: [0.0, 0.0], max: [0.4, 0.4]}\n"                                       \
+    "solids:\n"                                                                                   \
+    "  - {shape: circle, centre: [0.2, 0.2], diameter: 0.08, density: 1500, velocity: [0.2, 0.1]," \
+    " angular_velocity: 3.0}\n"
+static const char *BOX = BOX_WITH("false");
+static const char *BOX_PAIR = BOX_WITH("pair");
+static const char *BOX_PARTICLE = BOX_WITH("particle");
 
 static void total_momentum(sl_sim *s, double P[2])
 {
@@ -297,29 +301,46 @@ static void total_momentum(sl_sim *s, double P[2])
     P[1] += s->bodies.b[0].mass * s->bodies.b[0].v[1];
 }
 
-static void test_momentum_exchange(void **state)
+/* 400 steps of a box scene: the body's x-momentum before and after, and the change of the total
+ * relative to the body's initial momentum */
+static double momentum_drift(const char *name, const char *text, double *pb0, double *pb1)
 {
     sl_scene sc;
     sl_sim s;
     char err[2048];
-    if (sl_scene_load_text("box.yaml", BOX, strlen(BOX), NULL, 0, &sc, err, sizeof err) != 0) fail_msg("%s", err);
+    if (sl_scene_load_text(name, text, strlen(text), NULL, 0, &sc, err, sizeof err) != 0) fail_msg("%s", err);
     sl_backend_request req = {SL_BACKEND_C, -1, -1};
     if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
     double P0[2], P1[2];
     total_momentum(&s, P0);
-    double pb0 = s.bodies.b[0].mass * s.bodies.b[0].v[0];
+    *pb0 = s.bodies.b[0].mass * s.bodies.b[0].v[0];
     for (int k = 0; k < 400; k++)
         if (sl_sim_step(&s, 0.0, err, sizeof err) != SL_STEP_OK) fail_msg("step %d: %s", k, err);
     total_momentum(&s, P1);
-    double pb1 = s.bodies.b[0].mass * s.bodies.b[0].v[0];
-    printf("# periodic box, %ld steps to t = %.3g s: body x-momentum %.4g -> %.4g, total "
-           "(%.6g, %.6g) -> (%.6g, %.6g) kg m/s per m\n", s.step, s.t, pb0, pb1, P0[0], P0[1],
-           P1[0], P1[1]);
+    *pb1 = s.bodies.b[0].mass * s.bodies.b[0].v[0];
+    const double drift = fmax(fabs(P1[0] - P0[0]), fabs(P1[1] - P0[1])) / fabs(*pb0);
+    printf("# periodic box, %s: %ld steps to t = %.3g s: body x-momentum %.4g -> %.4g, total "
+           "(%.6g, %.6g) -> (%.6g, %.6g) kg m/s per m, change %.2e of the body's\n", name, s.step,
+           s.t, *pb0, *pb1, P0[0], P0[1], P1[0], P1[1], drift);
+    sl_sim_destroy(&s);
+    return drift;
+}
+
+static void test_momentum_exchange(void **state)
+{
+    double pb0, pb1;
+    const double off = momentum_drift("kernel_correction: false", BOX, &pb0, &pb1);
     /* the body has given a good part of its momentum away ... */
     assert_true(pb1 < 0.95 * pb0);
     /* ... and none was lost: to the float64 rounding of the sums */
-    assert_true(fabs(P1[0] - P0[0]) < 1e-9 * fabs(pb0) && fabs(P1[1] - P0[1]) < 1e-9 * fabs(pb0));
-    sl_sim_destroy(&s);
+    assert_true(off < 1e-9);
+    /* the same with the pair form of the kernel correction on */
+    const double pair = momentum_drift("kernel_correction: pair", BOX_PAIR, &pb0, &pb1);
+    assert_true(pb1 < 0.95 * pb0);
+    assert_true(pair < 1e-9);
+    /* the particle form rescales each particle's whole viscous sum: this check sees it */
+    const double particle = momentum_drift("kernel_correction: particle", BOX_PARTICLE, &pb0, &pb1);
+    assert_true(particle > 1e3 * pair + 1e-9);
 }
 
 /* A neutrally buoyant circle in the still tank: the fluid's force balances its weight on
@@ -573,7 +594,7 @@ static double fluid_vx_sum(sl_sim *s, size_t *nf)
     return sum;
 }
 
-static double array_drag(int cells_per_side, const char *walls, double *U_out)
+static double array_drag(int cells_per_side, const char *walls, const char *kc, double *U_out)
 {
     const double L = 0.1, a = 0.02, nu = 0.01, rho = 1000.0, f = 0.35;
     char text[2048], err[2048];
@@ -582,13 +603,14 @@ static double array_drag(int cells_per_side, const char *walls, double *U_out)
              "domain: {min: [0.0, 0.0], max: [%g, %g], periodic: [true, true]}\n"
              "fluid: {density: %g, viscosity: %g, sound_speed: 2.0}\n"
              "forces: {body_force: [%g, 0.0]}\n"
-             "numerics: {dp: %.17g, viscosity: laminar, density_diffusion: 0.1, cfl: 0.2, walls: %s}\n"
+             "numerics: {dp: %.17g, viscosity: laminar, density_diffusion: 0.1, cfl: 0.2, walls: %s,"
+             " kernel_correction: %s}\n"
              "run: {end_time: 1.0, density_tolerance: 0.05}\n"
              "geometry:\n"
              "  - fluid_block: {min: [0.0, 0.0], max: [%g, %g]}\n"
              "solids:\n"
              "  - {shape: circle, centre: [%g, %g], diameter: %g, density: 1000, motion: fixed}\n",
-             L, L, rho, nu, f, L / cells_per_side, walls, L, L, 0.5 * L, 0.5 * L, 2 * a);
+             L, L, rho, nu, f, L / cells_per_side, walls, kc, L, L, 0.5 * L, 0.5 * L, 2 * a);
     sl_scene sc;
     sl_sim s;
     if (sl_scene_load_text("array.yaml", text, strlen(text), NULL, 0, &sc, err, sizeof err) != 0)
@@ -610,23 +632,32 @@ static void test_fixed_cylinder_array(void **state)
     const double K_sa = 4.0 * 3.14159265358979 /
                         (-0.5 * log(c) - 0.738 + c - 0.887 * c * c + 2.038 * c * c * c);
     const double K_ref = (1.0 - c) * K_sa;
-    double e[2][2], K[2][2], U;
-    for (int w = 0; w < 2; w++)
+    /* DBC and mDBC with the default (particle) kernel correction, and mDBC with its pair form */
+    static const char *const walls[3] = {"dbc", "mdbc", "mdbc"};
+    static const char *const kc[3] = {"true", "true", "pair"};
+    double e[3][2], K[3][2], U;
+    for (int w = 0; w < 3; w++)
         for (int r = 0; r < 2; r++) {
-            K[w][r] = array_drag(r ? 40 : 20, w ? "mdbc" : "dbc", &U);
+            K[w][r] = array_drag(r ? 40 : 20, walls[w], kc[w], &U);
             e[w][r] = K[w][r] / K_ref - 1.0;
         }
     printf("# fixed cylinder in a periodic square array (c = %.4f, Re = U a / nu = %.3f), "
-           "K = D / (mu U) against (1 - c) K_SA = %.3f:\n"
-           "#   DBC  (rigid body velocity):  %.3f at d = 8 dp (%+.2f %%), %.3f at 16 dp (%+.2f %%), order %.2f\n"
-           "#   mDBC (mirrored, no-slip):    %.3f at d = 8 dp (%+.2f %%), %.3f at 16 dp (%+.2f %%)\n",
-           c, U * 0.02 / 0.01, K_ref, K[0][0], 100 * e[0][0], K[0][1], 100 * e[0][1],
-           log2(fabs(e[0][0] / e[0][1])), K[1][0], 100 * e[1][0], K[1][1], 100 * e[1][1]);
+           "K = D / (mu U) against (1 - c) K_SA = %.3f:\n", c, U * 0.02 / 0.01, K_ref);
+    static const char *const label[3] = {"DBC  (rigid body velocity)", "mDBC (mirrored, no-slip)",
+                                         "mDBC (mirrored, no-slip)"};
+    for (int w = 0; w < 3; w++)
+        printf("#   %s, kernel_correction %s: %.3f at d = 8 dp (%+.2f %%), %.3f at 16 dp "
+               "(%+.2f %%), order %.2f\n", label[w], kc[w], K[w][0], 100 * e[w][0], K[w][1],
+               100 * e[w][1], log2(fabs(e[w][0] / e[w][1])));
     /* DBC: the rigid velocity is a weak no-slip, too little drag, first order in dp */
     assert_true(e[0][1] < 0.0 && fabs(e[0][1]) < fabs(e[0][0]));
     assert_true(log2(fabs(e[0][0] / e[0][1])) > 0.5);
     /* mDBC: the body's ghost no-slip; the series' own uncertainty at this c is 1-2 % */
     assert_true(fabs(e[1][0]) < 0.03 && fabs(e[1][1]) < 0.03);
+    /* the pair form also corrects the liquid next to the body (the default leaves it
+     * uncorrected, fluid.h), and the body feels more drag; it is not held to the bound above
+     * (docs/bodies.md: +1.1 % at 8 dp, +4.6 % at 16 dp) */
+    assert_true(K[2][0] > K[1][0] && K[2][1] > K[1][1]);
 }
 
 /* ---- a sphere settling at Re << 1: a periodic array of spheres (3D) ---- */
@@ -654,7 +685,8 @@ static double relative_speed(sl_sim *s, double *uf)
     return (double)nf / (double)s->host.n * (*uf - s->bodies.b[0].v[0]);
 }
 
-static void test_settling_sphere_array(void **state)
+/* the sphere's relative speed against the drag law's, with kernel_correction kc */
+static void settling_sphere(const char *kc, double *err_ref, double *steadiness, double *re)
 {
     const double L = 0.05, a = 0.01, nu = 0.01, rho = 1000.0, rho_p = 1500.0, g = 1.0;
     const double c = 4.0 / 3.0 * 3.14159265358979 * a * a * a / (L * L * L);
@@ -665,13 +697,14 @@ static void test_settling_sphere_array(void **state)
              "domain: {min: [0, 0, 0], max: [%g, %g, %g], periodic: [true, true, true]}\n"
              "fluid: {density: %g, viscosity: %g, sound_speed: 4.0}\n"
              "forces: {gravity: [%g, 0, 0], body_force: [%.17g, 0, 0]}\n"
-             "numerics: {dp: %.17g, viscosity: laminar, density_diffusion: 0.0, cfl: 0.2, walls: mdbc}\n"
+             "numerics: {dp: %.17g, viscosity: laminar, density_diffusion: 0.0, cfl: 0.2, walls: mdbc,"
+             " kernel_correction: %s}\n"
              "run: {end_time: 1.0, density_tolerance: 0.05}\n"
              "geometry:\n"
              "  - fluid_block: {min: [0, 0, 0], max: [%g, %g, %g]}\n"
              "solids:\n"
              "  - {shape: sphere, centre: [%g, %g, %g], diameter: %g, density: %g}\n",
-             L, L, L, rho, nu, -g, b, L / 20, L, L, L, L / 2, L / 2, L / 2, 2 * a, rho_p);
+             L, L, L, rho, nu, -g, b, L / 20, kc, L, L, L, L / 2, L / 2, L / 2, 2 * a, rho_p);
     sl_scene sc;
     sl_sim s;
     if (sl_scene_load_text("settling.yaml", text, strlen(text), NULL, 0, &sc, err, sizeof err) != 0)
@@ -691,14 +724,26 @@ static void test_settling_sphere_array(void **state)
     const double D = bd->f_fluid[0], K = D / (6.0 * 3.14159265358979 * rho * nu * a * U);
     const double K_ref = (1.0 - c) * cubic_array_k(c);
     const double U_ref = D / (6.0 * 3.14159265358979 * rho * nu * a * K_ref);
-    printf("# settling sphere, simple cubic array (c = %.4f, d = 8 dp), t = %.2f s: sphere %.4e m/s, "
+    printf("# settling sphere, simple cubic array (c = %.4f, d = 8 dp), kernel_correction %s, t = %.2f s: sphere %.4e m/s, "
            "liquid %.3e m/s; relative superficial speed %.4e m/s (%.4e at t = 0.1 s) against "
-           "%.4e from the drag law (%+.2f %%); K %.4f vs (1 - c) K_SA %.4f; Re %.2e\n", c, s.t, us,
+           "%.4e from the drag law (%+.2f %%); K %.4f vs (1 - c) K_SA %.4f; Re %.2e\n", c, kc, s.t, us,
            uf, U, U_mid, U_ref, 100 * (U / U_ref - 1), K, K_ref, U * a / nu);
-    assert_true(fabs(U / U_mid - 1.0) < 0.005);    /* terminal: steady */
-    assert_true(fabs(U / U_ref - 1.0) < 0.05);
-    assert_true(U * a / nu < 1.0);
+    *err_ref = U / U_ref - 1.0;
+    *steadiness = U / U_mid - 1.0;
+    *re = U * a / nu;
     sl_sim_destroy(&s);
+}
+
+static void test_settling_sphere_array(void **state)
+{
+    static const char *const kc[2] = {"pair", "particle"};
+    for (int k = 0; k < 2; k++) {
+        double e, steady, re;
+        settling_sphere(kc[k], &e, &steady, &re);
+        assert_true(fabs(steady) < 0.005);    /* terminal: steady */
+        assert_true(fabs(e) < 0.05);
+        assert_true(re < 1.0);
+    }
 }
 
 int main(void)

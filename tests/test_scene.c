@@ -350,6 +350,27 @@ static void test_drive_keys(void **state)
                  (const char *[]){"forces.mean_velocity: ", "below fluid.sound_speed = 0.25", NULL});
 }
 
+/* numerics.kernel_correction: true is the particle form, and pair and false are taken */
+static void test_kernel_correction_keys(void **state)
+{
+    sl_scene s;
+    const char *f = "cases/channel_newtonian_2d.yaml";
+    load_ok(f, NULL, 0, &s);
+    assert_int_equal(s.kernel_correction, SL_KC_PARTICLE);
+    static const char *const ov[4] = {"numerics.kernel_correction=pair",
+                                      "numerics.kernel_correction=particle",
+                                      "numerics.kernel_correction=false",
+                                      "numerics.kernel_correction=true"};
+    static const int want[4] = {SL_KC_PAIR, SL_KC_PARTICLE, SL_KC_NONE, SL_KC_PARTICLE};
+    for (int k = 0; k < 4; k++) {
+        load_ok(f, &ov[k], 1, &s);
+        assert_int_equal(s.kernel_correction, want[k]);
+    }
+    expect_error(f, (const char *[]){"numerics.kernel_correction=both"}, 1,
+                 (const char *[]){"numerics.kernel_correction: ", "true, false, pair, particle",
+                                  "(got 'both')", NULL});
+}
+
 static void test_override_errors(void **state)
 {
     const char *f = "cases/dam_break_2d.yaml";
@@ -871,6 +892,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_migration_2d),
         cmocka_unit_test(test_drive_keys),
+        cmocka_unit_test(test_kernel_correction_keys),
         cmocka_unit_test(test_dam_break_2d),    cmocka_unit_test(test_dam_break_3d),
         cmocka_unit_test(test_bench_dam_break_3d),
         cmocka_unit_test(test_poiseuille_2d),   cmocka_unit_test(test_hydrostatic_2d),
