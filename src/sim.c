@@ -344,7 +344,7 @@ static int write_body_rows(run_ctx *c, char *err, size_t errlen)
 
 /* keeps the header and the rows up to step step_keep, the second column (a resumed run
  * rewrites what follows; the step, unlike the printed time, is exact) */
-static int trim_body_rows(const char *path, long step_keep, char *err, size_t errlen)
+static int trim_csv_rows(const char *path, long step_keep, char *err, size_t errlen)
 {
     FILE *f = fopen(path, "r");
     if (!f) return 0;
@@ -380,7 +380,7 @@ static FILE *open_rows(run_ctx *c, const char *name, const char *header, int res
 {
     char path[1200];
     snprintf(path, sizeof path, "%s/%s", c->out.dir, name);
-    if (resumed && trim_body_rows(path, c->sim.step, err, errlen) != 0) return NULL;
+    if (resumed && trim_csv_rows(path, c->sim.step, err, errlen) != 0) return NULL;
     int fresh = access(path, F_OK) != 0;
     FILE *f = fopen(path, resumed ? "a" : "w");
     if (!f) {
