@@ -194,7 +194,8 @@ static SL_FLATTEN sl_force_terms sl_force_pair(CONST sl_params *P, const sl_forc
                 T.ly = !fluid_b ? wall_y : (A->body_a ? body_y : T.ly);
                 T.lz = !fluid_b ? wall_z : (A->body_a ? body_z : T.lz);
             }
-            if (eager || CFG(kernel_corr)) T.mom = m / rhob * f * r2 * r2 / (r2 + P->eta2);
+            if (eager | (CFG(kernel_corr) == SL_KC_PARTICLE))
+                T.mom = m / rhob * f * r2 * r2 / (r2 + P->eta2);
         }
     }
     return T;
