@@ -8,7 +8,7 @@
 #                      [--re RE] [--gravity G] [--aspect A] [--flow-index N] [--out DIR]
 #                      [--jobs N] [--backend c|opencl|cuda] [--precision float32|float64]
 #                      [--shifting A] [--constant-force] [--kernel-correction MODE]
-#                      [R_OVER_R ...]
+#                      [--length M] [R_OVER_R ...]
 #
 # Defaults: dp 0.7 mm (d = 5.7 dp), Re 350 (body force 2.17e-3 m/s^2 as in the case), c0
 # 10 u_max (0.75 m/s at Re 350), 30 s, d 4 mm, density 1130 (neutrally buoyant), no gravity,
@@ -22,6 +22,7 @@
 # solid does to the flow. --constant-force drives with the constant body force instead, as the
 # studies run before 2026-12-21 (evening) did.
 # --kernel-correction true|false|pair|particle sets numerics.kernel_correction (docs/physics.md).
+# --length M sets the periodic length L of the channel (default the case's 0.07 m = 1.75 D).
 # --gravity G pulls the solid down (-y) by its weight less its buoyancy
 # (forces.reduced_gravity; the liquid in the closed channel is weightless) and adds DEM contacts (soft hydrogel-like solids, E = 1 MPa) for one that lands
 # on the wall. --aspect A (< 1) releases an ellipse of the circle's area with semi-axes
@@ -35,7 +36,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 dp=0.0007 c0= end=30 diameter=0.004 density=1130.0 out=runs/migration jobs=2 re= gravity= aspect= flow_index= backend=c
-precision=float32 shifting=2 drive=1 kcorr=
+precision=float32 shifting=2 drive=1 kcorr= length=
 positions=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -52,10 +53,11 @@ while [ $# -gt 0 ]; do
     --shifting) shifting=$2; shift 2 ;;
     --constant-force) drive=; shift ;;
     --kernel-correction) kcorr=$2; shift 2 ;;
+    --length) length=$2; shift 2 ;;
     --flow-index) flow_index=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
-    -h|--help) sed -n '2,33p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,34p' "$0"; exit 0 ;;
     -[0-9.]*) positions+=("$1"); shift ;;
     -*) echo "migration.sh: unknown option $1" >&2; exit 2 ;;
     *) positions+=("$1"); shift ;;
@@ -114,6 +116,10 @@ write_scene() {
   fi
   if [ -n "$drive" ]; then
     sed -i "s|^  body_force: .*|&\n  mean_velocity: $(awk -v re="${re:-350}" -v nu=$nu -v R=$R 'BEGIN { printf "%.6g", re * nu / (2*R) }')|" "$scene"
+  fi
+  if [ -n "$length" ]; then
+    sed -i "s|^  max: \[0.07, |  max: [$length, |" "$scene"
+    grep -q "^  max: \[$length, " "$scene" || { echo "migration.sh: --length: no 'max: [0.07, ...' line in the case" >&2; return 1; }
   fi
   if [ -n "$kcorr" ]; then
     sed -i "s|^  cfl: .*|&\n  kernel_correction: $kcorr|" "$scene"

@@ -13,6 +13,7 @@
 #include <stdint.h>
 #include <cmocka.h>
 #include "test_util.h"
+#include "test_run.h"
 #include <dirent.h>
 #include "sluice/sim.h"
 
@@ -705,9 +706,8 @@ int main(int argc, char **argv)
     for (int k = 0; k < nt; k++)
         if (tests[k].test_func == test_run_scene) tests[k].name = (const char *)tests[k].initial_state;
     tests[nt++] = (struct CMUnitTest)cmocka_unit_test(test_repeat_same_backend);
-    if (getenv("SL_TEST_FILTER")) cmocka_set_test_filter(getenv("SL_TEST_FILTER"));  /* e.g. test_3d* */
-    rc = _cmocka_run_group_tests(candidate == SL_BACKEND_CUDA ? "bitequal_cuda" : "bitequal_opencl",
-                                 tests, (size_t)nt, NULL, NULL);
+    rc = tu_run_group(candidate == SL_BACKEND_CUDA ? "bitequal_cuda" : "bitequal_opencl", tests,
+                      (size_t)nt, NULL, NULL);
     for (int k = 0; k < nscenes; k++) free(scenes[k]);
     return rc;
 }

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "test_util.h"
+#include "test_run.h"
 #include "sluice/sim.h"
 #include "params.h"
 #include "setup.h"
@@ -748,7 +749,7 @@ static void test_settling_sphere_array(void **state)
 
 int main(void)
 {
-    const struct CMUnitTest tests[] = {
+    struct CMUnitTest tests[] = {
         cmocka_unit_test(test_scene_refusals),
         cmocka_unit_test(test_build_refusals),
         cmocka_unit_test(test_discretised_body),
@@ -763,6 +764,5 @@ int main(void)
         cmocka_unit_test(test_dense_packing),
         cmocka_unit_test(test_dense_case_builds),
     };
-    if (getenv("SL_TEST_FILTER")) cmocka_set_test_filter(getenv("SL_TEST_FILTER"));  /* e.g. test_reduced* */
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return tu_run_group("bodies", tests, sizeof(tests) / sizeof(tests[0]), NULL, NULL);
 }

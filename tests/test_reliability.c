@@ -148,7 +148,15 @@ static void test_resume_bodies_contacts_c(void **s)
                  "bodies_channel_2d (8 bodies, contacts), C, stopped at 90");
 }
 
-/* the flow-rate drive: its force, integral and last mean velocity go through the checkpoint */
+/* the pair kernel correction: its factors (field kc) are recomputed before every force pass,
+ * so a resumed run must give the bytes of a run in one go with solids, walls and contacts */
+static void test_resume_pair_correction_c(void **s)
+{
+    const char *ov[] = {"numerics.kernel_correction=pair"};
+    check_resume("bodies_channel_2d.yaml", ov, 1, SL_BACKEND_C, SL_BACKEND_C, 90, 160, 0.002,
+                 "bodies_channel_2d with kernel_correction: pair, C, stopped at 90");
+}
+
 /* RUN/name of two folders, byte for byte */
 static void assert_same_file(const char *a, const char *b, const char *name)
 {
@@ -506,6 +514,7 @@ int main(void)
         cmocka_unit_test(test_resume_verlet_c),
         cmocka_unit_test(test_resume_hbp_mdbc_c),
         cmocka_unit_test(test_resume_bodies_contacts_c),
+        cmocka_unit_test(test_resume_pair_correction_c),
         cmocka_unit_test(test_resume_drive_c),
         cmocka_unit_test(test_resume_verlet_list),
         cmocka_unit_test(test_resume_opencl),
