@@ -8,11 +8,14 @@
 #     backend with no suppressions, OpenCL with tools/valgrind.supp (PoCL/LLVM noise).
 # Exit status: non-zero when any check fails.
 # Environment: ASAN_TESTS_EXCLUDE (ctest -E regex; default: the two long physics tests, see
-# docs/hardening.md; "none" runs every test), FUZZ_SECONDS (default 90),
+# docs/hardening.md; "none" runs every test), ASAN_TESTS_SKIP (SL_TEST_SKIP for the tests that
+# read it, tests/test_run.h: the long physics runs inside test_bodies and the 200-step runs of
+# the shipped cases in test_bitequal; "none" keeps them), FUZZ_SECONDS (default 90),
 # HARDENING_HIDE_OPENCL=1 (tests take their no-device path: OCL_ICD_VENDORS -> empty folder).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exclude=${ASAN_TESTS_EXCLUDE:-^(test_channel_flows|test_validation)$}
+skip=${ASAN_TESTS_SKIP:-test_fixed_cylinder_array,test_settling_sphere_array,*.yaml}
 fuzz_seconds=${FUZZ_SECONDS:-90}
 t0=$(date +%s)
 stage_t=$t0
@@ -39,10 +42,12 @@ else
   echo "ci-hardening: OpenCL visible under ASan:"
   build-asan/sluice devices | sed 's/^/  /' || echo "  (no OpenCL device: OpenCL tests skip)"
 fi
-stage "1/3 unit tests under ASan + UBSan + LSan (excluded: ${exclude})"
-ctest_args=(--test-dir build-asan --output-on-failure --timeout 1500)
+stage "1/3 unit tests under ASan + UBSan + LSan (excluded: ${exclude}; left out inside tests: ${skip})"
+# two tests at a time: at the tests' sizes most loops stay under OpenMP's thresholds and run on
+# one thread, and the waits are passive (tests/CMakeLists.txt)
+ctest_args=(--test-dir build-asan --output-on-failure --timeout 1800 -j"$(nproc)")
 [ "$exclude" = none ] || ctest_args+=(-E "$exclude")
-ctest "${ctest_args[@]}"
+if [ "$skip" = none ]; then ctest "${ctest_args[@]}"; else SL_TEST_SKIP=$skip ctest "${ctest_args[@]}"; fi
 stage "1/3 sluice check of every shipped case under ASan + UBSan (C backend)"
 for f in cases/*.yaml; do
   build-asan/sluice check "$f" --backend c >"$tmp/check.log" 2>&1 || { cat "$tmp/check.log"; echo "ci-hardening: FAILED: sluice check $f under ASan" >&2; exit 1; }
