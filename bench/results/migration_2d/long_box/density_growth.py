@@ -21,12 +21,15 @@ def row(path):
         t = float(f.attrs["time"]) if "time" in f.attrs else float("nan")
     length = round((x.max() + DP / 2) / DP) * DP
     body = kind == 2
-    phase = np.exp(2j * np.pi * x[body] / length).mean()
-    cx, cy = (np.angle(phase) / (2 * np.pi) * length) % length, y[body].mean()
     fl = kind == 0
     dev = rho[fl] / RHO0 - 1.0
-    dx = (x[fl] - cx + length / 2) % length - length / 2
-    far = np.hypot(dx, y[fl] - cy) > 20 * DP
+    if body.any():
+        phase = np.exp(2j * np.pi * x[body] / length).mean()
+        cx, cy = (np.angle(phase) / (2 * np.pi) * length) % length, y[body].mean()
+        dx = (x[fl] - cx + length / 2) % length - length / 2
+        far = np.hypot(dx, y[fl] - cy) > 20 * DP
+    else:   # the channel alone: every particle is far from a body
+        far = np.ones(dev.shape, bool)
     nb = int(round(length / (5 * DP)))
     b = np.minimum((x[fl] / length * nb).astype(int), nb - 1)
     axial = np.bincount(b, weights=dev, minlength=nb) / np.bincount(b, minlength=nb)
