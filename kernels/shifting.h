@@ -10,7 +10,8 @@
  * as it repels the fluid). A is numerics.shifting (1-6 in the literature; 2 in DualSPHysics).
  * The shift moves a fluid particle down its concentration gradient, towards where particles are
  * sparse, which keeps the distribution near the lattice that SPH's operators are accurate on.
- * The density takes the change the shift makes to the summation density (k_shift_density); the
+ * A fluid particle's density takes the change the shift makes to its summation density
+ * (k_shift_density); boundary particles (walls, bodies) take none (see k_shift_density). The
  * velocity is not corrected (as DualSPHysics): the
  * shift is small, O(A |v| dt), and its Taylor correction would need the velocity gradient.
  *
@@ -75,13 +76,22 @@ static INLINE void k_shift_displacement(uint i, CONST sl_params *P, REAL dt,
     if (three) gcz[i] = s * gcz[i];
 }
 
-/* The density change the shifts make to the summation density, to first order:
+/* The density change the shifts make to a fluid particle's summation density, to first order:
  *   drho_a = sum_b m (delta r_a - delta r_b) . grad_a W_ab
- * (the continuity equation with the shift as the velocity, times dt), so that a particle's
- * density follows its summation density through the shift as it does through the flow. Without
- * it the shift spreads the particles without lowering their densities, continuity raises them
- * again as the flow clumps the particles, and the mean density ratchets up (docs/physics.md).
- * An mDBC wall takes its density from its ghost node instead (zero). */
+ * (the continuity equation with the shift as the velocity, times dt; delta r_b = 0 for wall and
+ * body neighbours), so that a particle's density follows its summation density through the
+ * shift as it does through the flow. Without it the shift spreads the particles without
+ * lowering their densities, continuity raises them again as the flow clumps the particles, and
+ * the mean density ratchets up (docs/physics.md).
+ * Boundary particles take no shift density change (zero here). A DBC wall's or a body's
+ * continuity density is its pressure against the liquid: when it rises, the liquid is pushed off
+ * and continuity brings it back down. With the shift's change added that restoring loop is
+ * cancelled: the shift moves the liquid back into the gap the pressure opened, which raises the
+ * boundary density again by as much as the liquid's retreat lowered it. The boundary densities
+ * then only random-walk upwards (they never drop below rho0), and next to a moving body that
+ * made the liquid 1 dp off its surface compress until runs failed
+ * (bench/results/migration_2d/README.md, "Box length"). An mDBC wall takes its density from its
+ * ghost node anyway. */
 static INLINE void k_shift_density(uint i, CONST sl_params *P,
                                    GLOBAL const REAL *x, GLOBAL const REAL *y,
                                    GLOBAL const REAL *z, GLOBAL const sl_u32 *kind,
@@ -91,20 +101,16 @@ static INLINE void k_shift_density(uint i, CONST sl_params *P,
                                    GLOBAL const REAL *gcz, GLOBAL REAL *sdrho)
 {
     const int three = CFG(dim) == 3;
-    const int fluid_a = kind[i] == SL_KIND_FLUID;
-    const int body_a = (CFG(bodies) != 0) & (kind[i] >= (sl_u32)SL_KIND_BODY);
     REAL d = R(0.0);
-    if (fluid_a | (CFG(walls) != SL_WALLS_MDBC) | body_a) {
+    if (kind[i] == SL_KIND_FLUID) {
         const REAL xa = x[i], ya = y[i], za = three ? z[i] : R(0.0);
         const REAL m = P->mass, inv_h = R(1.0) / P->h;
-        const REAL sxa = fluid_a ? gcx[i] : R(0.0), sya = fluid_a ? gcy[i] : R(0.0);
-        const REAL sza = (fluid_a & three) ? gcz[i] : R(0.0);
+        const REAL sxa = gcx[i], sya = gcy[i], sza = three ? gcz[i] : R(0.0);
         const int cx = sl_cell_coord(xa, P->lo[0], P->inv_cell[0], P->ncell[0]);
         const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
         const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
         SL_FOR_EACH_NEIGHBOUR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist, vcount, {
             const int fluid_b = kind[j] == SL_KIND_FLUID;
-            if (!(fluid_a | fluid_b)) continue;
             const REAL f = m * sl_kernel_f(P, sl_sqrt(r2) * inv_h);
             const REAL ex = sxa - (fluid_b ? gcx[j] : R(0.0));
             const REAL ey = sya - (fluid_b ? gcy[j] : R(0.0));
@@ -115,8 +121,8 @@ static INLINE void k_shift_density(uint i, CONST sl_params *P,
     sdrho[i] = d;
 }
 
-/* particle i takes its shift (fluid: compensated, wrapped as sl_move does) and the density
- * change of k_shift_density (walls and bodies that keep a continuity density: never below rho0) */
+/* fluid particle i takes its shift (compensated, wrapped as sl_move does) and the density change
+ * of k_shift_density; boundary particles are left as they are */
 static INLINE void k_shift_apply(uint i, CONST sl_params *P, GLOBAL const sl_u32 *kind,
                                  GLOBAL REAL *x, GLOBAL REAL *y, GLOBAL REAL *z, GLOBAL REAL *rho,
                                  GLOBAL const REAL *gcx, GLOBAL const REAL *gcy,
@@ -124,14 +130,8 @@ static INLINE void k_shift_apply(uint i, CONST sl_params *P, GLOBAL const sl_u32
                                  GLOBAL REAL *cx, GLOBAL REAL *cy, GLOBAL REAL *cz)
 {
     const int three = CFG(dim) == 3;
-    const REAL r = rho[i] + sdrho[i];
-    if (kind[i] != SL_KIND_FLUID) {
-        const int body = (CFG(bodies) != 0) & (kind[i] >= (sl_u32)SL_KIND_BODY);
-        const int mdbc_wall = (CFG(walls) == SL_WALLS_MDBC) & !body;
-        if (!mdbc_wall) rho[i] = sl_wall_density(P, r);
-        return;
-    }
-    rho[i] = r;
+    if (kind[i] != SL_KIND_FLUID) return;
+    rho[i] = rho[i] + sdrho[i];
     sl_move(i, P, x, y, z, cx, cy, cz, gcx[i], gcy[i], three ? gcz[i] : R(0.0));
 }
 

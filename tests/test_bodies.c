@@ -499,6 +499,57 @@ static void test_settles_onto_wall(void **state)
     sl_sim_destroy(&s);
 }
 
+/* Particle shifting next to a moving body (kernels/shifting.h, k_shift_density): the migration
+ * case's d/D = 0.25 circle, coarse (7 dp across), in a 3.5 D periodic box at c0 = 1.5 m/s, the
+ * flow rate held. When body particles took the shift's density change as well, their densities
+ * crept up on the circle's wall side, the liquid there was pushed 1 dp off the surface and
+ * compressed, and this run failed its health check at t = 0.54 s (|rho/rho0 - 1| > 0.1;
+ * bench/results/migration_2d/README.md, "Box length"). Now it runs 1 s; after the start-up
+ * waves (0.1 s) every density stays within 0.5 % of rho0, and so do the body particles'. */
+static const char *SHIFTED_CIRCLE =
+    "dimensions: 2\n"
+    "domain: {min: [0.0, -0.02462], max: [0.14, 0.02462], periodic: [true, false]}\n"
+    "fluid: {density: 1130.0, viscosity: 5.75e-6, sound_speed: 1.5}\n"
+    "forces: {body_force: [2.17e-3, 0.0], mean_velocity: 0.0503125}\n"
+    "numerics: {dp: 0.0014, viscosity: laminar, walls: mdbc, density_diffusion: 0.1, cfl: 0.2,"
+    " precision: float32, shifting: 2}\n"
+    "run: {end_time: 1.0, output_interval: 1.0}\n"
+    "geometry:\n"
+    "  - channel: {y_min: -0.02, y_max: 0.02, layers: 3, fill: true, initial_flow: steady}\n"
+    "solids:\n"
+    "  - {shape: circle, diameter: 0.01, centre: [0.01, -0.01], density: 1130.0,"
+    " velocity: [0.0566087, 0.0]}\n";
+
+static void test_shifting_next_to_body(void **state)
+{
+    sl_scene sc;
+    sl_sim s;
+    char err[2048];
+    if (sl_scene_load_text("shifted_circle.yaml", SHIFTED_CIRCLE, strlen(SHIFTED_CIRCLE), NULL, 0,
+                           &sc, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    sl_backend_request req = {SL_BACKEND_C, -1, -1};
+    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    double worst = 0.0;
+    while (s.t < 1.0) {
+        if (sl_sim_step(&s, 0.0, err, sizeof err) != SL_STEP_OK) fail_msg("t = %g: %s", s.t, err);
+        if (s.t > 0.1) worst = fmax(worst, s.health.max_rho_dev);
+    }
+    assert_int_equal(sl_sim_download(&s, err, sizeof err), 0);
+    double body_max = 0.0;
+    for (size_t i = 0; i < s.host.n; i++)
+        if (s.host.kind[i] >= SL_KIND_BODY)
+            body_max = fmax(body_max, s.host.rho[i] / s.model.rho0 - 1.0);
+    const sl_body *b = &s.bodies.b[0];
+    printf("# shifted liquid around a d/D = 0.25 circle, 3.5 D box, 7 dp across: %ld steps to "
+           "t = %.3g s; max |rho/rho0 - 1| after 0.1 s %.3g, body particles' max rho/rho0 - 1 "
+           "at the end %.3g; circle at y = %.5f m, w = %.3f rad/s\n", s.step, s.t, worst, body_max,
+           b->x[1], b->w[2]);
+    assert_true(worst < 5e-3);
+    assert_true(body_max < 5e-3);
+    sl_sim_destroy(&s);
+}
+
 /* 40 % of a small periodic channel in circles denser than the liquid, placed at random: they
  * settle into a bed with many contacts at once and the run stays healthy */
 static const char *DENSE =
@@ -761,6 +812,7 @@ int main(void)
         cmocka_unit_test(test_fixed_cylinder_array),
         cmocka_unit_test(test_settling_sphere_array),
         cmocka_unit_test(test_settles_onto_wall),
+        cmocka_unit_test(test_shifting_next_to_body),
         cmocka_unit_test(test_dense_packing),
         cmocka_unit_test(test_dense_case_builds),
     };
