@@ -12,13 +12,19 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* whether name matches one of the comma-separated globs of list */
+/* whether name matches one of the comma-separated globs of list; a glob too long to hold is
+ * refused with a message (exit 2), not ignored */
 static inline int tu_name_in_list(const char *name, const char *list)
 {
     char glob[256];
     while (list && *list) {
         size_t len = strcspn(list, ",");
-        if (len > 0 && len < sizeof(glob)) {
+        if (len >= sizeof(glob)) {
+            fprintf(stderr, "SL_TEST_SKIP: a glob of %zu characters (at most %zu): %.40s...\n", len,
+                    sizeof(glob) - 1, list);
+            exit(2);
+        }
+        if (len > 0) {
             memcpy(glob, list, len);
             glob[len] = 0;
             if (fnmatch(glob, name, 0) == 0) return 1;

@@ -10,6 +10,7 @@
 #include <stdint.h>
 #include <cmocka.h>
 #include "test_util.h"
+#include "test_run.h"
 #include "sluice/analytic.h"
 #include "sluice/sim.h"
 
@@ -348,7 +349,7 @@ static void test_shifting_base_flow(void **state)
 
 int main(void)
 {
-    const struct CMUnitTest tests[] = {
+    struct CMUnitTest tests[] = {
         cmocka_unit_test(test_poiseuille_morris),
         cmocka_unit_test(test_poiseuille_cubic_spline),
         cmocka_unit_test(test_verlet_list_poiseuille),
@@ -357,6 +358,5 @@ int main(void)
         cmocka_unit_test(test_dam_break_to_end),
         cmocka_unit_test(test_shifting_base_flow),
     };
-    if (getenv("SL_TEST_FILTER")) cmocka_set_test_filter(getenv("SL_TEST_FILTER"));
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return tu_run_group("validation", tests, sizeof(tests) / sizeof(tests[0]), NULL, NULL);
 }

@@ -15,7 +15,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exclude=${ASAN_TESTS_EXCLUDE:-^(test_channel_flows|test_validation)$}
-skip=${ASAN_TESTS_SKIP:-test_fixed_cylinder_array,test_settling_sphere_array,*.yaml}
+skip=${ASAN_TESTS_SKIP:-test_fixed_cylinder_array,test_settling_sphere_array,test_shifting_next_to_body,*.yaml}
 fuzz_seconds=${FUZZ_SECONDS:-90}
 t0=$(date +%s)
 stage_t=$t0
@@ -43,8 +43,9 @@ else
   build-asan/sluice devices | sed 's/^/  /' || echo "  (no OpenCL device: OpenCL tests skip)"
 fi
 stage "1/3 unit tests under ASan + UBSan + LSan (excluded: ${exclude}; left out inside tests: ${skip})"
-# two tests at a time: at the tests' sizes most loops stay under OpenMP's thresholds and run on
-# one thread, and the waits are passive (tests/CMakeLists.txt)
+# as many tests at a time as there are cores, with passive OpenMP waits (tests/CMakeLists.txt).
+# Measured on the 2-core CI machine together with the tests left out: 1240 s -> 300 s
+# (docs/hardening.md); how much of that each change gives was not measured.
 ctest_args=(--test-dir build-asan --output-on-failure --timeout 1800 -j"$(nproc)")
 [ "$exclude" = none ] || ctest_args+=(-E "$exclude")
 if [ "$skip" = none ]; then ctest "${ctest_args[@]}"; else SL_TEST_SKIP=$skip ctest "${ctest_args[@]}"; fi

@@ -20,7 +20,11 @@ def row(path):
         kind, x, y, rho = (f[k][:] for k in ("kind", "x", "y", "rho"))
         t = float(f.attrs["time"]) if "time" in f.attrs else float("nan")
     length = round((x.max() + DP / 2) / DP) * DP
-    body = kind == 2
+    bodies = np.unique(kind[kind >= 2])
+    if len(bodies) > 1:
+        sys.exit(f"{path}: {len(bodies)} bodies; this script follows the one circle of the "
+                 "box-length runs")
+    body = kind >= 2
     fl = kind == 0
     dev = rho[fl] / RHO0 - 1.0
     if body.any():
