@@ -9,6 +9,7 @@ import csv
 import os
 import sys
 
+import labelled_runs
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
@@ -32,14 +33,8 @@ def window_rms(r, lo, hi):
 
 
 def main(argv):
-    args = argv[1:]
-    name = "box_compare"
-    if len(args) >= 2 and args[0] == "--out":
-        name, args = args[1], args[2:]
-    if not args or any("=" not in a for a in args):
-        sys.exit(__doc__)
+    name, runs = labelled_runs.parse(argv, "box_compare", __doc__)
     here = os.path.dirname(os.path.abspath(__file__))
-    runs = [a.rsplit("=", 1) for a in args]
     fig, (ax_w, ax_f) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
     out = []
     for label, run in runs:

@@ -15,6 +15,7 @@ import os
 import sys
 
 import h5py
+import labelled_runs
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
@@ -31,10 +32,13 @@ def snapshot_row(path):
     if len(np.unique(kind[kind >= 2])) != 1:
         sys.exit(f"{path}: this script follows the one circle of the box-length runs")
     body, fluid = kind >= 2, kind == 0
-    # the circle is far from the periodic ends in these runs' first seconds; its mean is its centre
-    cx, cy = x[body].mean(), y[body].mean()
-    rc = np.hypot(x - cx, y - cy)
-    below = np.degrees(np.arctan2(y - cy, x - cx))
+    # the periodic length from the lattice, and the circle's centre as the mean over the period
+    length = round((x.max() + DP / 2) / DP) * DP
+    phase = np.exp(2j * np.pi * x[body] / length).mean()
+    cx, cy = (np.angle(phase) / (2 * np.pi) * length) % length, y[body].mean()
+    dx = (x - cx + length / 2) % length - length / 2
+    rc = np.hypot(dx, y - cy)
+    below = np.degrees(np.arctan2(y - cy, dx))
     outer = body & (rc > RADIUS - DP)
     sector = outer & (below < -95.0) & (below > -140.0)
     near = fluid & (rc < RADIUS + 4 * DP)
@@ -48,12 +52,7 @@ def snapshot_row(path):
 
 
 def main(argv):
-    args = argv[1:]
-    name = "near_body"
-    if len(args) >= 2 and args[0] == "--out":
-        name, args = args[1], args[2:]
-    if not args or any("=" not in a for a in args):
-        sys.exit(__doc__)
+    name, runs = labelled_runs.parse(argv, "near_body", __doc__)
     here = os.path.dirname(os.path.abspath(__file__))
     keys = ["t_s", "body_excess_mean", "body_excess_max", "sector_excess_mean", "min_gap_dp",
             "near_dev_max"]
@@ -61,7 +60,7 @@ def main(argv):
     with open(os.path.join(here, name + ".csv"), "w", newline="") as out:
         w = csv.writer(out)
         w.writerow(["label"] + keys)
-        for label, run in (a.rsplit("=", 1) for a in args):
+        for label, run in runs:
             snaps = sorted(glob.glob(os.path.join(run, "snap_*.h5")))
             if not snaps:
                 sys.exit(f"{run}: no snap_*.h5")
