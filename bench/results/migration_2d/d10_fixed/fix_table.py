@@ -1,0 +1,134 @@
+#!/usr/bin/env python3
+"""The tables and figure of "d/D = 0.25 at a held flow rate, after the shifting fix" (README.md
+one folder up): the runs of d10_drive/ (made before the fix of 2026-12-24) against the same
+releases rerun with it.
+
+usage (from the repository root):
+  /usr/bin/python3 bench/results/migration_2d/d10_fixed/fix_table.py [--collect TAG=RUN ...]
+
+--collect first copies RUN/bodies.csv and RUN/drive.csv here as TAG_bodies.csv and
+TAG_drive.csv, thinned to one row per 0.1 s as in the other folders (TAG: n050, n010, p010,
+p050). Then, from the files here and in ../d10_drive/, prints the markdown tables (r/R at
+times, mean, std and drift over 20-30 s; the drive's force over Poiseuille's 12 nu U / D^2;
+the spin against half the local shear rate of the driven profile) and writes fix_table.csv and
+fix_study.png. Needs numpy and matplotlib (Debian's)."""
+import csv
+import os
+import sys
+
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+R, DP, NU = 0.02, 0.0007, 5.75e-6
+F_POISEUILLE = 12 * NU * 0.0503125 / (2 * R) ** 2
+TAGS = ("n050", "n010", "p010", "p050")
+TIMES = (2, 5, 10, 15, 20, 25, 30)
+HERE = os.path.dirname(os.path.abspath(__file__))
+BEFORE = os.path.join(HERE, "..", "d10_drive")
+
+
+def thin_copy(src, dst):
+    with open(src) as f:
+        rows = list(csv.reader(f))
+    kept, next_t = [rows[0]], 0.0
+    for r in rows[1:]:
+        if float(r[0]) >= next_t - 1e-6:
+            kept.append(r)
+            next_t = round(float(r[0]) / 0.1) * 0.1 + 0.1
+    with open(dst, "w", newline="") as f:
+        csv.writer(f).writerows(kept)
+
+
+def columns(path, *keys):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return [np.array([float(r[k]) for r in rows]) for k in keys]
+
+
+def at(t, v, when):
+    return v[np.argmin(np.abs(t - when))] if t[-1] >= when - 0.05 else float("nan")
+
+
+def run(folder, tag):
+    t, y, w = columns(os.path.join(folder, tag + "_bodies.csv"), "t_s", "y_m", "wz_rad_s")
+    td, f = columns(os.path.join(folder, tag + "_drive.csv"), "t_s", "body_force_x_m_s2")
+    return {"t": t, "r": y / R, "w": w, "td": td, "f": f / F_POISEUILLE}
+
+
+def window(d, t0=20.0, t1=30.0):
+    m = (d["t"] >= t0) & (d["t"] <= t1)
+    if d["t"][-1] < t1 - 0.05 or m.sum() < 2:
+        return float("nan"), float("nan"), float("nan"), float("nan")
+    # spin against half the shear rate f |y| / nu of the profile the drive's force f holds
+    mf = (d["td"] >= t0) & (d["td"] <= t1)
+    half_shear = d["f"][mf].mean() * F_POISEUILLE * np.abs(d["r"][m].mean()) * R / NU / 2
+    return (d["r"][m].mean(), d["r"][m].std(), np.polyfit(d["t"][m], d["r"][m], 1)[0],
+            -d["w"][m].mean() / half_shear)
+
+
+def main(argv):
+    args = argv[1:]
+    if args and args[0] == "--collect":
+        for a in args[1:]:
+            tag, src = a.split("=", 1)
+            for part in ("bodies", "drive"):
+                thin_copy(os.path.join(src, part + ".csv"), os.path.join(HERE, f"{tag}_{part}.csv"))
+    elif args:
+        sys.exit(__doc__)
+    tags = [k for k in TAGS if os.path.exists(os.path.join(HERE, k + "_bodies.csv"))]
+    table = []
+    print("| release | run | " + " | ".join(f"{T} s" for T in TIMES) +
+          " | mean 20-30 s (std) | drift [R/s] | spin / half shear |")
+    print("|---|---|" + "---|" * (len(TIMES) + 3))
+    for k in tags:
+        for label, folder in (("before", BEFORE), ("fixed", HERE)):
+            d = run(folder, k)
+            mean, std, drift, spin = window(d)
+            table.append([k, label] + [at(d["t"], d["r"], T) for T in TIMES] +
+                         [mean, std, drift, spin] + [at(d["td"], d["f"], T) for T in TIMES])
+            print(f"| {k} | {label} | " + " | ".join(f"{at(d['t'], d['r'], T):+.3f}" for T in TIMES) +
+                  f" | {mean:+.3f} ({std:.3f}) | {drift:+.4f} | {spin:.2f} |")
+    print("\ndrive force / Poiseuille's 12 nu U / D^2:")
+    print("| release | run | " + " | ".join(f"{T} s" for T in TIMES) + " |")
+    print("|---|---|" + "---|" * len(TIMES))
+    for row in table:
+        print(f"| {row[0]} | {row[1]} | " + " | ".join(f"{v:.3f}" for v in row[-len(TIMES):]) + " |")
+    fixed = [abs(row[2 + len(TIMES)]) for row in table if row[1] == "fixed"
+             and np.isfinite(row[2 + len(TIMES)])]
+    if len(fixed) > 1:
+        print(f"\nfixed runs: mean |r/R| over 20-30 s {np.mean(fixed):.3f}, spread "
+              f"{max(fixed) - min(fixed):.4f} R = {(max(fixed) - min(fixed)) * R / DP:.2f} dp "
+              f"over {len(fixed)} runs")
+    with open(os.path.join(HERE, "fix_table.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["release", "run"] + [f"r_over_R_{T}s" for T in TIMES] +
+                   ["mean_r_over_R_20_30s", "std_20_30s", "drift_R_per_s_20_30s",
+                    "spin_over_half_shear_20_30s"] + [f"force_over_poiseuille_{T}s" for T in TIMES])
+        for row in table:
+            w.writerow(row[:2] + [f"{v:.5f}" for v in row[2:]])
+    fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
+    for k in tags:
+        for label, folder, style in (("before", BEFORE, "--"), ("fixed", HERE, "-")):
+            d = run(folder, k)
+            ax[0].plot(d["t"], d["r"], style, label=f"{k} {label}")
+            ax[1].plot(d["td"], d["f"], style, label=f"{k} {label}")
+    for s in (1, -1):
+        ax[0].axhline(s * 0.45, color="k", lw=0.8, ls=":")
+    ax[0].text(0.5, 0.46, "Pan & Glowinski 2002 (Re ~ 12)", fontsize=8)
+    ax[0].set_xlabel("t [s]")
+    ax[0].set_ylabel("r/R")
+    ax[0].set_title("d/D = 0.25, Re = 350, 14 dp: before and after the shifting fix")
+    ax[0].legend(fontsize=7, ncol=2)
+    ax[1].axhline(1.0, color="k", lw=0.8, ls=":")
+    ax[1].set_ylim(0.9, 1.3)   # the start-up pressure waves of the first 0.3 s lie above
+    ax[1].set_xlabel("t [s]")
+    ax[1].set_ylabel("drive force / Poiseuille's 12 nu U / D^2")
+    ax[1].legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    fig.savefig(os.path.join(HERE, "fix_study.png"), dpi=110)
+
+
+if __name__ == "__main__":
+    main(sys.argv)
