@@ -64,8 +64,9 @@ def window(d, t0=20.0, t1=30.0):
     # spin against half the shear rate f |y| / nu of the profile the drive's force f holds
     mf = (d["td"] >= t0) & (d["td"] <= t1)
     half_shear = d["f"][mf].mean() * F_POISEUILLE * np.abs(d["r"][m].mean()) * R / NU / 2
+    # below the centreline the shear turns the circle clockwise (w < 0), above it anticlockwise
     return (d["r"][m].mean(), d["r"][m].std(), np.polyfit(d["t"][m], d["r"][m], 1)[0],
-            -d["w"][m].mean() / half_shear)
+            d["w"][m].mean() * np.sign(d["r"][m].mean()) / half_shear)
 
 
 def main(argv):
