@@ -4,7 +4,11 @@ one folder up): the runs of d10_drive/ (made before the fix of 2026-12-24) again
 releases rerun with it.
 
 usage (from the repository root):
-  /usr/bin/python3 bench/results/migration_2d/d10_fixed/fix_table.py [--collect TAG=RUN ...]
+  /usr/bin/python3 bench/results/migration_2d/d10_fixed/fix_table.py [--here DIR] [--before DIR]
+                                                                     [--collect TAG=RUN ...]
+--here and --before name the folders (under bench/results/migration_2d/) of the fixed runs and
+of the runs before the fix: d10_fixed and d10_drive by default. A run without a TAG_drive.csv
+was driven by a constant force; its force column reads Poiseuille's.
 
 --collect first copies RUN/bodies.csv and RUN/drive.csv here as TAG_bodies.csv and
 TAG_drive.csv, thinned to one row per 0.1 s as in the other folders (TAG: n050, n010, p010,
@@ -23,10 +27,11 @@ import matplotlib.pyplot as plt
 
 R, DP, NU = 0.02, 0.0007, 5.75e-6
 F_POISEUILLE = 12 * NU * 0.0503125 / (2 * R) ** 2
-TAGS = ("n050", "n010", "p010", "p050")
+TAGS = ("n050", "n025", "n010", "p010", "p025", "p050")
 TIMES = (2, 5, 10, 15, 20, 25, 30)
-HERE = os.path.dirname(os.path.abspath(__file__))
-BEFORE = os.path.join(HERE, "..", "d10_drive")
+STUDY = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+HERE = os.path.join(STUDY, "d10_fixed")
+BEFORE = os.path.join(STUDY, "d10_drive")
 
 
 def thin_copy(src, dst):
@@ -53,7 +58,11 @@ def at(t, v, when):
 
 def run(folder, tag):
     t, y, w = columns(os.path.join(folder, tag + "_bodies.csv"), "t_s", "y_m", "wz_rad_s")
-    td, f = columns(os.path.join(folder, tag + "_drive.csv"), "t_s", "body_force_x_m_s2")
+    drive = os.path.join(folder, tag + "_drive.csv")
+    if os.path.exists(drive):
+        td, f = columns(drive, "t_s", "body_force_x_m_s2")
+    else:   # a run under a constant force: no drive.csv, the force is Poiseuille's
+        td, f = t, np.full(len(t), F_POISEUILLE)
     return {"t": t, "r": y / R, "w": w, "td": td, "f": f / F_POISEUILLE}
 
 
@@ -70,7 +79,16 @@ def window(d, t0=20.0, t1=30.0):
 
 
 def main(argv):
+    global HERE, BEFORE
     args = argv[1:]
+    while len(args) >= 2 and args[0] in ("--here", "--before"):
+        folder = os.path.join(STUDY, args[1])
+        if args[0] == "--here":
+            HERE = folder
+            os.makedirs(HERE, exist_ok=True)
+        else:
+            BEFORE = folder
+        args = args[2:]
     if args and args[0] == "--collect":
         for a in args[1:]:
             tag, src = a.split("=", 1)
@@ -120,7 +138,7 @@ def main(argv):
     ax[0].text(0.5, 0.46, "Pan & Glowinski 2002 (Re ~ 12)", fontsize=8)
     ax[0].set_xlabel("t [s]")
     ax[0].set_ylabel("r/R")
-    ax[0].set_title("d/D = 0.25, Re = 350, 14 dp: before and after the shifting fix")
+    ax[0].set_title(f"Re = 350, {os.path.basename(HERE)} against {os.path.basename(BEFORE)}")
     ax[0].legend(fontsize=7, ncol=2)
     ax[1].axhline(1.0, color="k", lw=0.8, ls=":")
     ax[1].set_ylim(0.9, 1.3)   # the start-up pressure waves of the first 0.3 s lie above
