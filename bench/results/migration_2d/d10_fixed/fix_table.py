@@ -30,8 +30,6 @@ F_POISEUILLE = 12 * NU * 0.0503125 / (2 * R) ** 2
 TAGS = ("n050", "n025", "n010", "p010", "p025", "p050")
 TIMES = (2, 5, 10, 15, 20, 25, 30)
 STUDY = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-HERE = os.path.join(STUDY, "d10_fixed")
-BEFORE = os.path.join(STUDY, "d10_drive")
 
 
 def thin_copy(src, dst):
@@ -79,30 +77,29 @@ def window(d, t0=20.0, t1=30.0):
 
 
 def main(argv):
-    global HERE, BEFORE
     args = argv[1:]
+    here, before = os.path.join(STUDY, "d10_fixed"), os.path.join(STUDY, "d10_drive")
     while len(args) >= 2 and args[0] in ("--here", "--before"):
-        folder = os.path.join(STUDY, args[1])
         if args[0] == "--here":
-            HERE = folder
-            os.makedirs(HERE, exist_ok=True)
+            here = os.path.join(STUDY, args[1])
+            os.makedirs(here, exist_ok=True)
         else:
-            BEFORE = folder
+            before = os.path.join(STUDY, args[1])
         args = args[2:]
     if args and args[0] == "--collect":
         for a in args[1:]:
             tag, src = a.split("=", 1)
             for part in ("bodies", "drive"):
-                thin_copy(os.path.join(src, part + ".csv"), os.path.join(HERE, f"{tag}_{part}.csv"))
+                thin_copy(os.path.join(src, part + ".csv"), os.path.join(here, f"{tag}_{part}.csv"))
     elif args:
         sys.exit(__doc__)
-    tags = [k for k in TAGS if os.path.exists(os.path.join(HERE, k + "_bodies.csv"))]
+    tags = [k for k in TAGS if os.path.exists(os.path.join(here, k + "_bodies.csv"))]
     table = []
     print("| release | run | " + " | ".join(f"{T} s" for T in TIMES) +
           " | mean 20-30 s (std) | drift [R/s] | spin / half shear |")
     print("|---|---|" + "---|" * (len(TIMES) + 3))
     for k in tags:
-        for label, folder in (("before", BEFORE), ("fixed", HERE)):
+        for label, folder in (("before", before), ("fixed", here)):
             d = run(folder, k)
             mean, std, drift, spin = window(d)
             table.append([k, label] + [at(d["t"], d["r"], T) for T in TIMES] +
@@ -120,7 +117,7 @@ def main(argv):
         print(f"\nfixed runs: mean |r/R| over 20-30 s {np.mean(fixed):.3f}, spread "
               f"{max(fixed) - min(fixed):.4f} R = {(max(fixed) - min(fixed)) * R / DP:.2f} dp "
               f"over {len(fixed)} runs")
-    with open(os.path.join(HERE, "fix_table.csv"), "w", newline="") as f:
+    with open(os.path.join(here, "fix_table.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["release", "run"] + [f"r_over_R_{T}s" for T in TIMES] +
                    ["mean_r_over_R_20_30s", "std_20_30s", "drift_R_per_s_20_30s",
@@ -129,7 +126,7 @@ def main(argv):
             w.writerow(row[:2] + [f"{v:.5f}" for v in row[2:]])
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
     for k in tags:
-        for label, folder, style in (("before", BEFORE, "--"), ("fixed", HERE, "-")):
+        for label, folder, style in (("before", before, "--"), ("fixed", here, "-")):
             d = run(folder, k)
             ax[0].plot(d["t"], d["r"], style, label=f"{k} {label}")
             ax[1].plot(d["td"], d["f"], style, label=f"{k} {label}")
@@ -138,7 +135,7 @@ def main(argv):
     ax[0].text(0.5, 0.46, "Pan & Glowinski 2002 (Re ~ 12)", fontsize=8)
     ax[0].set_xlabel("t [s]")
     ax[0].set_ylabel("r/R")
-    ax[0].set_title(f"Re = 350, {os.path.basename(HERE)} against {os.path.basename(BEFORE)}")
+    ax[0].set_title(f"Re = 350, {os.path.basename(here)} against {os.path.basename(before)}")
     ax[0].legend(fontsize=7, ncol=2)
     ax[1].axhline(1.0, color="k", lw=0.8, ls=":")
     ax[1].set_ylim(0.9, 1.3)   # the start-up pressure waves of the first 0.3 s lie above
@@ -146,7 +143,7 @@ def main(argv):
     ax[1].set_ylabel("drive force / Poiseuille's 12 nu U / D^2")
     ax[1].legend(fontsize=7, ncol=2)
     fig.tight_layout()
-    fig.savefig(os.path.join(HERE, "fix_study.png"), dpi=110)
+    fig.savefig(os.path.join(here, "fix_study.png"), dpi=110)
 
 
 if __name__ == "__main__":
