@@ -14,14 +14,15 @@ SL_KERNEL mdbc(CONST sl_params *P, uint n,
                    GLOBAL const REAL *vx, GLOBAL const REAL *vy, GLOBAL const REAL *vz,
                    GLOBAL REAL *rho, GLOBAL const sl_u32 *kind,
                    GLOBAL const REAL *gox, GLOBAL const REAL *goy, GLOBAL const REAL *goz,
+                   GLOBAL const REAL *bstate,
                    GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
                    GLOBAL const sl_u32 *vlist, GLOBAL const sl_u32 *vcount,
                    GLOBAL REAL *wvx, GLOBAL REAL *wvy, GLOBAL REAL *wvz)
 {
     uint i = SL_GID;
     if (i < n)
-        k_mdbc(i, P, x, y, z, vx, vy, vz, rho, kind, gox, goy, goz, cbeg, cend, vlist, vcount,
-               wvx, wvy, wvz);
+        k_mdbc(i, P, x, y, z, vx, vy, vz, rho, kind, gox, goy, goz, bstate, cbeg, cend, vlist,
+               vcount, wvx, wvy, wvz);
 }
 
 SL_KERNEL strain_rate(CONST sl_params *P, uint n,

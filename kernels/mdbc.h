@@ -22,10 +22,15 @@
  * support is cut by it), which adds wall friction: 2.4 % low flow rate at 20 particles across
  * the Newtonian channel.
  * Body particles take part in the same way with their ghost offsets (kernels/bodies.h: mirrored
- * across the body's analytic surface, rotating with it): they show 2 v_rigid - v_g, and keep
- * their continuity density. A cluster's particles (no analytic surface) show v_rigid. */
+ * across the body's analytic surface, rotating with it): they show 2 v_s - v_g, with v_s the
+ * body's rigid velocity at the surface point s = x_b + o_b / 2 between particle and ghost,
+ * v_s = v_b + Omega x o_b / 2, and keep their continuity density. (2 v_b - v_g, the particle's
+ * own velocity in place of v_s, shows the liquid a surface turning slower than the body by
+ * Omega times the depth: a torque-free circle then spun 1.8 x half the shear rate at 5.7 dp in
+ * Stokes flow; docs/bodies.md.) A cluster's particles (no analytic surface) show v_rigid. */
 #ifndef SL_MDBC_H
 #define SL_MDBC_H
+#include "bodies.h"
 #include "cells.h"
 #include "integrate.h"
 #include "sph_kernel.h"
@@ -72,6 +77,7 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
                           GLOBAL const REAL *vx, GLOBAL const REAL *vy, GLOBAL const REAL *vz,
                           GLOBAL REAL *rho, GLOBAL const sl_u32 *kind,
                           GLOBAL const REAL *gox, GLOBAL const REAL *goy, GLOBAL const REAL *goz,
+                          GLOBAL const REAL *bstate,
                           GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
                           GLOBAL const sl_u32 *vlist, GLOBAL const sl_u32 *vcount,
                           GLOBAL REAL *wvx, GLOBAL REAL *wvy, GLOBAL REAL *wvz)
@@ -80,7 +86,7 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
     const int three = CFG(dim) == 3, n = three ? 4 : 3;
     const REAL ox = gox[i], oy = goy[i], oz = three ? goz[i] : R(0.0);
     /* a body particle keeps its continuity density; with a ghost (analytic shapes) it shows
-     * the no-slip velocity 2 v - v_g, else its rigid velocity */
+     * the no-slip velocity 2 v_s - v_g, else its rigid velocity */
     const int body = CFG(bodies) && kind[i] >= (sl_u32)SL_KIND_BODY;
     if (body & (ox == R(0.0)) & (oy == R(0.0)) & (oz == R(0.0))) {
         wvx[i] = vx[i];
@@ -148,9 +154,12 @@ static INLINE void k_mdbc(uint i, CONST sl_params *P,
         }
     }
     if (body) {
-        wvx[i] = R(2.0) * vx[i] - vgx;
-        wvy[i] = R(2.0) * vy[i] - vgy;
-        if (three) wvz[i] = R(2.0) * vz[i] - vgz;
+        /* 2 v_s = 2 v_b + Omega x o_b; the state's angular velocity is the one body_place gave
+         * v_b (bodies.h) */
+        GLOBAL const REAL *w = bstate + SL_BODY_STATE * (kind[i] - (sl_u32)SL_KIND_BODY) + 6;
+        wvx[i] = R(2.0) * vx[i] + (w[1] * oz - w[2] * oy) - vgx;
+        wvy[i] = R(2.0) * vy[i] + (w[2] * ox - w[0] * oz) - vgy;
+        if (three) wvz[i] = R(2.0) * vz[i] + (w[0] * oy - w[1] * ox) - vgz;
         return;
     }
     rho[i] = sl_wall_density(P, rb);

@@ -58,12 +58,16 @@ void sl_bodies_set_forces(sl_bodies *B, const double *sums)
          * gravity is the solid's weight less the buoyancy of a hydrostatic pressure the liquid,
          * weightless, does not carry: (M - rho0 V) g */
         double displaced = B->rho0 * b->volume;
+        /* the laminar sums' torque less the rotational traction mu Omega x n they hand the
+         * surface on top of the stress's (solids.c): its integral over the closed surface is
+         * 2 mu V Omega, its force zero. Omega is the one the particles were placed with. */
+        const double spin = 2.0 * B->spin_viscosity * b->volume_shape;
         for (int a = 0; a < 3; a++) {
             b->f_fluid[a] = s[a];
-            b->t_fluid[a] = s[3 + a];
+            b->t_fluid[a] = s[3 + a] - spin * b->w[a];
             b->f[a] = s[a] + b->mass * B->gravity[a] + displaced * B->body_force[a] +
                       (b->mass - displaced) * B->reduced_gravity[a];
-            b->t[a] = s[3 + a];
+            b->t[a] = b->t_fluid[a];
         }
         if (B->dim == 2) {
             b->f[2] = 0.0;

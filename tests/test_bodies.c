@@ -550,6 +550,74 @@ static void test_shifting_next_to_body(void **state)
     sl_sim_destroy(&s);
 }
 
+/* Circular Couette flow, Stokes (Omega a^2 / nu = 0.004): a circle of radius a = 2 mm turned at
+ * Omega = 2 rad/s inside a fixed ring whose no-slip surface is at b = 8 mm, liquid between. The
+ * steady torque on the circle is -4 pi mu Omega a^2 b^2 / (b^2 - a^2). The ring is a cluster of
+ * the lattice points from b + dp/2 out to b + 3.5 dp. This checks the rotational traction
+ * correction (sl_bodies_set_forces, docs/bodies.md "Torque"): without it the torque comes out
+ * 54 % low at a = 2.9 dp. Returns the relative error of the circle's torque at t = 0.1 s
+ * (28 diffusion times (b - a)^2 / nu) and sets the ring's over the circle's. */
+static double couette_torque_error(double dp, double *ring_over_circle)
+{
+    const double a = 0.002, b = 0.008, omega = 2.0, mu = 1000.0 * 2.0e-3;
+    char dir[512], ring[700], text[4096], err[2048];
+    assert_non_null(getcwd(dir, sizeof dir));
+    snprintf(ring, sizeof ring, "%s/couette_ring.csv", dir);
+    FILE *f = fopen(ring, "w");
+    assert_non_null(f);
+    const int n = (int)ceil((b + 4.0 * dp) / dp);
+    for (int i = -n; i < n; i++)
+        for (int j = -n; j < n; j++) {
+            const double x = (i + 0.5) * dp, y = (j + 0.5) * dp, r = hypot(x, y);
+            if (r >= b + 0.5 * dp - 1e-12 && r < b + 3.5 * dp) fprintf(f, "%.9g,%.9g\n", x, y);
+        }
+    fclose(f);
+    const double L = n * dp;
+    snprintf(text, sizeof text,
+             "dimensions: 2\n"
+             "domain: {min: [%.9g, %.9g], max: [%.9g, %.9g], periodic: [true, true]}\n"
+             "fluid: {density: 1000.0, viscosity: 2.0e-3, sound_speed: 0.5}\n"
+             "numerics: {dp: %g, viscosity: laminar, walls: mdbc, density_diffusion: 0.1, cfl: 0.2,"
+             " precision: float32}\n"
+             "run: {end_time: 0.1, output_interval: 0.1}\n"
+             "geometry:\n"
+             "  - fluid_block: {min: [%.9g, %.9g], max: [%.9g, %.9g]}\n"
+             "solids:\n"
+             "  - {shape: circle, diameter: %g, centre: [0.0, 0.0], density: 1000.0,"
+             " motion: prescribed, angular_velocity: %g}\n"
+             "  - {shape: cluster, file: %s, centre: [0.0, 0.0], density: 1000.0, motion: fixed}\n",
+             -L, -L, L, L, dp, -L, -L, L, L, 2.0 * a, omega, ring);
+    sl_scene sc;
+    sl_sim s;
+    if (sl_scene_load_text("couette.yaml", text, strlen(text), NULL, 0, &sc, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    sl_backend_request req = {SL_BACKEND_C, -1, -1};
+    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    while (s.t < 0.1 - 1e-12)
+        if (sl_sim_step(&s, 0.1, err, sizeof err) != SL_STEP_OK) fail_msg("t = %g: %s", s.t, err);
+    const double want = -4.0 * M_PI * mu * omega * a * a * b * b / (b * b - a * a);
+    const double got = s.bodies.b[0].t_fluid[2];
+    *ring_over_circle = s.bodies.b[1].t_fluid[2] / got;
+    printf("# circular Couette, a = %.2f dp: %ld steps, torque on the circle %.5g N m/m against "
+           "%.5g (%+.2f %%), on the ring %.5g\n", a / dp, s.step, got, want,
+           100.0 * (got / want - 1.0), s.bodies.b[1].t_fluid[2]);
+    sl_sim_destroy(&s);
+    remove(ring);
+    return got / want - 1.0;
+}
+
+static void test_couette_torque(void **state)
+{
+    double ring1, ring2;
+    const double e1 = couette_torque_error(0.0007, &ring1), e2 = couette_torque_error(0.0005, &ring2);
+    assert_true(fabs(e1) < 0.08);
+    assert_true(fabs(e2) < fabs(e1));
+    /* the liquid between is steady and turns the same way as the circle: the ring is pulled
+     * along (the two torques match to 0.04 % at 2.9 dp and 1.8 % at 4 dp: the laminar sums
+     * conserve angular momentum only to discretisation error) */
+    assert_true(ring1 < -0.95 && ring2 < -0.95);
+}
+
 /* 40 % of a small periodic channel in circles denser than the liquid, placed at random: they
  * settle into a bed with many contacts at once and the run stays healthy */
 static const char *DENSE =
@@ -813,6 +881,7 @@ int main(void)
         cmocka_unit_test(test_settling_sphere_array),
         cmocka_unit_test(test_settles_onto_wall),
         cmocka_unit_test(test_shifting_next_to_body),
+        cmocka_unit_test(test_couette_torque),
         cmocka_unit_test(test_dense_packing),
         cmocka_unit_test(test_dense_case_builds),
     };

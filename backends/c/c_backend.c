@@ -327,7 +327,7 @@ static int c_walls(sl_backend *b, char *err, size_t errlen)
     if (!list_ready(s, "walls", err, errlen)) return -1;
     SL_LOOP_HEAVY(s->n, k_mdbc(i, P, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX], f[SL_F_VY],
                                f[SL_F_VZ], f[SL_F_RHO], s->u[SL_U_KIND], f[SL_F_GOX], f[SL_F_GOY],
-                               f[SL_F_GOZ], s->cbeg, s->cend, s->vlist, s->vcount,
+                               f[SL_F_GOZ], s->bstate, s->cbeg, s->cend, s->vlist, s->vcount,
                                f[SL_F_WVX], f[SL_F_WVY], f[SL_F_WVZ]));
     return 0;
 }

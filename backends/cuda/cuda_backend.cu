@@ -266,8 +266,8 @@ static int cu_walls(sl_backend *b, char *err, size_t errlen)
     REAL **f = s->f;
     SL_LAUNCH(s, K_MDBC, mdbc, n, s->params, n, f[SL_F_X], f[SL_F_Y], f[SL_F_Z], f[SL_F_VX],
               f[SL_F_VY], f[SL_F_VZ], f[SL_F_RHO], s->u[SL_U_KIND], f[SL_F_GOX], f[SL_F_GOY],
-              f[SL_F_GOZ], s->cbeg, s->cend, s->vlist, s->vcount, f[SL_F_WVX], f[SL_F_WVY],
-              f[SL_F_WVZ]);
+              f[SL_F_GOZ], s->bstate, s->cbeg, s->cend, s->vlist, s->vcount, f[SL_F_WVX],
+              f[SL_F_WVY], f[SL_F_WVZ]);
     return 0;
 }
 

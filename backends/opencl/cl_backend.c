@@ -379,9 +379,9 @@ static int cl_walls(sl_backend *b, char *err, size_t errlen)
     karg a[] = {AMEM(s->params), AU32(n), AMEM(f[SL_F_X]), AMEM(f[SL_F_Y]), AMEM(f[SL_F_Z]),
                 AMEM(f[SL_F_VX]), AMEM(f[SL_F_VY]), AMEM(f[SL_F_VZ]), AMEM(f[SL_F_RHO]),
                 AMEM(s->u[SL_U_KIND]), AMEM(f[SL_F_GOX]), AMEM(f[SL_F_GOY]), AMEM(f[SL_F_GOZ]),
-                AMEM(s->cbeg), AMEM(s->cend), AMEM(s->vlist), AMEM(s->vcount),
+                AMEM(s->bstate), AMEM(s->cbeg), AMEM(s->cend), AMEM(s->vlist), AMEM(s->vcount),
                 AMEM(f[SL_F_WVX]), AMEM(f[SL_F_WVY]), AMEM(f[SL_F_WVZ])};
-    return launch(s, K_MDBC, n, a, 20, err, errlen);
+    return launch(s, K_MDBC, n, a, 21, err, errlen);
 }
 
 static int cl_rheology(sl_backend *b, char *err, size_t errlen)

@@ -56,6 +56,8 @@ typedef struct sl_bodies {
     double *r0;               /* 3 np: each body particle's offset from its centre, body frame [m] */
     double gravity[3], body_force[3], rho0;   /* from the model */
     double reduced_gravity[3];                /* `forces.reduced_gravity`: on solids only */
+    double spin_viscosity;    /* mu of the rotational traction correction (sl_bodies_set_forces);
+                               * 0 where it does not apply [Pa s] */
     int periodic[3];
     double lo[3], len[3];
 } sl_bodies;
@@ -69,7 +71,8 @@ int  sl_solids_build(const sl_scene *sc, sl_model *m, sl_particles *pt, sl_bodie
 void sl_bodies_free(sl_bodies *B);
 int  sl_bodies_copy(sl_bodies *dst, const sl_bodies *src);   /* deep copy (last good state) */
 /* the backend's sums (SL_BODY_SUMS per body) into each body's force and torque, with gravity
- * and the pressure-gradient share of the body force added */
+ * and the pressure-gradient share of the body force added, and the laminar term's rotational
+ * traction taken off the torque: -2 mu V Omega (docs/bodies.md, "Torque") */
 void sl_bodies_set_forces(sl_bodies *B, const double *sums);
 void sl_bodies_predict(sl_bodies *B, double dt);
 void sl_bodies_correct(sl_bodies *B, double dt);
