@@ -5,15 +5,16 @@ releases rerun with it.
 
 usage (from the repository root):
   /usr/bin/python3 bench/results/migration_2d/d10_fixed/fix_table.py [--here DIR] [--before DIR]
-                                                                     [--collect TAG=RUN ...]
+                                               [--window T0 T1] [--collect TAG=RUN ...]
 --here and --before name the folders (under bench/results/migration_2d/) of the fixed runs and
-of the runs before the fix: d10_fixed and d10_drive by default. A run without a TAG_drive.csv
+of the runs before the fix: d10_fixed and d10_drive by default. --window sets the averaging
+window (20-30 s by default; a run that does not reach T1 shows nan there). A run without a TAG_drive.csv
 was driven by a constant force; its force column reads Poiseuille's.
 
 --collect first copies RUN/bodies.csv and RUN/drive.csv here as TAG_bodies.csv and
 TAG_drive.csv, thinned to one row per 0.1 s as in the other folders (TAG: n050, n010, p010,
 p050). Then, from the files here and in ../d10_drive/, prints the markdown tables (r/R at
-times, mean, std and drift over 20-30 s; the drive's force over Poiseuille's 12 nu U / D^2;
+times, mean, std and drift over the window; the drive's force over Poiseuille's 12 nu U / D^2;
 the spin against half the local shear rate of the driven profile) and writes fix_table.csv and
 fix_study.png. Needs numpy and matplotlib (Debian's)."""
 import csv
@@ -79,12 +80,18 @@ def window(d, t0=20.0, t1=30.0):
 def main(argv):
     args = argv[1:]
     here, before = os.path.join(STUDY, "d10_fixed"), os.path.join(STUDY, "d10_drive")
-    while len(args) >= 2 and args[0] in ("--here", "--before"):
+    t0, t1 = 20.0, 30.0
+    while len(args) >= 2 and args[0] in ("--here", "--before", "--window"):
         if args[0] == "--here":
             here = os.path.join(STUDY, args[1])
             os.makedirs(here, exist_ok=True)
-        else:
+        elif args[0] == "--before":
             before = os.path.join(STUDY, args[1])
+        else:
+            if len(args) < 3:
+                sys.exit(__doc__)
+            t0, t1 = float(args[1]), float(args[2])
+            args = args[1:]
         args = args[2:]
     if args and args[0] == "--collect":
         for a in args[1:]:
@@ -95,33 +102,36 @@ def main(argv):
         sys.exit(__doc__)
     tags = [k for k in TAGS if os.path.exists(os.path.join(here, k + "_bodies.csv"))]
     table = []
-    print("| release | run | " + " | ".join(f"{T} s" for T in TIMES) +
-          " | mean 20-30 s (std) | drift [R/s] | spin / half shear |")
-    print("|---|---|" + "---|" * (len(TIMES) + 3))
+    times = TIMES + tuple(T for T in (40, 50, 60) if T <= t1)
+    win = f"{t0:g}-{t1:g} s"
+    print("| release | run | " + " | ".join(f"{T} s" for T in times) +
+          f" | mean {win} (std) | drift [R/s] | spin / half shear |")
+    print("|---|---|" + "---|" * (len(times) + 3))
     for k in tags:
         for label, folder in (("before", before), ("fixed", here)):
             d = run(folder, k)
-            mean, std, drift, spin = window(d)
-            table.append([k, label] + [at(d["t"], d["r"], T) for T in TIMES] +
-                         [mean, std, drift, spin] + [at(d["td"], d["f"], T) for T in TIMES])
-            print(f"| {k} | {label} | " + " | ".join(f"{at(d['t'], d['r'], T):+.3f}" for T in TIMES) +
+            mean, std, drift, spin = window(d, t0, t1)
+            table.append([k, label] + [at(d["t"], d["r"], T) for T in times] +
+                         [mean, std, drift, spin] + [at(d["td"], d["f"], T) for T in times])
+            print(f"| {k} | {label} | " + " | ".join(f"{at(d['t'], d['r'], T):+.3f}" for T in times) +
                   f" | {mean:+.3f} ({std:.3f}) | {drift:+.4f} | {spin:.2f} |")
     print("\ndrive force / Poiseuille's 12 nu U / D^2:")
-    print("| release | run | " + " | ".join(f"{T} s" for T in TIMES) + " |")
-    print("|---|---|" + "---|" * len(TIMES))
+    print("| release | run | " + " | ".join(f"{T} s" for T in times) + " |")
+    print("|---|---|" + "---|" * len(times))
     for row in table:
-        print(f"| {row[0]} | {row[1]} | " + " | ".join(f"{v:.3f}" for v in row[-len(TIMES):]) + " |")
-    fixed = [abs(row[2 + len(TIMES)]) for row in table if row[1] == "fixed"
-             and np.isfinite(row[2 + len(TIMES)])]
+        print(f"| {row[0]} | {row[1]} | " + " | ".join(f"{v:.3f}" for v in row[-len(times):]) + " |")
+    fixed = [abs(row[2 + len(times)]) for row in table if row[1] == "fixed"
+             and np.isfinite(row[2 + len(times)])]
     if len(fixed) > 1:
-        print(f"\nfixed runs: mean |r/R| over 20-30 s {np.mean(fixed):.3f}, spread "
+        print(f"\nfixed runs: mean |r/R| over {win} {np.mean(fixed):.3f}, spread "
               f"{max(fixed) - min(fixed):.4f} R = {(max(fixed) - min(fixed)) * R / DP:.2f} dp "
               f"over {len(fixed)} runs")
     with open(os.path.join(here, "fix_table.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["release", "run"] + [f"r_over_R_{T}s" for T in TIMES] +
-                   ["mean_r_over_R_20_30s", "std_20_30s", "drift_R_per_s_20_30s",
-                    "spin_over_half_shear_20_30s"] + [f"force_over_poiseuille_{T}s" for T in TIMES])
+        tag = f"{t0:g}_{t1:g}s"
+        w.writerow(["release", "run"] + [f"r_over_R_{T}s" for T in times] +
+                   [f"mean_r_over_R_{tag}", f"std_{tag}", f"drift_R_per_s_{tag}",
+                    f"spin_over_half_shear_{tag}"] + [f"force_over_poiseuille_{T}s" for T in times])
         for row in table:
             w.writerow(row[:2] + [f"{v:.5f}" for v in row[2:]])
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
