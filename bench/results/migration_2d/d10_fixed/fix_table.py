@@ -107,8 +107,12 @@ def main(argv):
     print("| release | run | " + " | ".join(f"{T} s" for T in times) +
           f" | mean {win} (std) | drift [R/s] | spin / half shear |")
     print("|---|---|" + "---|" * (len(times) + 3))
+    def pairs(k):   # a release the before folder lacks has its fixed run alone
+        return [(label, folder) for label, folder in (("before", before), ("fixed", here))
+                if os.path.exists(os.path.join(folder, k + "_bodies.csv"))]
+
     for k in tags:
-        for label, folder in (("before", before), ("fixed", here)):
+        for label, folder in pairs(k):
             d = run(folder, k)
             mean, std, drift, spin = window(d, t0, t1)
             table.append([k, label] + [at(d["t"], d["r"], T) for T in times] +
@@ -136,7 +140,8 @@ def main(argv):
             w.writerow(row[:2] + [f"{v:.5f}" for v in row[2:]])
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
     for k in tags:
-        for label, folder, style in (("before", before, "--"), ("fixed", here, "-")):
+        for label, folder in pairs(k):
+            style = "--" if label == "before" else "-"
             d = run(folder, k)
             ax[0].plot(d["t"], d["r"], style, label=f"{k} {label}")
             ax[1].plot(d["td"], d["f"], style, label=f"{k} {label}")
