@@ -4,7 +4,9 @@
  *              f_k from fluid.h), and their torque (r_k - R0) x m_k f_k (3.64), in the order of
  *              the particles' ids: a fixed order, no atomics, the same bytes on every backend.
  *              The lever arm is the rotated body-frame offset, so a body across a periodic
- *              boundary needs no unwrapping.
+ *              boundary needs no unwrapping. With a per-particle viscosity it also sums the
+ *              surface layer's viscosities and counts them (rheology.h), for the mean the
+ *              torque correction uses (src/bodies.c); without, those two sums are 0.
  *  body_place: every body particle at R0 + Q r0 with velocity V + Omega x (Q r0) (3.65); its
  *              position compensation is cleared (the body's centre is kept in double on the
  *              host, src/bodies.c); with mDBC its ghost offset, Q times the body-frame
@@ -16,7 +18,7 @@
 #include "integrate.h"
 
 #define SL_BODY_STATE 22
-#define SL_BODY_SUMS 6
+#define SL_BODY_SUMS 8
 
 /* the lever arm Q r0 of body particle k (Q: the rotation matrix, row-major) */
 static INLINE void sl_body_arm(GLOBAL const REAL *Q, REAL bx, REAL by, REAL bz, REAL *dx,
@@ -37,12 +39,14 @@ static INLINE void k_body_sum(uint b, CONST sl_params *P, GLOBAL const sl_u32 *f
                               GLOBAL const sl_u32 *slot, GLOBAL const REAL *r0x,
                               GLOBAL const REAL *r0y, GLOBAL const REAL *r0z,
                               GLOBAL const REAL *state, GLOBAL const REAL *ax,
-                              GLOBAL const REAL *ay, GLOBAL const REAL *az, GLOBAL REAL *sums)
+                              GLOBAL const REAL *ay, GLOBAL const REAL *az,
+                              GLOBAL const REAL *mu, GLOBAL REAL *sums)
 {
     const int three = CFG(dim) == 3;
     const REAL m = P->mass;
     GLOBAL const REAL *Q = state + SL_BODY_STATE * b + 9;
     REAL fx = R(0.0), fy = R(0.0), fz = R(0.0), tx = R(0.0), ty = R(0.0), tz = R(0.0);
+    REAL mu_sum = R(0.0), mu_count = R(0.0);
     for (uint k = first[b]; k < first[b + 1]; k++) {
         const uint i = slot[k];
         const REAL gx = m * ax[i], gy = m * ay[i], gz = three ? m * az[i] : R(0.0);
@@ -55,10 +59,15 @@ static INLINE void k_body_sum(uint b, CONST sl_params *P, GLOBAL const sl_u32 *f
         tx += dy * gz - dz * gy;
         ty += dz * gx - dx * gz;
         tz += dx * gy - dy * gx;
+        if (CFG(rheology) && mu[i] > R(0.0)) {
+            mu_sum += mu[i];
+            mu_count += R(1.0);
+        }
     }
     GLOBAL REAL *s = sums + SL_BODY_SUMS * b;
     s[0] = fx; s[1] = fy; s[2] = fz;
     s[3] = tx; s[4] = ty; s[5] = tz;
+    s[6] = mu_sum; s[7] = mu_count;
 }
 
 /* the mDBC ghost offset of a body particle at body-frame b (body frame too): b mirrored across

@@ -91,10 +91,11 @@ SL_KERNEL body_slots(uint n, uint id0, GLOBAL const sl_u32 *kind, GLOBAL const s
 SL_KERNEL body_sum(CONST sl_params *P, uint nb, GLOBAL const sl_u32 *first,
                    GLOBAL const sl_u32 *slot, GLOBAL const REAL *r0x, GLOBAL const REAL *r0y,
                    GLOBAL const REAL *r0z, GLOBAL const REAL *state, GLOBAL const REAL *ax,
-                   GLOBAL const REAL *ay, GLOBAL const REAL *az, GLOBAL REAL *sums)
+                   GLOBAL const REAL *ay, GLOBAL const REAL *az, GLOBAL const REAL *mu,
+                   GLOBAL REAL *sums)
 {
     uint b = SL_GID;
-    if (b < nb) k_body_sum(b, P, first, slot, r0x, r0y, r0z, state, ax, ay, az, sums);
+    if (b < nb) k_body_sum(b, P, first, slot, r0x, r0y, r0z, state, ax, ay, az, mu, sums);
 }
 
 SL_KERNEL body_place(CONST sl_params *P, uint np, GLOBAL const sl_u32 *slot,

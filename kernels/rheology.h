@@ -45,6 +45,18 @@ static INLINE REAL sl_hbp_viscosity(CONST sl_params *P, REAL gdot)
     return mu > P->hbp_mu_max ? P->hbp_mu_max : mu;
 }
 
+/* gdot = sqrt(2 D:D) of the velocity gradient G (row-major, G[3 r + c] = d v_r / d x_c) */
+static INLINE REAL sl_shear_rate(const REAL *G, int three)
+{
+    const REAL dxy = R(0.5) * (G[1] + G[3]);
+    REAL dd = G[0] * G[0] + G[4] * G[4] + R(2.0) * dxy * dxy;
+    if (three) {
+        const REAL dxz = R(0.5) * (G[2] + G[6]), dyz = R(0.5) * (G[5] + G[7]);
+        dd += G[8] * G[8] + R(2.0) * (dxz * dxz + dyz * dyz);
+    }
+    return sl_sqrt(R(2.0) * dd);
+}
+
 /* What one pair adds to the velocity gradient of particle a, sum_b V_b (v_b - v_a) (x) grad W:
  * g[3 r + c] = V F (v_b - v_a)_r d_c (d = r_ab), and the kernel-correction moment V F r^2. No
  * sums, so that the C backend can evaluate a chunk of pairs in a vectorised loop. */
@@ -121,8 +133,83 @@ static SL_FLATTEN void sl_strain_eval_batch(CONST sl_params *P, uint nb, const s
 }
 #endif
 
-/* shear rate and effective dynamic viscosity of fluid particle i (walls get 0: a wall
- * neighbour takes the viscosity of the fluid particle it interacts with) */
+/* The viscosity at a rigid body's surface, for its torque correction (src/bodies.c, docs/bodies.md
+ * "Torque"): body particle i's velocity gradient from its fluid neighbours alone, with its own
+ * mDBC no-slip velocity (mdbc.h; under DBC its rigid one) as the value at its position. The
+ * one-sided sum A = sum_b V_b F (v_b - v_a) (x) r_ab is G M with the tensor moment
+ * M = sum_b V_b F r_ab (x) r_ab, which is far from isotropic there (a particle dp below the
+ * surface: -M_nn = 0.50, -M_tt = 0.25 on the lattice at h = 1.3 dp), so G = A M^-1, the full
+ * correction of Bonet & Lok (1999), not the scalar one of the fluid. Only the surface layer gets
+ * a viscosity: a particle whose fluid moment -tr M / dim is at least 0.2 (one dp below the
+ * surface 0.37, two dp 0.06); deeper ones keep 0, and so does every wall particle. */
+static SL_FLATTEN void sl_body_surface_viscosity(uint i, CONST sl_params *P,
+                                 GLOBAL const REAL *x, GLOBAL const REAL *y, GLOBAL const REAL *z,
+                                 GLOBAL const REAL *vx, GLOBAL const REAL *vy, GLOBAL const REAL *vz,
+                                 GLOBAL const REAL *wvx, GLOBAL const REAL *wvy,
+                                 GLOBAL const REAL *wvz, GLOBAL const REAL *rho,
+                                 GLOBAL const sl_u32 *kind,
+                                 GLOBAL const sl_u32 *cbeg, GLOBAL const sl_u32 *cend,
+                                 GLOBAL const sl_u32 *vlist, GLOBAL const sl_u32 *vcount,
+                                 GLOBAL REAL *mu, GLOBAL REAL *gdot)
+{
+    const int three = CFG(dim) == 3;
+    const int mdbc = CFG(walls) == SL_WALLS_MDBC;
+    const REAL xa = x[i], ya = y[i], za = three ? z[i] : R(0.0);
+    const REAL vxa = mdbc ? wvx[i] : vx[i], vya = mdbc ? wvy[i] : vy[i];
+    const REAL vza = three ? (mdbc ? wvz[i] : vz[i]) : R(0.0);
+    const REAL inv_h = R(1.0) / P->h;
+    REAL A[9], M[9];
+    for (int c = 0; c < 9; c++) A[c] = M[c] = R(0.0);
+    const int cx = sl_cell_coord(xa, P->lo[0], P->inv_cell[0], P->ncell[0]);
+    const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
+    const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
+    SL_FOR_EACH_NEIGHBOUR(P, i, xa, ya, za, cx, cy, cz, x, y, z, cbeg, cend, vlist, vcount, {
+        if (kind[j] == (sl_u32)SL_KIND_FLUID) {
+            const sl_strain_terms T = sl_strain_pair(P, j, dx, dy, dz, r2, vxa, vya, vza, inv_h,
+                                                     vx, vy, vz, wvx, wvy, wvz, rho, kind);
+            const REAL s = P->mass / rho[j] * sl_kernel_f(P, sl_sqrt(r2) * inv_h);
+            const REAL d[3] = {dx, dy, dz};
+            for (int c = 0; c < 9; c++) A[c] += T.g[c];
+            for (int r = 0; r < 3; r++)
+                for (int c = 0; c < 3; c++) M[3 * r + c] += s * d[r] * d[c];
+        }
+    })
+    const REAL dimr = three ? R(3.0) : R(2.0);
+    if (!(-(M[0] + M[4] + M[8]) >= R(0.2) * dimr)) return;
+    /* Minv = M^-1 (2D: the xy block) */
+    REAL Minv[9];
+    for (int c = 0; c < 9; c++) Minv[c] = R(0.0);
+    if (three) {
+        Minv[0] = M[4] * M[8] - M[5] * M[7];
+        Minv[1] = M[2] * M[7] - M[1] * M[8];
+        Minv[2] = M[1] * M[5] - M[2] * M[4];
+        Minv[3] = M[5] * M[6] - M[3] * M[8];
+        Minv[4] = M[0] * M[8] - M[2] * M[6];
+        Minv[5] = M[2] * M[3] - M[0] * M[5];
+        Minv[6] = M[3] * M[7] - M[4] * M[6];
+        Minv[7] = M[1] * M[6] - M[0] * M[7];
+        Minv[8] = M[0] * M[4] - M[1] * M[3];
+        const REAL det = M[0] * Minv[0] + M[1] * Minv[3] + M[2] * Minv[6];
+        for (int c = 0; c < 9; c++) Minv[c] /= det;
+    } else {
+        const REAL det = M[0] * M[4] - M[1] * M[3];
+        Minv[0] = M[4] / det;
+        Minv[1] = -M[1] / det;
+        Minv[3] = -M[3] / det;
+        Minv[4] = M[0] / det;
+    }
+    REAL G[9];
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            G[3 * r + c] = A[3 * r] * Minv[c] + A[3 * r + 1] * Minv[3 + c] + A[3 * r + 2] * Minv[6 + c];
+    const REAL g = sl_shear_rate(G, three);
+    gdot[i] = g;
+    mu[i] = sl_hbp_viscosity(P, g);
+}
+
+/* shear rate and effective dynamic viscosity of fluid particle i; a body particle's from
+ * sl_body_surface_viscosity, a wall's 0 (a wall or body neighbour takes the viscosity of the
+ * fluid particle it interacts with, fluid.h) */
 static SL_FLATTEN void k_strain_rate(uint i, CONST sl_params *P,
                                  GLOBAL const REAL *x, GLOBAL const REAL *y, GLOBAL const REAL *z,
                                  GLOBAL const REAL *vx, GLOBAL const REAL *vy, GLOBAL const REAL *vz,
@@ -137,6 +224,9 @@ static SL_FLATTEN void k_strain_rate(uint i, CONST sl_params *P,
         mu[i] = R(0.0);
         gdot[i] = R(0.0);
         SL_NL_SKIP(i);
+        if (CFG(bodies) && kind[i] >= (sl_u32)SL_KIND_BODY)
+            sl_body_surface_viscosity(i, P, x, y, z, vx, vy, vz, wvx, wvy, wvz, rho, kind, cbeg,
+                                      cend, vlist, vcount, mu, gdot);
         return;
     }
     const int three = CFG(dim) == 3;
@@ -193,13 +283,8 @@ static SL_FLATTEN void k_strain_rate(uint i, CONST sl_params *P,
         gyx *= k; gyy *= k; gyz *= k;
         gzx *= k; gzy *= k; gzz *= k;
     }
-    const REAL dxy = R(0.5) * (gxy + gyx);
-    REAL dd = gxx * gxx + gyy * gyy + R(2.0) * dxy * dxy;
-    if (three) {
-        const REAL dxz = R(0.5) * (gxz + gzx), dyz = R(0.5) * (gyz + gzy);
-        dd += gzz * gzz + R(2.0) * (dxz * dxz + dyz * dyz);
-    }
-    const REAL g = sl_sqrt(R(2.0) * dd);
+    const REAL G[9] = {gxx, gxy, gxz, gyx, gyy, gyz, gzx, gzy, gzz};
+    const REAL g = sl_shear_rate(G, three);
     gdot[i] = g;
     mu[i] = sl_hbp_viscosity(P, g);
 }

@@ -60,8 +60,11 @@ void sl_bodies_set_forces(sl_bodies *B, const double *sums)
         double displaced = B->rho0 * b->volume;
         /* the laminar sums' torque less the rotational traction mu Omega x n they hand the
          * surface on top of the stress's (solids.c): its integral over the closed surface is
-         * 2 mu V Omega, its force zero. Omega is the one the particles were placed with. */
-        const double spin = 2.0 * B->spin_viscosity * b->volume_shape;
+         * 2 mu V Omega, its force zero. Omega is the one the particles were placed with. With
+         * a per-particle viscosity mu is the mean over the body's surface layer (rheology.h). */
+        const double mu = B->spin_from_surface ? (s[7] > 0.0 ? s[6] / s[7] : 0.0)
+                                               : B->spin_viscosity;
+        const double spin = 2.0 * mu * b->volume_shape;
         for (int a = 0; a < 3; a++) {
             b->f_fluid[a] = s[a];
             b->t_fluid[a] = s[3 + a] - spin * b->w[a];

@@ -922,8 +922,10 @@ int sl_solids_build(const sl_scene *sc, sl_model *m, sl_particles *pt, sl_bodies
     /* the laminar term's Laplacian form, nu grad^2 v, hands a rigid surface the traction
      * mu dv/dn, which exceeds the stress's mu (grad v + grad v^T) . n by mu Omega x n; its
      * torque, 2 mu V Omega, comes off in sl_bodies_set_forces. A power law's mu varies over
-     * the surface: not corrected there (docs/bodies.md) */
-    B->spin_viscosity = sc->visc == SL_VISC_LAMINAR && !sc->rheology.on ? sc->rho0 * sc->nu : 0.0;
+     * the surface: there the mean over each body's surface layer stands for it (docs/bodies.md) */
+    const int laminar = sc->visc == SL_VISC_LAMINAR;
+    B->spin_viscosity = laminar && !sc->rheology.on ? sc->rho0 * sc->nu : 0.0;
+    B->spin_from_surface = laminar && sc->rheology.on;
     for (int a = 0; a < 3; a++) {
         B->gravity[a] = sc->gravity[a];
         B->body_force[a] = sc->body_force[a];

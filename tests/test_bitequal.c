@@ -411,7 +411,11 @@ static void check_bodies(const char *name, int dim, const int periodic[3], int v
         assert_int_equal(p.b[k]->ops->body_sums(p.b[k], sums[k], err, sizeof(err)), 0);
     assert_memory_equal(sums[0], sums[1], sizeof(sums[0]));
     printf("# %s: body_place, forces, body_sums byte-identical on C and %s (%d bodies, %zu of "
-           "%zu particles; F0 = %.6g N)\n", name, cand_name, nb, np, n, sums[0][0]);
+           "%zu particles; F0 = %.6g N; body 0's surface layer: %g particles)\n", name, cand_name,
+           nb, np, n, sums[0][0], sums[0][7]);
+    /* a per-particle viscosity gives body particles in the liquid a surface viscosity */
+    if (modules & MOD_HBP) assert_true(sums[0][7] > 0.0 && sums[0][6] > 0.0);
+    else assert_true(sums[0][7] == 0.0 && sums[0][6] == 0.0);
     free_pair(&p);
 }
 
@@ -422,6 +426,9 @@ static void test_bodies_2d_laminar_mdbc_f32(void **s) { check_bodies("bodies 2D 
 static void test_bodies_3d_mdbc_f64(void **s) { check_bodies("bodies 3D artificial mDBC float64", 3, (int[3]){0, 0, 0}, 0, 1, MOD_MDBC); }
 static void test_bodies_2d_pair_mdbc_f32(void **s) { check_bodies("bodies 2D laminar mDBC pair kernel correction float32", 2, (int[3]){0, 0, 0}, 1, 0, MOD_MDBC | MOD_PAIR); }
 static void test_bodies_2d_vlist_mdbc_f32(void **s) { check_bodies("bodies 2D laminar mDBC Verlet list float32", 2, (int[3]){1, 0, 0}, 1, 0, MOD_MDBC | MOD_VLIST); }
+/* with a per-particle viscosity a body particle computes its own (the surface layer's, rheology.h) */
+static void test_bodies_3d_vlist_hbp_mdbc_f32(void **s) { check_bodies("bodies 3D HBP mDBC periodic-xz Verlet list float32", 3, (int[3]){1, 0, 1}, 1, 0, MOD_HBP | MOD_MDBC | MOD_VLIST); }
+static void test_bodies_2d_hbp_dbc_f32(void **s) { check_bodies("bodies 2D HBP DBC periodic-x float32", 2, (int[3]){1, 0, 0}, 1, 0, MOD_HBP); }
 
 /* ---- whole runs ---- */
 
@@ -677,6 +684,8 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_bodies_3d_mdbc_f64),
         cmocka_unit_test(test_bodies_2d_laminar_mdbc_f32),
         cmocka_unit_test(test_bodies_2d_vlist_mdbc_f32),
+        cmocka_unit_test(test_bodies_3d_vlist_hbp_mdbc_f32),
+        cmocka_unit_test(test_bodies_2d_hbp_dbc_f32),
         cmocka_unit_test(test_verlet_list_dam_break_2d),
         cmocka_unit_test(test_verlet_list_bodies_channel_2d),
         cmocka_unit_test(test_verlet_list_pipe_cmc_3d),

@@ -37,6 +37,31 @@ static int load_tank(const char *solids, sl_scene *sc, char *err, size_t errlen)
     return sl_scene_load_text("tank.yaml", text, strlen(text), NULL, 0, sc, err, errlen);
 }
 
+/* a loaded scene -> a simulation on the C backend; a scene text (with overrides) -> the same; one
+ * step (until as sl_sim_step). Each fails the test with the library's message. */
+static void sim_from_scene(sl_sim *s, const sl_scene *sc)
+{
+    char err[2048];
+    sl_backend_request req = {SL_BACKEND_C, -1, -1};
+    if (sl_sim_create(s, sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+}
+
+static void sim_from_text(sl_sim *s, const char *name, const char *text, const char *const *set,
+                          int nset)
+{
+    sl_scene sc;
+    char err[2048];
+    if (sl_scene_load_text(name, text, strlen(text), set, nset, &sc, err, sizeof err) != 0)
+        fail_msg("%s: %s", name, err);
+    sim_from_scene(s, &sc);
+}
+
+static void sim_step(sl_sim *s, double until)
+{
+    char err[2048];
+    if (sl_sim_step(s, until, err, sizeof err) != SL_STEP_OK) fail_msg("t = %g: %s", s->t, err);
+}
+
 static void expect_refused(const char *solids, const char *needle)
 {
     sl_scene sc;
@@ -306,17 +331,13 @@ static void total_momentum(sl_sim *s, double P[2])
  * relative to the body's initial momentum */
 static double momentum_drift(const char *name, const char *text, double *pb0, double *pb1)
 {
-    sl_scene sc;
     sl_sim s;
-    char err[2048];
-    if (sl_scene_load_text(name, text, strlen(text), NULL, 0, &sc, err, sizeof err) != 0) fail_msg("%s", err);
-    sl_backend_request req = {SL_BACKEND_C, -1, -1};
-    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    sim_from_text(&s, name, text, NULL, 0);
     double P0[2], P1[2];
     total_momentum(&s, P0);
     *pb0 = s.bodies.b[0].mass * s.bodies.b[0].v[0];
     for (int k = 0; k < 400; k++)
-        if (sl_sim_step(&s, 0.0, err, sizeof err) != SL_STEP_OK) fail_msg("step %d: %s", k, err);
+        sim_step(&s, 0.0);
     total_momentum(&s, P1);
     *pb1 = s.bodies.b[0].mass * s.bodies.b[0].v[0];
     const double drift = fmax(fabs(P1[0] - P0[0]), fabs(P1[1] - P0[1])) / fabs(*pb0);
@@ -355,13 +376,12 @@ static void test_neutral_buoyancy(void **state)
     if (load_tank("  - {shape: circle, centre: [0.5, 0.25], diameter: 0.1, density: 1000}\n", &sc,
                   err, sizeof err) != 0)
         fail_msg("%s", err);
-    sl_backend_request req = {SL_BACKEND_C, -1, -1};
-    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    sim_from_scene(&s, &sc);
     const sl_body *b = &s.bodies.b[0];
     double weight = b->mass * 9.81, fsum = 0.0, vmax = 0.0;
     long n = 0;
     while (s.t < 1.0) {
-        if (sl_sim_step(&s, 0.0, err, sizeof err) != SL_STEP_OK) fail_msg("%s", err);
+        sim_step(&s, 0.0);
         fsum += b->f_fluid[1];
         n++;
         double v = hypot(b->v[0], b->v[1]);
@@ -392,18 +412,14 @@ static void tank_with_forces(char *text, size_t size, const char *forces_line, c
 
 static sl_sim fall(const char *dp, double until, long max_steps)
 {
-    char text[4096], err[2048];
+    char text[4096];
     const char *set[] = {dp, "numerics.alpha=0"};
     tank_with_forces(text, sizeof text, "forces: {reduced_gravity: [0.0, -9.81]}",
                      "solids:\n  - {shape: circle, centre: [0.5, 0.35], diameter: 0.1, density: 1500}\n");
-    sl_scene sc;
     sl_sim s;
-    if (sl_scene_load_text("tank.yaml", text, strlen(text), set, 2, &sc, err, sizeof err) != 0)
-        fail_msg("%s", err);
-    sl_backend_request req = {SL_BACKEND_C, -1, -1};
-    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    sim_from_text(&s, "tank.yaml", text, set, 2);
     for (long n = 0; s.t < until && n < max_steps; n++)
-        if (sl_sim_step(&s, until, err, sizeof err) != SL_STEP_OK) fail_msg("t = %g: %s", s.t, err);
+        sim_step(&s, until);
     return s;
 }
 
@@ -465,20 +481,16 @@ static double deepest_contact(const sl_sim *s, int *touching)
  * come to rest on the floor, the run stays healthy and the DEM limit holds the step */
 static void test_settles_onto_wall(void **state)
 {
-    sl_scene sc;
     sl_sim s;
-    char err[2048], text[4096];
+    char text[4096];
     snprintf(text, sizeof text, "%s%ssolids:\n"
              "  - {shape: circle, centre: [0.3, 0.2], diameter: 0.1, density: 1500}\n"
              "  - {shape: circle, centre: [0.7, 0.05], diameter: 0.1, density: 1500}\n", TANK, CONTACTS);
-    if (sl_scene_load_text("tank.yaml", text, strlen(text), NULL, 0, &sc, err, sizeof err) != 0)
-        fail_msg("%s", err);
-    sl_backend_request req = {SL_BACKEND_C, -1, -1};
-    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    sim_from_text(&s, "tank.yaml", text, NULL, 0);
     double dt_free = INFINITY, dt_contact = INFINITY, deepest = 0.0;
     int touching = 0;
     while (s.t < 1.0) {
-        if (sl_sim_step(&s, 0.0, err, sizeof err) != SL_STEP_OK) fail_msg("t = %g: %s", s.t, err);
+        sim_step(&s, 0.0);
         if (s.t < 0.1 && s.dt < dt_free) dt_free = s.dt;
         if (s.t > 0.5 && isfinite(s.dt_dem) && s.dt_dem < dt_contact) dt_contact = s.dt_dem;
         if (s.t > 0.5) deepest = fmax(deepest, deepest_contact(&s, &touching));
@@ -490,7 +502,7 @@ static void test_settles_onto_wall(void **state)
            hypot(s.bodies.b[0].v[0], s.bodies.b[0].v[1]), hypot(s.bodies.b[1].v[0], s.bodies.b[1].v[1]),
            touching, deepest, dt_contact);
     for (int k = 0; k < 2; k++) {
-        assert_true(fabs(s.bodies.b[k].x[1] - 0.05) < 0.1 * sc.dp);   /* on the floor, not in it */
+        assert_true(fabs(s.bodies.b[k].x[1] - 0.05) < 0.1 * s.scene.dp);   /* on the floor, not in it */
         assert_true(hypot(s.bodies.b[k].v[0], s.bodies.b[k].v[1]) < 0.01);
     }
     assert_int_equal(touching, 2);
@@ -522,17 +534,12 @@ static const char *SHIFTED_CIRCLE =
 
 static void test_shifting_next_to_body(void **state)
 {
-    sl_scene sc;
     sl_sim s;
     char err[2048];
-    if (sl_scene_load_text("shifted_circle.yaml", SHIFTED_CIRCLE, strlen(SHIFTED_CIRCLE), NULL, 0,
-                           &sc, err, sizeof err) != 0)
-        fail_msg("%s", err);
-    sl_backend_request req = {SL_BACKEND_C, -1, -1};
-    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    sim_from_text(&s, "shifted_circle.yaml", SHIFTED_CIRCLE, NULL, 0);
     double worst = 0.0;
     while (s.t < 1.0) {
-        if (sl_sim_step(&s, 0.0, err, sizeof err) != SL_STEP_OK) fail_msg("t = %g: %s", s.t, err);
+        sim_step(&s, 0.0);
         if (s.t > 0.1) worst = fmax(worst, s.health.max_rho_dev);
     }
     assert_int_equal(sl_sim_download(&s, err, sizeof err), 0);
@@ -556,11 +563,75 @@ static void test_shifting_next_to_body(void **state)
  * the lattice points from b + dp/2 out to b + 3.5 dp. This checks the rotational traction
  * correction (sl_bodies_set_forces, docs/bodies.md "Torque"): without it the torque comes out
  * 54 % low at a = 2.9 dp. Returns the relative error of the circle's torque at t = 0.1 s
- * (28 diffusion times (b - a)^2 / nu) and sets the ring's over the circle's. */
-static double couette_torque_error(double dp, double *ring_over_circle)
+ * (28 diffusion times (b - a)^2 / nu) and sets the ring's over the circle's.
+ * With flow_index n != 1 the liquid is a power law mu = k gdot^(n-1) instead, and the torque
+ * -2 pi k X^n, X = (2 Omega / n) / (a^(-2/n) - b^(-2/n)) (the stress k gdot^n falls as r^-2;
+ * Bird, Armstrong & Hassager 1987). There the correction uses the surface layer's viscosity
+ * (rheology.h). */
+/* The steady power-law Couette flow u(r) that sluice's laminar term converges to. With a
+ * per-particle viscosity that term is Morris' grad . (mu grad v) (kernels/fluid.h), which lacks
+ * the stress's grad . (mu grad v^T) = (grad v)^T . grad mu; for an azimuthal flow that is
+ * -(mu'/r) u e_theta, so its steady flow obeys (1/r)(r mu u')' - mu u / r^2 = 0 instead of
+ * (r^2 mu (u' - u/r))' = 0 (docs/bodies.md, "Torque"). mu = k |g|^(n-1), g = u' - u/r, so
+ *   u'' = -(u'/r - u/r^2) (1 - (n-1) u'/g) / (1 + (n-1) u'/g).
+ * morris_shoot integrates it by RK4 from r = a with u = Omega a, u' = w0; it returns 0 if u or
+ * -u' stops being positive before b (w0 too steep), else 1 with u and u' at b. */
+static int morris_shoot(double a, double b, double omega, double n, double w0, double *ub,
+                        double *wb)
+{
+    const int steps = 4000;
+    const double h = (b - a) / steps;
+    double r = a, u = omega * a, w = w0;
+    for (int k = 0; k < steps; k++) {
+        double ku[4], kw[4], uu = u, ww = w, rr = r;
+        for (int st = 0; st < 4; st++) {
+            const double c = (n - 1.0) * ww / (ww - uu / rr);
+            ku[st] = ww;
+            kw[st] = -(ww / rr - uu / (rr * rr)) * (1.0 - c) / (1.0 + c);
+            const double f = st < 2 ? 0.5 * h : h;
+            uu = u + f * ku[st];
+            ww = w + f * kw[st];
+            rr = r + f;
+        }
+        u += h / 6.0 * (ku[0] + 2.0 * ku[1] + 2.0 * ku[2] + ku[3]);
+        w += h / 6.0 * (kw[0] + 2.0 * kw[1] + 2.0 * kw[2] + kw[3]);
+        r += h;
+        if (!(u > 0.0 && w < 0.0)) return 0;
+    }
+    *ub = u;
+    *wb = w;
+    return 1;
+}
+
+/* the shear rates g = u' - u/r at a and at b of that flow (bisection on u'(a) for u(b) = 0) */
+static void morris_couette(double a, double b, double omega, double n, double *ga, double *gb)
+{
+    double lo = -50.0 * omega, hi = 0.0, ub = 0.0, wb = 0.0;
+    for (int it = 0; it < 100; it++) {
+        const double w0 = 0.5 * (lo + hi);
+        if (morris_shoot(a, b, omega, n, w0, &ub, &wb)) hi = w0;
+        else lo = w0;
+    }
+    assert_true(morris_shoot(a, b, omega, n, hi, &ub, &wb));
+    assert_true(ub < 1e-6 * omega * a);
+    *ga = hi - omega;
+    *gb = wb - ub / b;
+}
+
+static double couette_torque_error(double dp, double n_index, double *ring_over_circle,
+                                   double *ring_error)
 {
     const double a = 0.002, b = 0.008, omega = 2.0, mu = 1000.0 * 2.0e-3;
-    char dir[512], ring[700], text[4096], err[2048];
+    /* the power law: k so that mu = 2 Pa s at the ring, where the shear rate is lowest */
+    const double X = (2.0 * omega / n_index) / (pow(a, -2.0 / n_index) - pow(b, -2.0 / n_index));
+    const double k = mu / pow(X * pow(b, -2.0 / n_index), n_index - 1.0);
+    char fluid[256];
+    if (n_index == 1.0)
+        snprintf(fluid, sizeof fluid, "{density: 1000.0, viscosity: 2.0e-3, sound_speed: 0.5}");
+    else
+        snprintf(fluid, sizeof fluid, "{density: 1000.0, sound_speed: 0.5, rheology: "
+                 "{consistency: %.9g, flow_index: %g, max_viscosity: 5.0}}", k, n_index);
+    char dir[512], ring[700], text[4096];
     assert_non_null(getcwd(dir, sizeof dir));
     snprintf(ring, sizeof ring, "%s/couette_ring.csv", dir);
     FILE *f = fopen(ring, "w");
@@ -576,7 +647,7 @@ static double couette_torque_error(double dp, double *ring_over_circle)
     snprintf(text, sizeof text,
              "dimensions: 2\n"
              "domain: {min: [%.9g, %.9g], max: [%.9g, %.9g], periodic: [true, true]}\n"
-             "fluid: {density: 1000.0, viscosity: 2.0e-3, sound_speed: 0.5}\n"
+             "fluid: %s\n"
              "numerics: {dp: %g, viscosity: laminar, walls: mdbc, density_diffusion: 0.1, cfl: 0.2,"
              " precision: float32}\n"
              "run: {end_time: 0.1, output_interval: 0.1}\n"
@@ -586,21 +657,31 @@ static double couette_torque_error(double dp, double *ring_over_circle)
              "  - {shape: circle, diameter: %g, centre: [0.0, 0.0], density: 1000.0,"
              " motion: prescribed, angular_velocity: %g}\n"
              "  - {shape: cluster, file: %s, centre: [0.0, 0.0], density: 1000.0, motion: fixed}\n",
-             -L, -L, L, L, dp, -L, -L, L, L, 2.0 * a, omega, ring);
-    sl_scene sc;
+             -L, -L, L, L, fluid, dp, -L, -L, L, L, 2.0 * a, omega, ring);
     sl_sim s;
-    if (sl_scene_load_text("couette.yaml", text, strlen(text), NULL, 0, &sc, err, sizeof err) != 0)
-        fail_msg("%s", err);
-    sl_backend_request req = {SL_BACKEND_C, -1, -1};
-    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    sim_from_text(&s, "couette.yaml", text, NULL, 0);
     while (s.t < 0.1 - 1e-12)
-        if (sl_sim_step(&s, 0.1, err, sizeof err) != SL_STEP_OK) fail_msg("t = %g: %s", s.t, err);
-    const double want = -4.0 * M_PI * mu * omega * a * a * b * b / (b * b - a * a);
-    const double got = s.bodies.b[0].t_fluid[2];
-    *ring_over_circle = s.bodies.b[1].t_fluid[2] / got;
-    printf("# circular Couette, a = %.2f dp: %ld steps, torque on the circle %.5g N m/m against "
-           "%.5g (%+.2f %%), on the ring %.5g\n", a / dp, s.step, got, want,
-           100.0 * (got / want - 1.0), s.bodies.b[1].t_fluid[2]);
+        sim_step(&s, 0.1);
+    const double exact = n_index == 1.0
+                             ? -4.0 * M_PI * mu * omega * a * a * b * b / (b * b - a * a)
+                             : -2.0 * M_PI * k * pow(X, n_index);
+    /* what the laminar term converges to: for one viscosity the exact flow; for the power law
+     * the flow of morris_couette, on the circle and (opposite sign) on the ring */
+    double want = exact, want_ring = -exact;
+    if (n_index != 1.0) {
+        double ga, gb;
+        morris_couette(a, b, omega, n_index, &ga, &gb);
+        want = 2.0 * M_PI * a * a * k * pow(fabs(ga), n_index - 1.0) * ga;
+        want_ring = -2.0 * M_PI * b * b * k * pow(fabs(gb), n_index - 1.0) * gb;
+        assert_true(k * pow(fabs(gb), n_index - 1.0) < 5.0);    /* the cap does not bind */
+    }
+    const double got = s.bodies.b[0].t_fluid[2], ring_got = s.bodies.b[1].t_fluid[2];
+    *ring_over_circle = ring_got / got;
+    *ring_error = ring_got / want_ring - 1.0;
+    printf("# circular Couette, n = %g, a = %.2f dp: %ld steps; torque on the circle %.5g N m/m "
+           "against %.5g (%+.2f %%; the exact flow's %.5g, %+.2f %%), on the ring %.5g against "
+           "%.5g (%+.2f %%)\n", n_index, a / dp, s.step, got, want, 100.0 * (got / want - 1.0),
+           exact, 100.0 * (got / exact - 1.0), ring_got, want_ring, 100.0 * *ring_error);
     sl_sim_destroy(&s);
     remove(ring);
     return got / want - 1.0;
@@ -608,14 +689,33 @@ static double couette_torque_error(double dp, double *ring_over_circle)
 
 static void test_couette_torque(void **state)
 {
-    double ring1, ring2;
-    const double e1 = couette_torque_error(0.0007, &ring1), e2 = couette_torque_error(0.0005, &ring2);
+    double ring1, ring2, ring_e1, ring_e2;
+    const double e1 = couette_torque_error(0.0007, 1.0, &ring1, &ring_e1);
+    const double e2 = couette_torque_error(0.0005, 1.0, &ring2, &ring_e2);
     assert_true(fabs(e1) < 0.08);
     assert_true(fabs(e2) < fabs(e1));
     /* the liquid between is steady and turns the same way as the circle: the ring is pulled
      * along (the two torques match to 0.04 % at 2.9 dp and 1.8 % at 4 dp: the laminar sums
      * conserve angular momentum only to discretisation error) */
     assert_true(ring1 < -0.95 && ring2 < -0.95);
+}
+
+static void test_couette_torque_power_law(void **state)
+{
+    double ring1, ring2, ring_e1, ring_e2;
+    const double e1 = couette_torque_error(0.0007, 0.6, &ring1, &ring_e1);
+    const double e2 = couette_torque_error(0.0005, 0.6, &ring2, &ring_e2);
+    /* the surface-layer viscosity makes the circle's torque converge as the Newtonian one does
+     * (without the correction it comes out 43 % low at 2.9 dp) */
+    assert_true(fabs(e1) < 0.08);
+    assert_true(fabs(e2) < fabs(e1));
+    /* the liquid converges to the flow of its laminar term: the ring's torque within 2 %. That
+     * flow is not the power law's (the circle's torque 10.7 % below -2 pi k X^n, the ring's
+     * 35 % above): a defect of Morris' form with a varying viscosity (docs/physics.md). A
+     * stress-divergence form would change these two bounds to the exact flow's. */
+    assert_true(fabs(ring_e1) < 0.02 && fabs(ring_e2) < 0.02);
+    (void)ring1;
+    (void)ring2;
 }
 
 /* 40 % of a small periodic channel in circles denser than the liquid, placed at random: they
@@ -635,24 +735,20 @@ static const char *DENSE =
 
 static void test_dense_packing(void **state)
 {
-    sl_scene sc;
     sl_sim s;
-    char err[2048], text[4096];
+    char text[4096];
     /* a stiffer solid than CONTACTS' (1 GPa): the overlaps under the bed's weight stay small */
     snprintf(text, sizeof text, "%s%s", DENSE,
              "contacts:\n"
              "  solids: {young_modulus: 1.0e9, poisson_ratio: 0.3, restitution: 0.5, friction: 0.3}\n"
              "  walls:  {young_modulus: 1.0e9, poisson_ratio: 0.3, restitution: 0.5, friction: 0.3}\n");
-    if (sl_scene_load_text("dense.yaml", text, strlen(text), NULL, 0, &sc, err, sizeof err) != 0)
-        fail_msg("%s", err);
-    sl_backend_request req = {SL_BACKEND_C, -1, -1};
-    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    sim_from_text(&s, "dense.yaml", text, NULL, 0);
     double deepest = 0.0, area = 0.0;
     int touching = 0, most = 0;
     long dem_steps = 0;
     for (int k = 0; k < s.bodies.n; k++) area += 3.14159265358979 * 0.002 * 0.002;
     while (s.t < 0.2) {
-        if (sl_sim_step(&s, 0.0, err, sizeof err) != SL_STEP_OK) fail_msg("t = %g: %s", s.t, err);
+        sim_step(&s, 0.0);
         deepest = fmax(deepest, deepest_contact(&s, &touching));
         if (touching > most) most = touching;
         if (isfinite(s.dt_dem) && s.dt_dem <= s.dt) dem_steps++;
@@ -666,7 +762,7 @@ static void test_dense_packing(void **state)
     assert_int_equal(s.bodies.n, 18);
     assert_true(most >= 5);
     assert_true(deepest < 0.1);
-    assert_true(lowest > -0.008 - 0.1 * sc.dp);
+    assert_true(lowest > -0.008 - 0.1 * s.scene.dp);
     sl_sim_destroy(&s);
 }
 
@@ -678,8 +774,7 @@ static void test_dense_case_builds(void **state)
     char err[2048], path[1200];
     snprintf(path, sizeof path, "%s/cases/dense_channel_2d.yaml", tu_source_dir());
     if (sl_scene_load(path, NULL, 0, &sc, err, sizeof err) != 0) fail_msg("%s", err);
-    sl_backend_request req = {SL_BACKEND_C, -1, -1};
-    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    sim_from_scene(&s, &sc);
     double area = 0.0;
     for (int k = 0; k < s.bodies.n; k++) area += s.bodies.b[k].volume;
     printf("# cases/dense_channel_2d.yaml: %d bodies, %.1f %% of the channel (discrete volume)\n",
@@ -717,7 +812,7 @@ static double fluid_vx_sum(sl_sim *s, size_t *nf)
 static double array_drag(int cells_per_side, const char *walls, const char *kc, double *U_out)
 {
     const double L = 0.1, a = 0.02, nu = 0.01, rho = 1000.0, f = 0.35;
-    char text[2048], err[2048];
+    char text[2048];
     snprintf(text, sizeof text,
              "dimensions: 2\n"
              "domain: {min: [0.0, 0.0], max: [%g, %g], periodic: [true, true]}\n"
@@ -731,16 +826,12 @@ static double array_drag(int cells_per_side, const char *walls, const char *kc, 
              "solids:\n"
              "  - {shape: circle, centre: [%g, %g], diameter: %g, density: 1000, motion: fixed}\n",
              L, L, rho, nu, f, L / cells_per_side, walls, kc, L, L, 0.5 * L, 0.5 * L, 2 * a);
-    sl_scene sc;
     sl_sim s;
-    if (sl_scene_load_text("array.yaml", text, strlen(text), NULL, 0, &sc, err, sizeof err) != 0)
-        fail_msg("%s", err);
-    sl_backend_request req = {SL_BACKEND_C, -1, -1};
-    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    sim_from_text(&s, "array.yaml", text, NULL, 0);
     while (s.t < 1.0)
-        if (sl_sim_step(&s, 0.0, err, sizeof err) != SL_STEP_OK) fail_msg("t = %g: %s", s.t, err);
+        sim_step(&s, 0.0);
     size_t nf;
-    double U = fluid_vx_sum(&s, &nf) * sc.dp * sc.dp / (L * L), D = s.bodies.b[0].f_fluid[0];
+    double U = fluid_vx_sum(&s, &nf) * s.scene.dp * s.scene.dp / (L * L), D = s.bodies.b[0].f_fluid[0];
     *U_out = U;
     sl_sim_destroy(&s);
     return D / (rho * nu * U);
@@ -811,7 +902,7 @@ static void settling_sphere(const char *kc, double *err_ref, double *steadiness,
     const double L = 0.05, a = 0.01, nu = 0.01, rho = 1000.0, rho_p = 1500.0, g = 1.0;
     const double c = 4.0 / 3.0 * 3.14159265358979 * a * a * a / (L * L * L);
     const double b = g * (1.0 + (rho_p / rho - 1.0) * c);   /* about: the analysis needs no more */
-    char text[2048], err[2048];
+    char text[2048];
     snprintf(text, sizeof text,
              "dimensions: 3\n"
              "domain: {min: [0, 0, 0], max: [%g, %g, %g], periodic: [true, true, true]}\n"
@@ -825,16 +916,12 @@ static void settling_sphere(const char *kc, double *err_ref, double *steadiness,
              "solids:\n"
              "  - {shape: sphere, centre: [%g, %g, %g], diameter: %g, density: %g}\n",
              L, L, L, rho, nu, -g, b, L / 20, kc, L, L, L, L / 2, L / 2, L / 2, 2 * a, rho_p);
-    sl_scene sc;
     sl_sim s;
-    if (sl_scene_load_text("settling.yaml", text, strlen(text), NULL, 0, &sc, err, sizeof err) != 0)
-        fail_msg("%s", err);
-    sl_backend_request req = {SL_BACKEND_C, -1, -1};
-    if (sl_sim_create(&s, &sc, &req, err, sizeof err) != 0) fail_msg("%s", err);
+    sim_from_text(&s, "settling.yaml", text, NULL, 0);
     const sl_body *bd = &s.bodies.b[0];
     double U_mid = 0.0, uf = 0.0, U = 0.0;
     while (s.t < 0.15) {
-        if (sl_sim_step(&s, 0.0, err, sizeof err) != SL_STEP_OK) fail_msg("t = %g: %s", s.t, err);
+        sim_step(&s, 0.0);
         if ((U_mid == 0.0 && s.t >= 0.1) || s.t >= 0.15) {
             U = relative_speed(&s, &uf);
             if (U_mid == 0.0) U_mid = U;
@@ -882,6 +969,7 @@ int main(void)
         cmocka_unit_test(test_settles_onto_wall),
         cmocka_unit_test(test_shifting_next_to_body),
         cmocka_unit_test(test_couette_torque),
+        cmocka_unit_test(test_couette_torque_power_law),
         cmocka_unit_test(test_dense_packing),
         cmocka_unit_test(test_dense_case_builds),
     };

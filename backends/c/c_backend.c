@@ -601,7 +601,7 @@ static int c_body_sums(sl_backend *b, double *sums, char *err, size_t errlen)
     REAL **f = s->f;
     c_body_slots(s);
     SL_LOOP(s->nb, k_body_sum(i, P, s->bfirst, s->slot, s->r0[0], s->r0[1], s->r0[2], s->bstate,
-                              f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], s->bsums));
+                              f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_MU], s->bsums));
     for (size_t k = 0; k < s->nb * SL_BODY_SUMS; k++) sums[k] = (double)s->bsums[k];
     return 0;
 }

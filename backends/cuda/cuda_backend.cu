@@ -615,7 +615,7 @@ static int cu_body_sums(sl_backend *b, double *sums, char *err, size_t errlen)
     REAL **f = s->f;
     if (body_slots_run(s, err, errlen)) return -1;
     SL_LAUNCH(s, K_BODY_SUM, body_sum, nb, s->params, nb, s->bfirst, s->slot, s->r0x, s->r0y,
-              s->r0z, s->bstate, f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], s->bsums);
+              s->r0z, s->bstate, f[SL_F_AX], f[SL_F_AY], f[SL_F_AZ], f[SL_F_MU], s->bsums);
     size_t count = s->nb * SL_BODY_SUMS;
     REAL *raw = (REAL *)malloc(count * sizeof(REAL) + 8);
     if (!raw) {

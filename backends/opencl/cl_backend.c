@@ -756,8 +756,8 @@ static int cl_body_sums(sl_backend *b, double *sums, char *err, size_t errlen)
     cl_mem *f = s->f;
     karg a[] = {AMEM(s->params), AU32(nb), AMEM(s->bfirst), AMEM(s->slot), AMEM(s->r0[0]),
                 AMEM(s->r0[1]), AMEM(s->r0[2]), AMEM(s->bstate), AMEM(f[SL_F_AX]),
-                AMEM(f[SL_F_AY]), AMEM(f[SL_F_AZ]), AMEM(s->bsums)};
-    if (body_slots(s, err, errlen) || launch(s, K_BODY_SUM, nb, a, 12, err, errlen)) return -1;
+                AMEM(f[SL_F_AY]), AMEM(f[SL_F_AZ]), AMEM(f[SL_F_MU]), AMEM(s->bsums)};
+    if (body_slots(s, err, errlen) || launch(s, K_BODY_SUM, nb, a, 13, err, errlen)) return -1;
     void *raw = malloc(s->nb * SL_BODY_SUMS * s->rs);
     int rc = raw ? read_buf(s, s->bsums, s->nb * SL_BODY_SUMS * s->rs, raw, "body_sum", err, errlen) : -1;
     if (rc == 0) sl_stage_from_real(sums, raw, s->nb * SL_BODY_SUMS, s->rs);

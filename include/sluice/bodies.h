@@ -22,8 +22,9 @@
  * shape is analytic (circle, sphere, ellipse, ellipsoid; 0 for a cluster): the mDBC ghost
  * offsets of its particles come from that surface (kernels/bodies.h) */
 #define SL_BODY_STATE 22
-/* per body, what the backend returns: fluid force [N] and torque about the centre [N m] */
-#define SL_BODY_SUMS 6
+/* per body, what the backend returns: fluid force [N], torque about the centre [N m], and with a
+ * per-particle viscosity the sum of its surface layer's viscosities [Pa s] and their count */
+#define SL_BODY_SUMS 8
 
 typedef struct sl_body {
     sl_motion_kind motion;
@@ -58,6 +59,8 @@ typedef struct sl_bodies {
     double reduced_gravity[3];                /* `forces.reduced_gravity`: on solids only */
     double spin_viscosity;    /* mu of the rotational traction correction (sl_bodies_set_forces);
                                * 0 where it does not apply [Pa s] */
+    int spin_from_surface;    /* 1: that mu is each body's surface-layer mean, from its sums
+                               * (a per-particle viscosity) */
     int periodic[3];
     double lo[3], len[3];
 } sl_bodies;
