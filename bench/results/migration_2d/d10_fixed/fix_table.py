@@ -5,10 +5,11 @@ releases rerun with it.
 
 usage (from the repository root):
   /usr/bin/python3 bench/results/migration_2d/d10_fixed/fix_table.py [--here DIR] [--before DIR]
-                                               [--window T0 T1] [--collect TAG=RUN ...]
+                                               [--window T0 T1 | --last S] [--collect TAG=RUN ...]
 --here and --before name the folders (under bench/results/migration_2d/) of the fixed runs and
 of the runs before the fix: d10_fixed and d10_drive by default. --window sets the averaging
-window (20-30 s by default; a run that does not reach T1 shows nan there). A run without a TAG_drive.csv
+window (20-30 s by default; a run that does not reach T1 shows nan there); --last S averages
+each run over its own last S seconds instead, whatever its length. A run without a TAG_drive.csv
 was driven by a constant force; its force column reads Poiseuille's.
 
 --collect first copies RUN/bodies.csv and RUN/drive.csv here as TAG_bodies.csv and
@@ -80,13 +81,15 @@ def window(d, t0=20.0, t1=30.0):
 def main(argv):
     args = argv[1:]
     here, before = os.path.join(STUDY, "d10_fixed"), os.path.join(STUDY, "d10_drive")
-    t0, t1 = 20.0, 30.0
-    while len(args) >= 2 and args[0] in ("--here", "--before", "--window"):
+    t0, t1, last = 20.0, 30.0, None
+    while len(args) >= 2 and args[0] in ("--here", "--before", "--window", "--last"):
         if args[0] == "--here":
             here = os.path.join(STUDY, args[1])
             os.makedirs(here, exist_ok=True)
         elif args[0] == "--before":
             before = os.path.join(STUDY, args[1])
+        elif args[0] == "--last":
+            last = float(args[1])
         else:
             if len(args) < 3:
                 sys.exit(__doc__)
@@ -102,8 +105,15 @@ def main(argv):
         sys.exit(__doc__)
     tags = [k for k in TAGS if os.path.exists(os.path.join(here, k + "_bodies.csv"))]
     table = []
-    times = TIMES + tuple(T for T in (40, 50, 60) if T <= t1)
-    win = f"{t0:g}-{t1:g} s"
+    def span(d):   # the averaging window of run d
+        return (d["t"][-1] - last, d["t"][-1]) if last else (t0, t1)
+
+    if last:
+        ends = [run(f, k)["t"][-1] for k in tags for f in (before, here)
+                if os.path.exists(os.path.join(f, k + "_bodies.csv"))]
+        t1 = max(ends) if ends else t1
+    times = TIMES + tuple(T for T in (40, 50, 60, 70, 80, 90) if T <= t1 + 0.05)
+    win = f"each run's last {last:g} s" if last else f"{t0:g}-{t1:g} s"
     print("| release | run | " + " | ".join(f"{T} s" for T in times) +
           f" | mean {win} (std) | drift [R/s] | spin / half shear |")
     print("|---|---|" + "---|" * (len(times) + 3))
@@ -114,7 +124,7 @@ def main(argv):
     for k in tags:
         for label, folder in pairs(k):
             d = run(folder, k)
-            mean, std, drift, spin = window(d, t0, t1)
+            mean, std, drift, spin = window(d, *span(d))
             table.append([k, label] + [at(d["t"], d["r"], T) for T in times] +
                          [mean, std, drift, spin] + [at(d["td"], d["f"], T) for T in times])
             print(f"| {k} | {label} | " + " | ".join(f"{at(d['t'], d['r'], T):+.3f}" for T in times) +
@@ -132,7 +142,7 @@ def main(argv):
               f"over {len(fixed)} runs")
     with open(os.path.join(here, "fix_table.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        tag = f"{t0:g}_{t1:g}s"
+        tag = f"last_{last:g}s" if last else f"{t0:g}_{t1:g}s"
         w.writerow(["release", "run"] + [f"r_over_R_{T}s" for T in times] +
                    [f"mean_r_over_R_{tag}", f"std_{tag}", f"drift_R_per_s_{tag}",
                     f"spin_over_half_shear_{tag}"] + [f"force_over_poiseuille_{T}s" for T in times])

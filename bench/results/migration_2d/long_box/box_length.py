@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """The box-length answer (bench/results/migration_2d/README.md, "Box length"): the -0.5 release
 at d/D = 0.25 (14 dp, held flow rate, shifting with the fix of 2026-12-24) in the 1.75 D box
-(../d10_fixed/n050_*.csv) and in the 3.5 D box (L3.5D_fixed_20s_*.csv). Over 10-20 s: the mean
+(../d10_fixed/n050_*.csv) and in the 3.5 D box (L3.5D_fixed_20s_*.csv), and the same pair with
+the torque fix of 2026-12-24 evening (../d10_torque/n050_*.csv, L3.5D_torque_20s_*.csv). Over
+10-20 s: the mean
 r/R with its std and drift, the drive's force over Poiseuille's 12 nu U / D^2 and its excess
 times L / D (the same number if the circle's added resistance is a fixed drag per circle), and
 the spin. Writes box_length.csv and box_length.png here.
@@ -19,7 +21,9 @@ R, NU = 0.02, 5.75e-6
 F_POISEUILLE = 12 * NU * 0.0503125 / (2 * R) ** 2
 HERE = os.path.dirname(os.path.abspath(__file__))
 RUNS = (("1.75 D", 1.75, os.path.join(HERE, "..", "d10_fixed", "n050")),
-        ("3.5 D", 3.5, os.path.join(HERE, "L3.5D_fixed_20s")))
+        ("3.5 D", 3.5, os.path.join(HERE, "L3.5D_fixed_20s")),
+        ("1.75 D, torque fix", 1.75, os.path.join(HERE, "..", "d10_torque", "n050")),
+        ("3.5 D, torque fix", 3.5, os.path.join(HERE, "L3.5D_torque_20s")))
 
 
 def columns(path, *keys):
