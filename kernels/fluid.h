@@ -45,6 +45,7 @@
 #ifndef SL_FLUID_H
 #define SL_FLUID_H
 #include "cells.h"
+#include "rheology.h"
 #include "sl_math.h"
 #include "sph_kernel.h"
 
@@ -87,16 +88,21 @@ typedef struct sl_force_a {
 
 /* What one pair adds to particle a's sums (sl_force_add): |mu_ab| to the largest, the continuity
  * term and the diffusion term (when diffuse), the pressure and artificial-viscosity acceleration,
- * and the laminar term with its second moment. use = 0: a pair of two non-fluid particles, which
- * adds nothing. redo = 1: terms left to the branching evaluation (sl_force_pair, eager = 0). */
+ * and the laminar term with its second moment. With a per-particle viscosity, also what the pair
+ * adds to fluid particle a's velocity gradient (g, with its first moment gmom: sl_strain_pair)
+ * and viscosity gradient gm = V_b F (mu_b - mu_a) r_ab, for the transpose term. use = 0: a pair
+ * of two non-fluid particles, which adds nothing. redo = 1: terms left to the branching
+ * evaluation (sl_force_pair, eager = 0). */
 typedef struct sl_force_terms {
     REAL amu, d1, d2, ax, ay, az, lx, ly, lz, mom;
+    REAL g[9], gm[3], gmom;
     int use, diffuse, body_b, redo;
 } sl_force_terms;
 
 /* Accumulators of k_fluid_forces */
 typedef struct sl_force_sums {
     REAL accx, accy, accz, dsum, visc_max, lvx, lvy, lvz, moment;
+    REAL g[9], gm[3], gmom;     /* the transpose term (rheology only) */
     int near_body;
 } sl_force_sums;
 
@@ -154,6 +160,20 @@ static SL_FLATTEN sl_force_terms sl_force_pair(CONST sl_params *P, const sl_forc
         T.d2 = A->diff_coef * psi * (-f * r2) / (r2 + P->eta2) * m / rhob;
     }
     T.ax = T.ay = T.az = T.lx = T.ly = T.lz = T.mom = R(0.0);
+    if (rheo && (eager || fluid_a)) {
+        /* the transpose term's gradients (fluid a only); a wall or body neighbour takes mu_a */
+        const sl_strain_terms G = sl_strain_pair(P, j, dx, dy, dz, r2, A->vxa, A->vya, A->vza,
+                                                 A->inv_h, vx, vy, vz, wvx, wvy, wvz, rho, kind);
+        for (int c = 0; c < 9; c++) T.g[c] = G.g[c];
+        T.gmom = G.mom;
+        const REAL s = m / rhob * f * (fluid_b ? mueff[j] - A->mua : R(0.0));
+        T.gm[0] = s * dx;
+        T.gm[1] = s * dy;
+        T.gm[2] = s * dz;
+    } else {
+        for (int c = 0; c < 9; c++) T.g[c] = R(0.0);
+        T.gm[0] = T.gm[1] = T.gm[2] = T.gmom = R(0.0);
+    }
     if (eager || A->moves_a) {
         REAL coef = (A->pa + press[j]) / (A->rhoa * rhob);
         if (CFG(visc) == SL_VISC_ARTIFICIAL) {
@@ -202,9 +222,20 @@ static SL_FLATTEN sl_force_terms sl_force_pair(CONST sl_params *P, const sl_forc
 }
 
 static INLINE void sl_force_add(CONST sl_params *P, sl_force_sums *S, int moves_a,
-                                const sl_force_terms *T)
+                                int transpose, const sl_force_terms *T)
 {
     if (!T->use) return;
+    if (transpose) {
+        S->g[0] += T->g[0]; S->g[1] += T->g[1];
+        S->g[3] += T->g[3]; S->g[4] += T->g[4];
+        S->gm[0] += T->gm[0]; S->gm[1] += T->gm[1];
+        if (CFG(dim) == 3) {
+            S->g[2] += T->g[2]; S->g[5] += T->g[5];
+            S->g[6] += T->g[6]; S->g[7] += T->g[7]; S->g[8] += T->g[8];
+            S->gm[2] += T->gm[2];
+        }
+        if (CFG(kernel_corr)) S->gmom += T->gmom;
+    }
     S->visc_max = sl_max(S->visc_max, T->amu);
     S->dsum += T->d1;
     if (T->diffuse) S->dsum += T->d2;
@@ -227,6 +258,7 @@ typedef struct sl_force_batch {
     REAL amu[SL_FORCE_CHUNK], d1[SL_FORCE_CHUNK], d2[SL_FORCE_CHUNK];
     REAL ax[SL_FORCE_CHUNK], ay[SL_FORCE_CHUNK], az[SL_FORCE_CHUNK];
     REAL lx[SL_FORCE_CHUNK], ly[SL_FORCE_CHUNK], lz[SL_FORCE_CHUNK], mom[SL_FORCE_CHUNK];
+    REAL g[9][SL_FORCE_CHUNK], gm[3][SL_FORCE_CHUNK], gmom[SL_FORCE_CHUNK];  /* rheology only */
     int flags[SL_FORCE_CHUNK];   /* use | diffuse << 1 | body_b << 2 | redo << 3 */
 } sl_force_batch;
 
@@ -250,6 +282,11 @@ typedef struct sl_force_batch {
         TB->ly[k] = T.ly;                                                                         \
         TB->lz[k] = T.lz;                                                                         \
         TB->mom[k] = T.mom;                                                                       \
+        if (RHEO) {                                                                               \
+            for (int c = 0; c < 9; c++) TB->g[c][k] = T.g[c];                                     \
+            for (int c = 0; c < 3; c++) TB->gm[c][k] = T.gm[c];                                   \
+            TB->gmom[k] = T.gmom;                                                                 \
+        }                                                                                         \
         TB->flags[k] = T.use | T.diffuse << 1 | T.body_b << 2 | T.redo << 3;                      \
     }
 
@@ -382,6 +419,10 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
     S.accx = S.accy = S.accz = S.dsum = S.visc_max = R(0.0);
     S.lvx = S.lvy = S.lvz = S.moment = R(0.0);   /* laminar term */
     S.near_body = 0;
+    for (int c = 0; c < 9; c++) S.g[c] = R(0.0);
+    S.gm[0] = S.gm[1] = S.gm[2] = S.gmom = R(0.0);
+    /* the transpose term of a per-particle viscosity, on fluid particles */
+    const int transpose = (CFG(visc) == SL_VISC_LAMINAR) & (CFG(rheology) != 0) & A.fluid_a;
     const int cx = sl_cell_coord(xa, P->lo[0], P->inv_cell[0], P->ncell[0]);
     const int cy = sl_cell_coord(ya, P->lo[1], P->inv_cell[1], P->ncell[1]);
     const int cz = three ? sl_cell_coord(za, P->lo[2], P->inv_cell[2], P->ncell[2]) : 0;
@@ -409,7 +450,7 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
     const sl_force_terms T = sl_force_pair(P, &A, j, dx, dy, dz, r2, vx, vy, vz, rho, press, kind, \
                                            mueff, wvx, wvy, wvz, kc, CFG(use_delta) != 0,         \
                                            CFG(hydrostatic), CFG(rheology), 0);                   \
-    sl_force_add(P, &S, A.moves_a, &T);
+    sl_force_add(P, &S, A.moves_a, transpose, &T);
 #ifdef SL_PAIR_SPLIT
     /* the C backend: the terms of a chunk of hits in a loop the compiler vectorises, then their
      * sums in the hits' order; the operations and their order are those of the pair loop, which
@@ -442,11 +483,16 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
                     T.ly = TB.ly[k_];
                     T.lz = TB.lz[k_];
                     T.mom = TB.mom[k_];
+                    if (transpose) {
+                        for (int c = 0; c < 9; c++) T.g[c] = TB.g[c][k_];
+                        for (int c = 0; c < 3; c++) T.gm[c] = TB.gm[c][k_];
+                        T.gmom = TB.gmom[k_];
+                    }
                     T.use = TB.flags[k_] & 1;
                     T.diffuse = (TB.flags[k_] >> 1) & 1;
                     T.body_b = (TB.flags[k_] >> 2) & 1;
                 }
-                sl_force_add(P, &S, A.moves_a, &T);
+                sl_force_add(P, &S, A.moves_a, transpose, &T);
             }
         }
     } else {
@@ -476,6 +522,18 @@ static SL_FLATTEN void k_fluid_forces(uint i, CONST sl_params *P,
         accx += lvx;
         accy += lvy;
         accz += lvz;
+    }
+    if (transpose) {
+        /* (grad v)^T . grad mu / rho_a, both gradients with the first-moment correction */
+        REAL k = R(1.0);
+        if (CFG(kernel_corr)) {
+            const REAL dimr = three ? R(3.0) : R(2.0);
+            k = dimr / sl_max(-S.gmom, R(0.8) * dimr);
+        }
+        const REAL kk = k * k / rhoa;
+        accx += (S.gm[0] * S.g[0] + S.gm[1] * S.g[3] + S.gm[2] * S.g[6]) * kk;
+        accy += (S.gm[0] * S.g[1] + S.gm[1] * S.g[4] + S.gm[2] * S.g[7]) * kk;
+        if (three) accz += (S.gm[0] * S.g[2] + S.gm[1] * S.g[5] + S.gm[2] * S.g[8]) * kk;
     }
     if (fluid_a) {
         accx += P->gravity[0] + P->body_force[0];

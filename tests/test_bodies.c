@@ -568,56 +568,6 @@ static void test_shifting_next_to_body(void **state)
  * -2 pi k X^n, X = (2 Omega / n) / (a^(-2/n) - b^(-2/n)) (the stress k gdot^n falls as r^-2;
  * Bird, Armstrong & Hassager 1987). There the correction uses the surface layer's viscosity
  * (rheology.h). */
-/* The steady power-law Couette flow u(r) that sluice's laminar term converges to. With a
- * per-particle viscosity that term is Morris' grad . (mu grad v) (kernels/fluid.h), which lacks
- * the stress's grad . (mu grad v^T) = (grad v)^T . grad mu; for an azimuthal flow that is
- * -(mu'/r) u e_theta, so its steady flow obeys (1/r)(r mu u')' - mu u / r^2 = 0 instead of
- * (r^2 mu (u' - u/r))' = 0 (docs/bodies.md, "Torque"). mu = k |g|^(n-1), g = u' - u/r, so
- *   u'' = -(u'/r - u/r^2) (1 - (n-1) u'/g) / (1 + (n-1) u'/g).
- * morris_shoot integrates it by RK4 from r = a with u = Omega a, u' = w0; it returns 0 if u or
- * -u' stops being positive before b (w0 too steep), else 1 with u and u' at b. */
-static int morris_shoot(double a, double b, double omega, double n, double w0, double *ub,
-                        double *wb)
-{
-    const int steps = 4000;
-    const double h = (b - a) / steps;
-    double r = a, u = omega * a, w = w0;
-    for (int k = 0; k < steps; k++) {
-        double ku[4], kw[4], uu = u, ww = w, rr = r;
-        for (int st = 0; st < 4; st++) {
-            const double c = (n - 1.0) * ww / (ww - uu / rr);
-            ku[st] = ww;
-            kw[st] = -(ww / rr - uu / (rr * rr)) * (1.0 - c) / (1.0 + c);
-            const double f = st < 2 ? 0.5 * h : h;
-            uu = u + f * ku[st];
-            ww = w + f * kw[st];
-            rr = r + f;
-        }
-        u += h / 6.0 * (ku[0] + 2.0 * ku[1] + 2.0 * ku[2] + ku[3]);
-        w += h / 6.0 * (kw[0] + 2.0 * kw[1] + 2.0 * kw[2] + kw[3]);
-        r += h;
-        if (!(u > 0.0 && w < 0.0)) return 0;
-    }
-    *ub = u;
-    *wb = w;
-    return 1;
-}
-
-/* the shear rates g = u' - u/r at a and at b of that flow (bisection on u'(a) for u(b) = 0) */
-static void morris_couette(double a, double b, double omega, double n, double *ga, double *gb)
-{
-    double lo = -50.0 * omega, hi = 0.0, ub = 0.0, wb = 0.0;
-    for (int it = 0; it < 100; it++) {
-        const double w0 = 0.5 * (lo + hi);
-        if (morris_shoot(a, b, omega, n, w0, &ub, &wb)) hi = w0;
-        else lo = w0;
-    }
-    assert_true(morris_shoot(a, b, omega, n, hi, &ub, &wb));
-    assert_true(ub < 1e-6 * omega * a);
-    *ga = hi - omega;
-    *gb = wb - ub / b;
-}
-
 static double couette_torque_error(double dp, double n_index, double *ring_over_circle,
                                    double *ring_error)
 {
@@ -665,26 +615,15 @@ static double couette_torque_error(double dp, double n_index, double *ring_over_
     const double exact = n_index == 1.0
                              ? -4.0 * M_PI * mu * omega * a * a * b * b / (b * b - a * a)
                              : -2.0 * M_PI * k * pow(X, n_index);
-    /* what the laminar term converges to: for one viscosity the exact flow; for the power law
-     * the flow of morris_couette, on the circle and (opposite sign) on the ring */
-    double want = exact, want_ring = -exact;
-    if (n_index != 1.0) {
-        double ga, gb;
-        morris_couette(a, b, omega, n_index, &ga, &gb);
-        want = 2.0 * M_PI * a * a * k * pow(fabs(ga), n_index - 1.0) * ga;
-        want_ring = -2.0 * M_PI * b * b * k * pow(fabs(gb), n_index - 1.0) * gb;
-        assert_true(k * pow(fabs(gb), n_index - 1.0) < 5.0);    /* the cap does not bind */
-    }
     const double got = s.bodies.b[0].t_fluid[2], ring_got = s.bodies.b[1].t_fluid[2];
     *ring_over_circle = ring_got / got;
-    *ring_error = ring_got / want_ring - 1.0;
+    *ring_error = ring_got / -exact - 1.0;
     printf("# circular Couette, n = %g, a = %.2f dp: %ld steps; torque on the circle %.5g N m/m "
-           "against %.5g (%+.2f %%; the exact flow's %.5g, %+.2f %%), on the ring %.5g against "
-           "%.5g (%+.2f %%)\n", n_index, a / dp, s.step, got, want, 100.0 * (got / want - 1.0),
-           exact, 100.0 * (got / exact - 1.0), ring_got, want_ring, 100.0 * *ring_error);
+           "against %.5g (%+.2f %%), on the ring %.5g (%+.2f %%)\n", n_index, a / dp, s.step, got,
+           exact, 100.0 * (got / exact - 1.0), ring_got, 100.0 * *ring_error);
     sl_sim_destroy(&s);
     remove(ring);
-    return got / want - 1.0;
+    return got / exact - 1.0;
 }
 
 static void test_couette_torque(void **state)
@@ -705,17 +644,15 @@ static void test_couette_torque_power_law(void **state)
     double ring1, ring2, ring_e1, ring_e2;
     const double e1 = couette_torque_error(0.0007, 0.6, &ring1, &ring_e1);
     const double e2 = couette_torque_error(0.0005, 0.6, &ring2, &ring_e2);
-    /* the surface-layer viscosity makes the circle's torque converge as the Newtonian one does
-     * (without the correction it comes out 43 % low at 2.9 dp) */
-    assert_true(fabs(e1) < 0.08);
-    assert_true(fabs(e2) < fabs(e1));
-    /* the liquid converges to the flow of its laminar term: the ring's torque within 2 %. That
-     * flow is not the power law's (the circle's torque 10.7 % below -2 pi k X^n, the ring's
-     * 35 % above): a defect of Morris' form with a varying viscosity (docs/physics.md). A
-     * stress-divergence form would change these two bounds to the exact flow's. */
+    /* the circle's torque converges to the power law's as the Newtonian one does to its own
+     * (-9.2 % at 2.9 dp, -6.4 % at 4 dp; without the surface-layer viscosity 43 % low, without
+     * the transpose term of the stress, kernels/fluid.h, the flow was another: -15 % and -13 %) */
+    assert_true(fabs(e1) < 0.10);
+    assert_true(fabs(e2) < 0.08 && fabs(e2) < fabs(e1));
+    /* the fixed ring's torque, where the liquid is at rest, within 2 % (35 % high without the
+     * transpose term) */
     assert_true(fabs(ring_e1) < 0.02 && fabs(ring_e2) < 0.02);
-    (void)ring1;
-    (void)ring2;
+    assert_true(ring1 < -0.95 && ring2 < -0.95);
 }
 
 /* 40 % of a small periodic channel in circles denser than the liquid, placed at random: they
