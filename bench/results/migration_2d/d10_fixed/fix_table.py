@@ -5,12 +5,15 @@ releases rerun with it.
 
 usage (from the repository root):
   /usr/bin/python3 bench/results/migration_2d/d10_fixed/fix_table.py [--here DIR] [--before DIR]
-                                               [--window T0 T1 | --last S] [--collect TAG=RUN ...]
+                                               [--window T0 T1 | --last S] [--re RE]
+                                               [--collect TAG=RUN ...]
 --here and --before name the folders (under bench/results/migration_2d/) of the fixed runs and
 of the runs before the fix: d10_fixed and d10_drive by default. --window sets the averaging
 window (20-30 s by default; a run that does not reach T1 shows nan there); --last S averages
 each run over its own last S seconds instead, whatever its length. A run without a TAG_drive.csv
-was driven by a constant force; its force column reads Poiseuille's.
+was driven by a constant force; its force column reads Poiseuille's. --re sets the channel
+Reynolds number the runs were driven at (350 by default; U = Re nu / D), which Poiseuille's force
+and the shear rate of the spin column scale with. Both columns assume the Newtonian liquid.
 
 --collect first copies RUN/bodies.csv and RUN/drive.csv here as TAG_bodies.csv and
 TAG_drive.csv, thinned to one row per 0.1 s as in the other folders (TAG: n050, n010, p010,
@@ -28,7 +31,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 R, DP, NU = 0.02, 0.0007, 5.75e-6
-F_POISEUILLE = 12 * NU * 0.0503125 / (2 * R) ** 2
+F_POISEUILLE = 12 * NU * (350 * NU / (2 * R)) / (2 * R) ** 2   # --re rescales it
 TAGS = ("n050", "n025", "n010", "p010", "p025", "p050")
 TIMES = (2, 5, 10, 15, 20, 25, 30)
 STUDY = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -79,11 +82,16 @@ def window(d, t0=20.0, t1=30.0):
 
 
 def main(argv):
+    global F_POISEUILLE
     args = argv[1:]
     here, before = os.path.join(STUDY, "d10_fixed"), os.path.join(STUDY, "d10_drive")
     t0, t1, last = 20.0, 30.0, None
-    while len(args) >= 2 and args[0] in ("--here", "--before", "--window", "--last"):
-        if args[0] == "--here":
+    re_channel = 350.0
+    while len(args) >= 2 and args[0] in ("--here", "--before", "--window", "--last", "--re"):
+        if args[0] == "--re":
+            re_channel = float(args[1])
+            F_POISEUILLE = 12 * NU * (re_channel * NU / (2 * R)) / (2 * R) ** 2
+        elif args[0] == "--here":
             here = os.path.join(STUDY, args[1])
             os.makedirs(here, exist_ok=True)
         elif args[0] == "--before":
@@ -160,7 +168,7 @@ def main(argv):
     ax[0].text(0.5, 0.46, "Pan & Glowinski 2002 (Re ~ 12)", fontsize=8)
     ax[0].set_xlabel("t [s]")
     ax[0].set_ylabel("r/R")
-    ax[0].set_title(f"Re = 350, {os.path.basename(here)} against {os.path.basename(before)}")
+    ax[0].set_title(f"Re = {re_channel:g}, {os.path.basename(here)} against {os.path.basename(before)}")
     ax[0].legend(fontsize=7, ncol=2)
     ax[1].axhline(1.0, color="k", lw=0.8, ls=":")
     ax[1].set_ylim(0.9, 1.3)   # the start-up pressure waves of the first 0.3 s lie above
