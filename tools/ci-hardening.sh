@@ -48,7 +48,20 @@ stage "1/3 unit tests under ASan + UBSan + LSan (excluded: ${exclude}; left out 
 # (docs/hardening.md); how much of that each change gives was not measured.
 ctest_args=(--test-dir build-asan --output-on-failure --timeout 1800 -j"$(nproc)")
 [ "$exclude" = none ] || ctest_args+=(-E "$exclude")
-if [ "$skip" = none ]; then ctest "${ctest_args[@]}"; else SL_TEST_SKIP=$skip ctest "${ctest_args[@]}"; fi
+asan_ctest() {
+  if [ "$skip" = none ]; then ctest "$@"; else SL_TEST_SKIP=$skip ctest "$@"; fi
+}
+# LeakSanitizer's stop-the-world tracer crashes now and then at exit, after every test of the
+# program passed ("Tracer caught signal 11", google/sanitizers#1353; seen once here, in
+# test_bitequal with PoCL's threads). Only that failure reruns the failed tests, once; a leak
+# report or any other failure fails at once.
+if ! asan_ctest "${ctest_args[@]}" 2>&1 | tee "$tmp/asan_ctest.log"; then
+  grep -q "Tracer caught signal" "$tmp/asan_ctest.log" &&
+    grep -q "LeakSanitizer has encountered a fatal error" "$tmp/asan_ctest.log" ||
+    { echo "ci-hardening: FAILED: unit tests under ASan" >&2; exit 1; }
+  echo "ci-hardening: LeakSanitizer's tracer crashed (not a leak report); rerunning the failed tests once"
+  asan_ctest "${ctest_args[@]}" --rerun-failed
+fi
 stage "1/3 sluice check of every shipped case under ASan + UBSan (C backend)"
 for f in cases/*.yaml; do
   build-asan/sluice check "$f" --backend c >"$tmp/check.log" 2>&1 || { cat "$tmp/check.log"; echo "ci-hardening: FAILED: sluice check $f under ASan" >&2; exit 1; }
