@@ -51,16 +51,18 @@ ctest_args=(--test-dir build-asan --output-on-failure --timeout 1800 -j"$(nproc)
 asan_ctest() {
   if [ "$skip" = none ]; then ctest "$@"; else SL_TEST_SKIP=$skip ctest "$@"; fi
 }
-# LeakSanitizer's stop-the-world tracer crashes now and then at exit, after every test of the
-# program passed ("Tracer caught signal 11", google/sanitizers#1353; seen once here, in
-# test_bitequal with PoCL's threads). Only that failure reruns the failed tests, once; a leak
-# report or any other failure fails at once.
+# LeakSanitizer's stop-the-world tracer can crash at exit after every test of the program has
+# passed ("Tracer caught signal 11", google/sanitizers#1353; here in test_bitequal with PoCL's
+# threads, twice on 2026-12-25 at the same address). Only that failure reruns the failed tests,
+# once, with ASan and UBSan but without the leak check; a leak report or any other failure
+# fails at once.
 if ! asan_ctest "${ctest_args[@]}" 2>&1 | tee "$tmp/asan_ctest.log"; then
   grep -q "Tracer caught signal" "$tmp/asan_ctest.log" &&
     grep -q "LeakSanitizer has encountered a fatal error" "$tmp/asan_ctest.log" ||
     { echo "ci-hardening: FAILED: unit tests under ASan" >&2; exit 1; }
-  echo "ci-hardening: LeakSanitizer's tracer crashed (not a leak report); rerunning the failed tests once"
-  asan_ctest "${ctest_args[@]}" --rerun-failed
+  echo "ci-hardening: LeakSanitizer's tracer crashed at exit (not a leak report); rerunning the failed tests once without the leak check"
+  ( export ASAN_OPTIONS=${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}
+    asan_ctest "${ctest_args[@]}" --rerun-failed )
 fi
 stage "1/3 sluice check of every shipped case under ASan + UBSan (C backend)"
 for f in cases/*.yaml; do
