@@ -54,11 +54,12 @@ asan_ctest() {
 # LeakSanitizer's stop-the-world tracer can crash at exit after every test of the program has
 # passed ("Tracer caught signal 11", google/sanitizers#1353; here in test_bitequal with PoCL's
 # threads, twice on 2026-12-25 at the same address). Only that failure reruns the failed tests,
-# once, with ASan and UBSan but without the leak check; a leak report or any other failure
-# fails at once.
+# once, with ASan and UBSan but without the leak check; a leak report anywhere in the log, or
+# any other failure, fails at once.
 if ! asan_ctest "${ctest_args[@]}" 2>&1 | tee "$tmp/asan_ctest.log"; then
   grep -q "Tracer caught signal" "$tmp/asan_ctest.log" &&
-    grep -q "LeakSanitizer has encountered a fatal error" "$tmp/asan_ctest.log" ||
+    grep -q "LeakSanitizer has encountered a fatal error" "$tmp/asan_ctest.log" &&
+    ! grep -q "LeakSanitizer: detected memory leaks" "$tmp/asan_ctest.log" ||
     { echo "ci-hardening: FAILED: unit tests under ASan" >&2; exit 1; }
   echo "ci-hardening: LeakSanitizer's tracer crashed at exit (not a leak report); rerunning the failed tests once without the leak check"
   ( export ASAN_OPTIONS=${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}

@@ -31,7 +31,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 R, DP, NU = 0.02, 0.0007, 5.75e-6
-F_POISEUILLE = 12 * NU * (350 * NU / (2 * R)) / (2 * R) ** 2   # --re rescales it
+def poiseuille_force(re_channel):   # 12 nu U / D^2 with U = Re nu / D
+    return 12 * NU * (re_channel * NU / (2 * R)) / (2 * R) ** 2
+
+
+F_POISEUILLE = poiseuille_force(350.0)   # --re resets it
 TAGS = ("n050", "n025", "n010", "p010", "p025", "p050")
 TIMES = (2, 5, 10, 15, 20, 25, 30)
 STUDY = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -90,7 +94,7 @@ def main(argv):
     while len(args) >= 2 and args[0] in ("--here", "--before", "--window", "--last", "--re"):
         if args[0] == "--re":
             re_channel = float(args[1])
-            F_POISEUILLE = 12 * NU * (re_channel * NU / (2 * R)) / (2 * R) ** 2
+            F_POISEUILLE = poiseuille_force(re_channel)
         elif args[0] == "--here":
             here = os.path.join(STUDY, args[1])
             os.makedirs(here, exist_ok=True)
