@@ -32,7 +32,12 @@ stage "1/3 sanitizer build: build-asan (gcc, ASan + UBSan + float-cast-overflow,
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSLUICE_SANITIZE=ON -DSLUICE_CUDA=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)"
 
-export ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_invalid_pointer_pairs=1
+# intercept_tls_get_addr=0: GCC 12's libasan (Debian 12) takes a malloc'd dynamic-TLS block that
+# happens to start 16 bytes past a page for a pre-2.25 glibc TLS header and reads a bogus range
+# from it; LeakSanitizer's tracer then dies at exit with "Tracer caught signal 11" although
+# nothing leaked (google/sanitizers#1322, fixed in LLVM 17 / GCC 14). PoCL's and LLVM's dynamic
+# TLS made test_bitequal hit this on every run from 2026-12-25 (docs/hardening.md).
+export ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_invalid_pointer_pairs=1:intercept_tls_get_addr=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 if [ "${HARDENING_HIDE_OPENCL:-0}" = 1 ]; then
   mkdir -p "$tmp/no-icd"
@@ -51,19 +56,8 @@ ctest_args=(--test-dir build-asan --output-on-failure --timeout 1800 -j"$(nproc)
 asan_ctest() {
   if [ "$skip" = none ]; then ctest "$@"; else SL_TEST_SKIP=$skip ctest "$@"; fi
 }
-# LeakSanitizer's stop-the-world tracer can crash at exit after every test of the program has
-# passed ("Tracer caught signal 11", google/sanitizers#1353; here in test_bitequal with PoCL's
-# threads, twice on 2026-12-25 at the same address). Only that failure reruns the failed tests,
-# once, with ASan and UBSan but without the leak check; a leak report anywhere in the log, or
-# any other failure, fails at once.
-if ! asan_ctest "${ctest_args[@]}" 2>&1 | tee "$tmp/asan_ctest.log"; then
-  grep -q "Tracer caught signal" "$tmp/asan_ctest.log" &&
-    grep -q "LeakSanitizer has encountered a fatal error" "$tmp/asan_ctest.log" &&
-    ! grep -q "LeakSanitizer: detected memory leaks" "$tmp/asan_ctest.log" ||
-    { echo "ci-hardening: FAILED: unit tests under ASan" >&2; exit 1; }
-  echo "ci-hardening: LeakSanitizer's tracer crashed at exit (not a leak report); rerunning the failed tests once without the leak check"
-  ( export ASAN_OPTIONS=${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}
-    asan_ctest "${ctest_args[@]}" --rerun-failed )
+if ! asan_ctest "${ctest_args[@]}"; then
+  echo "ci-hardening: FAILED: unit tests under ASan" >&2; exit 1
 fi
 stage "1/3 sluice check of every shipped case under ASan + UBSan (C backend)"
 for f in cases/*.yaml; do
