@@ -15,9 +15,10 @@ was driven by a constant force; its force column reads Poiseuille's. --re sets t
 Reynolds number the runs were driven at (350 by default; U = Re nu / D), which Poiseuille's force
 and the shear rate of the spin column scale with. Both columns assume the Newtonian liquid.
 
---collect first copies RUN/bodies.csv and RUN/drive.csv here as TAG_bodies.csv and
-TAG_drive.csv, thinned to one row per 0.1 s as in the other folders (TAG: n050, n010, p010,
-p050). Then, from the files here and in ../d10_drive/, prints the markdown tables (r/R at
+--collect first copies each RUN here with bench/collect_run.py (TAG_bodies.csv and TAG_drive.csv
+thinned to one row per 0.1 s, and TAG.yaml). The releases are the TAG_bodies.csv files here, in
+the order of their release position when the tag names one (n050 is -0.5, p010 is +0.1), the
+others after them by name. Then, from the files here and in ../d10_drive/, prints the markdown tables (r/R at
 times, mean, std and drift over the window; the drive's force over Poiseuille's 12 nu U / D^2;
 the spin against half the local shear rate of the driven profile) and writes fix_table.csv and
 fix_study.png. Needs numpy and matplotlib (Debian's)."""
@@ -36,21 +37,23 @@ def poiseuille_force(re_channel):   # 12 nu U / D^2 with U = Re nu / D
 
 
 F_POISEUILLE = poiseuille_force(350.0)   # --re resets it
-TAGS = ("n050", "n025", "n010", "p010", "p025", "p050")
 TIMES = (2, 5, 10, 15, 20, 25, 30)
 STUDY = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(STUDY)))   # bench/
+from collect_run import collect   # noqa: E402
 
 
-def thin_copy(src, dst):
-    with open(src) as f:
-        rows = list(csv.reader(f))
-    kept, next_t = [rows[0]], 0.0
-    for r in rows[1:]:
-        if float(r[0]) >= next_t - 1e-6:
-            kept.append(r)
-            next_t = round(float(r[0]) / 0.1) * 0.1 + 0.1
-    with open(dst, "w", newline="") as f:
-        csv.writer(f).writerows(kept)
+def release_order(tag):
+    """n050 -> (0, -0.5), p010 -> (0, 0.1); any other tag after them by name."""
+    if len(tag) == 4 and tag[0] in "np" and tag[1:].isdigit():
+        return (0, (-1 if tag[0] == "n" else 1) * int(tag[1:]) / 100.0, tag)
+    return (1, 0.0, tag)
+
+
+def release_tags(*folders):
+    found = {f[:-len("_bodies.csv")] for folder in folders if os.path.isdir(folder)
+             for f in os.listdir(folder) if f.endswith("_bodies.csv")}
+    return sorted(found, key=release_order)
 
 
 def columns(path, *keys):
@@ -111,11 +114,10 @@ def main(argv):
     if args and args[0] == "--collect":
         for a in args[1:]:
             tag, src = a.split("=", 1)
-            for part in ("bodies", "drive"):
-                thin_copy(os.path.join(src, part + ".csv"), os.path.join(here, f"{tag}_{part}.csv"))
+            collect(here, tag, src, summary=False)
     elif args:
         sys.exit(__doc__)
-    tags = [k for k in TAGS if os.path.exists(os.path.join(here, k + "_bodies.csv"))]
+    tags = release_tags(here)
     table = []
     def span(d):   # the averaging window of run d
         return (d["t"][-1] - last, d["t"][-1]) if last else (t0, t1)
