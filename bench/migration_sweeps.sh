@@ -7,9 +7,11 @@
 #             lands; at c0 2 m/s the liquid squeezed out under it failed the health check)
 #             under reduced gravity, from -0.25;
 # reynolds:   Re = 1000 (c0 10 u_max), from -0.5 and -0.25, 10 s;
-# size:       d = 10 mm (d/D = 0.25, 14 dp), from -0.5 and -0.1, 20 s;
+# size:       d = 10 mm (d/D = 0.25, 14 dp), from -0.5 and -0.1, 20 s; d = 6 and 8 mm (d/D = 0.15
+#             and 0.2, 8.6 and 11.4 dp), from -0.5, 25 s;
 # shape:      ellipses of aspect ratio 0.5 and 0.25 with the circle's area, from -0.25, 30 s;
-# rheology:   power laws of index 0.6 and 1.4 (bench/migration.sh --flow-index), from -0.25, 30 s.
+# rheology:   power laws of index 0.6 and 1.4 (bench/migration.sh --flow-index), from -0.25 and
+#             +0.5, 30 s.
 # --shifting A is passed to bench/migration.sh (default there: 2, as in the case; the sweeps in
 # bench/results/migration_2d were run before 2026-12-21 without shifting, --shifting 0), and
 # so is --constant-force (the sweeps there ran under a constant body force; the default now is
@@ -37,12 +39,15 @@ case "$set_name" in
     bench/migration.sh "${opts[@]}" --gravity 9.81 --density 1695 --c0 5 --end 3 --out $out/rho150 -0.25
     bench/migration.sh "${opts[@]}" --gravity 9.81 --density 1186.5 --c0 1.5 --end 20 --out $out/rho105 -0.25 ;;
   reynolds) bench/migration.sh "${opts[@]}" --re 1000 --end 10 --out $out/re1000 -0.5 -0.25 ;;
-  size) bench/migration.sh "${opts[@]}" --diameter 0.01 --end 20 --out $out/d10 -0.5 -0.1 ;;
+  size)
+    bench/migration.sh "${opts[@]}" --diameter 0.01 --end 20 --out $out/d10 -0.5 -0.1
+    bench/migration.sh "${opts[@]}" --diameter 0.006 --end 25 --out $out/d6 -0.5
+    bench/migration.sh "${opts[@]}" --diameter 0.008 --end 25 --out $out/d8 -0.5 ;;
   shape)
     bench/migration.sh "${opts[@]}" --aspect 0.5 --out $out/ellipse05 -0.25
     bench/migration.sh "${opts[@]}" --aspect 0.25 --out $out/ellipse025 -0.25 ;;
   rheology)
-    bench/migration.sh "${opts[@]}" --flow-index 0.6 --out $out/n06 -0.25
-    bench/migration.sh "${opts[@]}" --flow-index 1.4 --out $out/n14 -0.25 ;;
+    bench/migration.sh "${opts[@]}" --flow-index 0.6 --out $out/n06 -0.25 0.5
+    bench/migration.sh "${opts[@]}" --flow-index 1.4 --out $out/n14 -0.25 0.5 ;;
   *) echo "migration_sweeps.sh: unknown set $set_name" >&2; exit 2 ;;
 esac
