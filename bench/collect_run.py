@@ -2,7 +2,7 @@
 """Copy a finished (or stopped) body run into a results folder, small enough to commit.
 
 usage (from the repository root):
-  python3 bench/collect_run.py DEST TAG=RUN [TAG=RUN ...]
+  python3 bench/collect_run.py [--no-summary] DEST TAG=RUN [TAG=RUN ...]
 
 For each TAG=RUN it writes, into DEST (created if missing):
   TAG_bodies.csv, TAG_drive.csv   RUN/bodies.csv and RUN/drive.csv thinned to the first row at
@@ -10,7 +10,8 @@ For each TAG=RUN it writes, into DEST (created if missing):
                                   a flow-rate drive has no drive.csv, and gets none here);
   TAG.yaml                        RUN/scene.yaml, the scene the run was made from.
 and copies RUN/../migration_summary.{txt,csv,png} when the sweep folder holding RUN has them
-(bench/migration.sh writes them). A file already in DEST is replaced: DEST is a results folder
+(bench/migration.sh writes them), unless --no-summary is given (for a folder that gathers runs
+of several sweeps, whose summaries would overwrite each other). A file already in DEST is replaced: DEST is a results folder
 that this script fills, not a place for anything else. Needs only Python's standard library."""
 import csv
 import os
@@ -57,13 +58,15 @@ def collect(dest, tag, run, summary=True):
 
 
 def main(argv):
+    summary = "--no-summary" not in argv[1:2]
+    argv = argv[:1] + argv[1 + (not summary):]
     if len(argv) < 3 or any("=" not in a for a in argv[2:]):
         sys.exit(__doc__)
     for a in argv[2:]:
         tag, run = a.split("=", 1)
         if not tag or "/" in tag:
             sys.exit(f"collect_run: bad tag {tag!r} in {a!r} (a file-name prefix such as n025)")
-        collect(argv[1], tag, run)
+        collect(argv[1], tag, run, summary)
 
 
 if __name__ == "__main__":
