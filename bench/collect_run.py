@@ -11,8 +11,9 @@ For each TAG=RUN it writes, into DEST (created if missing):
   TAG.yaml                        RUN/scene.yaml, the scene the run was made from.
 and copies RUN/../migration_summary.{txt,csv,png} when the sweep folder holding RUN has them
 (bench/migration.sh writes them), unless --no-summary is given (for a folder that gathers runs
-of several sweeps, whose summaries would overwrite each other). A file already in DEST is replaced: DEST is a results folder
-that this script fills, not a place for anything else. Needs only Python's standard library."""
+of several sweeps, whose summaries would overwrite each other). A file already in DEST is
+replaced: DEST is a results folder that this script fills, not a place for anything else.
+Needs only Python's standard library."""
 import csv
 import os
 import shutil
@@ -58,15 +59,18 @@ def collect(dest, tag, run, summary=True):
 
 
 def main(argv):
-    summary = "--no-summary" not in argv[1:2]
-    argv = argv[:1] + argv[1 + (not summary):]
-    if len(argv) < 3 or any("=" not in a for a in argv[2:]):
+    args = argv[1:]
+    summary = not (args and args[0] == "--no-summary")
+    if not summary:
+        args = args[1:]
+    if len(args) < 2 or any("=" not in a for a in args[1:]):
         sys.exit(__doc__)
-    for a in argv[2:]:
+    dest, pairs = args[0], args[1:]
+    for a in pairs:
         tag, run = a.split("=", 1)
         if not tag or "/" in tag:
             sys.exit(f"collect_run: bad tag {tag!r} in {a!r} (a file-name prefix such as n025)")
-        collect(argv[1], tag, run, summary)
+        collect(dest, tag, run, summary)
 
 
 if __name__ == "__main__":

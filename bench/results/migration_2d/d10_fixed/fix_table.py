@@ -50,9 +50,8 @@ def release_order(tag):
     return (1, 0.0, tag)
 
 
-def release_tags(*folders):
-    found = {f[:-len("_bodies.csv")] for folder in folders if os.path.isdir(folder)
-             for f in os.listdir(folder) if f.endswith("_bodies.csv")}
+def release_tags(folder):
+    found = [f[:-len("_bodies.csv")] for f in os.listdir(folder) if f.endswith("_bodies.csv")]
     return sorted(found, key=release_order)
 
 
