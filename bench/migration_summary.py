@@ -26,6 +26,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from window_stats import in_window, window_stats   # noqa: E402
+
 
 def read_run(run_dir):
     path = os.path.join(run_dir, "trajectory.csv")
@@ -78,13 +81,11 @@ def summarise(out, frac, window, band):
             d = scene_value(text, r"diameter:\s*([0-9.eE+-]+)", "solid diameter", scene_path)
         t, xd, r = read_run(run_dir)
         t0, t1 = window_of(t, frac, window, tag)
-        upto = t <= t1 + 1e-6
-        w = upto & (t >= t0)
-        if np.count_nonzero(w) == 0:
+        eq, std, slope, count = window_stats(t, r, t0, t1)
+        if count == 0:
             raise ValueError(f"run {tag}: no trajectory rows in {t0:g} <= t <= {t1:g} s")
-        eq = float(np.mean(r[w]))
-        slope = float(np.polyfit(t[w], r[w], 1)[0]) if np.count_nonzero(w) > 2 else math.nan
-        runs.append(dict(tag=tag, release=float(r[0]), eq=eq, std=float(np.std(r[w])),
+        upto = in_window(t, -math.inf, t1)
+        runs.append(dict(tag=tag, release=float(r[0]), eq=eq, std=std,
                          drift=slope, settle=settle_time(t[upto], r[upto], eq, band),
                          t0=float(t0), t1=float(t1), t_end=float(t[-1]),
                          xd_end=float(xd[-1]), dp=dp, d=d, t=t, xd=xd, r=r))

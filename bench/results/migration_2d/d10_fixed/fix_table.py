@@ -41,6 +41,7 @@ TIMES = (2, 5, 10, 15, 20, 25, 30)
 STUDY = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.dirname(os.path.dirname(STUDY)))   # bench/
 from collect_run import collect   # noqa: E402
+from window_stats import columns, in_window, window_stats   # noqa: E402
 
 
 def release_order(tag):
@@ -53,12 +54,6 @@ def release_order(tag):
 def release_tags(folder):
     found = [f[:-len("_bodies.csv")] for f in os.listdir(folder) if f.endswith("_bodies.csv")]
     return sorted(found, key=release_order)
-
-
-def columns(path, *keys):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return [np.array([float(r[k]) for r in rows]) for k in keys]
 
 
 def at(t, v, when):
@@ -76,15 +71,15 @@ def run(folder, tag):
 
 
 def window(d, t0=20.0, t1=30.0):
-    m = (d["t"] >= t0) & (d["t"] <= t1)
-    if d["t"][-1] < t1 - 0.05 or m.sum() < 2:
+    """mean, std and drift of r/R over t0-t1, and the spin against half the shear rate there"""
+    mean, std, drift, count = window_stats(d["t"], d["r"], t0, t1)
+    if d["t"][-1] < t1 - 0.05 or count < 2:
         return float("nan"), float("nan"), float("nan"), float("nan")
-    # spin against half the shear rate f |y| / nu of the profile the drive's force f holds
-    mf = (d["td"] >= t0) & (d["td"] <= t1)
-    half_shear = d["f"][mf].mean() * F_POISEUILLE * np.abs(d["r"][m].mean()) * R / NU / 2
+    # half the shear rate f |y| / nu of the profile that the drive's force f holds
+    half_shear = d["f"][in_window(d["td"], t0, t1)].mean() * F_POISEUILLE * abs(mean) * R / NU / 2
+    spin = window_stats(d["t"], d["w"], t0, t1)[0]
     # below the centreline the shear turns the circle clockwise (w < 0), above it anticlockwise
-    return (d["r"][m].mean(), d["r"][m].std(), np.polyfit(d["t"][m], d["r"][m], 1)[0],
-            d["w"][m].mean() * np.sign(d["r"][m].mean()) / half_shear)
+    return mean, std, drift, spin * np.sign(mean) / half_shear
 
 
 def main(argv):

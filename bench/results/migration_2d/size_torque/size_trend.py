@@ -12,6 +12,7 @@ with a line saying so), prints a markdown table, and writes size_trend.csv and s
 here. Needs numpy and matplotlib (Debian's)."""
 import csv
 import os
+import sys
 
 import numpy as np
 import matplotlib
@@ -21,6 +22,8 @@ import matplotlib.pyplot as plt
 R, DP = 0.02, 0.0007
 HERE = os.path.dirname(os.path.abspath(__file__))
 STUDY = os.path.dirname(HERE)
+sys.path.insert(0, os.path.dirname(os.path.dirname(STUDY)))   # bench/
+from window_stats import columns, window_stats   # noqa: E402
 
 # (d/D, box length in D, folder under migration_2d/, tag, seconds averaged at the run's end)
 RUNS = [
@@ -40,12 +43,10 @@ PAN_GLOWINSKI = (0.25, 0.45)   # free circle, d/W = 0.25, channel Re ~ 12 (Pan &
 
 
 def last_seconds(path, seconds):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    t = np.array([float(r["t_s"]) for r in rows])
-    r = np.array([float(r["y_m"]) for r in rows]) / R
-    m = t >= t[-1] - seconds
-    return t[-1], r[0], r[m].mean(), r[m].std(), np.polyfit(t[m], r[m], 1)[0]
+    """run end, release r/R, and mean, std and drift of r/R over the run's last seconds"""
+    t, y = columns(path, "t_s", "y_m")
+    mean, std, drift, _ = window_stats(t, y / R, t[-1] - seconds, t[-1])
+    return t[-1], y[0] / R, mean, std, drift
 
 
 def main():
