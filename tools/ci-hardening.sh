@@ -53,7 +53,8 @@ stage "1/3 unit tests under ASan + UBSan + LSan (excluded: ${exclude}; left out 
 # (docs/hardening.md); how much of that each change gives was not measured.
 ctest_args=(--test-dir build-asan --output-on-failure --timeout 1800 -j"$(nproc)")
 [ "$exclude" = none ] || ctest_args+=(-E "$exclude")
-if [ "$skip" = none ]; then ctest "${ctest_args[@]}"; else SL_TEST_SKIP=$skip ctest "${ctest_args[@]}"; fi
+if [ "$skip" = none ]; then skip_env=(); else skip_env=(SL_TEST_SKIP="$skip"); fi
+env "${skip_env[@]}" ctest "${ctest_args[@]}" || { echo "ci-hardening: FAILED: unit tests under ASan + UBSan + LSan (ctest's list above)" >&2; exit 1; }
 stage "1/3 sluice check of every shipped case under ASan + UBSan (C backend)"
 for f in cases/*.yaml; do
   build-asan/sluice check "$f" --backend c >"$tmp/check.log" 2>&1 || { cat "$tmp/check.log"; echo "ci-hardening: FAILED: sluice check $f under ASan" >&2; exit 1; }
