@@ -6,6 +6,7 @@ releases rerun with it.
 usage (from the repository root):
   /usr/bin/python3 bench/results/migration_2d/d10_fixed/fix_table.py [--here DIR] [--before DIR]
                                                [--window T0 T1 | --last S] [--re RE]
+                                               [--labels OLD NEW] [--dp M]
                                                [--collect TAG=RUN ...]
 --here and --before name the folders (under bench/results/migration_2d/) of the fixed runs and
 of the runs before the fix: d10_fixed and d10_drive by default. --window sets the averaging
@@ -14,6 +15,9 @@ each run over its own last S seconds instead, whatever its length. A run without
 was driven by a constant force; its force column reads Poiseuille's. --re sets the channel
 Reynolds number the runs were driven at (350 by default; U = Re nu / D), which Poiseuille's force
 and the shear rate of the spin column scale with. Both columns assume the Newtonian liquid.
+--labels names the two sets of runs in the tables and the plot ("before" and "fixed" by
+default; for a resolution study, say, "dp0.7mm dp0.5mm"), and --dp gives the particle spacing of
+the runs here (0.0007 m by default), which the spread in spacings is counted in.
 
 --collect first copies each RUN here with bench/collect_run.py (TAG_bodies.csv and TAG_drive.csv
 thinned to one row per 0.1 s, and TAG.yaml). The releases are the TAG_bodies.csv files here, in
@@ -31,7 +35,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-R, DP, NU = 0.02, 0.0007, 5.75e-6
+R, NU = 0.02, 5.75e-6
 def poiseuille_force(re_channel):   # 12 nu U / D^2 with U = Re nu / D
     return 12 * NU * (re_channel * NU / (2 * R)) / (2 * R) ** 2
 
@@ -88,8 +92,12 @@ def main(argv):
     here, before = os.path.join(STUDY, "d10_fixed"), os.path.join(STUDY, "d10_drive")
     t0, t1, last = 20.0, 30.0, None
     re_channel = 350.0
-    while len(args) >= 2 and args[0] in ("--here", "--before", "--window", "--last", "--re"):
-        if args[0] == "--re":
+    old_label, new_label, dp = "before", "fixed", 0.0007
+    while len(args) >= 2 and args[0] in ("--here", "--before", "--window", "--last", "--re",
+                                         "--labels", "--dp"):
+        if args[0] == "--dp":
+            dp = float(args[1])
+        elif args[0] == "--re":
             re_channel = float(args[1])
             F_POISEUILLE = poiseuille_force(re_channel)
         elif args[0] == "--here":
@@ -99,10 +107,13 @@ def main(argv):
             before = os.path.join(STUDY, args[1])
         elif args[0] == "--last":
             last = float(args[1])
-        else:
+        else:   # --window and --labels take two values
             if len(args) < 3:
                 sys.exit(__doc__)
-            t0, t1 = float(args[1]), float(args[2])
+            if args[0] == "--labels":
+                old_label, new_label = args[1], args[2]
+            else:
+                t0, t1 = float(args[1]), float(args[2])
             args = args[1:]
         args = args[2:]
     if args and args[0] == "--collect":
@@ -126,7 +137,7 @@ def main(argv):
           f" | mean {win} (std) | drift [R/s] | spin / half shear |")
     print("|---|---|" + "---|" * (len(times) + 3))
     def pairs(k):   # a release the before folder lacks has its fixed run alone
-        return [(label, folder) for label, folder in (("before", before), ("fixed", here))
+        return [(label, folder) for label, folder in ((old_label, before), (new_label, here))
                 if os.path.exists(os.path.join(folder, k + "_bodies.csv"))]
 
     for k in tags:
@@ -142,11 +153,11 @@ def main(argv):
     print("|---|---|" + "---|" * len(times))
     for row in table:
         print(f"| {row[0]} | {row[1]} | " + " | ".join(f"{v:.3f}" for v in row[-len(times):]) + " |")
-    fixed = [abs(row[2 + len(times)]) for row in table if row[1] == "fixed"
+    fixed = [abs(row[2 + len(times)]) for row in table if row[1] == new_label
              and np.isfinite(row[2 + len(times)])]
     if len(fixed) > 1:
-        print(f"\nfixed runs: mean |r/R| over {win} {np.mean(fixed):.3f}, spread "
-              f"{max(fixed) - min(fixed):.4f} R = {(max(fixed) - min(fixed)) * R / DP:.2f} dp "
+        print(f"\n{new_label} runs: mean |r/R| over {win} {np.mean(fixed):.3f}, spread "
+              f"{max(fixed) - min(fixed):.4f} R = {(max(fixed) - min(fixed)) * R / dp:.2f} dp "
               f"over {len(fixed)} runs")
     with open(os.path.join(here, "fix_table.csv"), "w", newline="") as f:
         w = csv.writer(f)
@@ -159,7 +170,7 @@ def main(argv):
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
     for k in tags:
         for label, folder in pairs(k):
-            style = "--" if label == "before" else "-"
+            style = "--" if label == old_label else "-"
             d = run(folder, k)
             ax[0].plot(d["t"], d["r"], style, label=f"{k} {label}")
             ax[1].plot(d["td"], d["f"], style, label=f"{k} {label}")
