@@ -153,12 +153,12 @@ def main(argv):
     print("|---|---|" + "---|" * len(times))
     for row in table:
         print(f"| {row[0]} | {row[1]} | " + " | ".join(f"{v:.3f}" for v in row[-len(times):]) + " |")
-    fixed = [abs(row[2 + len(times)]) for row in table if row[1] == new_label
-             and np.isfinite(row[2 + len(times)])]
-    if len(fixed) > 1:
-        print(f"\n{new_label} runs: mean |r/R| over {win} {np.mean(fixed):.3f}, spread "
-              f"{max(fixed) - min(fixed):.4f} R = {(max(fixed) - min(fixed)) * R / dp:.2f} dp "
-              f"over {len(fixed)} runs")
+    new_means = [abs(row[2 + len(times)]) for row in table if row[1] == new_label
+                 and np.isfinite(row[2 + len(times)])]
+    if len(new_means) > 1:
+        spread = max(new_means) - min(new_means)
+        print(f"\n{new_label} runs: mean |r/R| over {win} {np.mean(new_means):.3f}, spread "
+              f"{spread:.4f} R = {spread * R / dp:.2f} dp over {len(new_means)} runs")
     with open(os.path.join(here, "fix_table.csv"), "w", newline="") as f:
         w = csv.writer(f)
         tag = f"last_{last:g}s" if last else f"{t0:g}_{t1:g}s"
